@@ -1,0 +1,77 @@
+"""OBTEA: optimal behavior-tree expansion for one conjunctive sub-goal (the paper's Algorithm 1).
+
+A Dijkstra search backward from the sub-goal over *conditions* (sets of signed literals):
+
+* the cost map ``D`` holds the cheapest known cost of reaching the sub-goal from any state
+  satisfying a condition; it is relaxed with ``D(c) + cost(a) < D(c_a)``;
+* popping the cheapest condition *expands* it: the pair ``Sequence(c, a)`` joins the
+  sub-goal's fallback (``a`` being the action whose regression gave ``c`` its cost), and the
+  search stops as soon as the expanded condition holds in the initial state;
+* exploring ``c`` regresses it through every action that achieves a literal of ``c`` and
+  clobbers none; a regressed condition is dropped when an expanded condition is a subset of
+  it (that one is never dearer), checked again when it is popped.
+
+The fallback ``[goal, Seq(c1,a1), Seq(c2,a2), ...]`` lists conditions in ascending ``D``: from
+any state satisfying an expanded condition, the first condition that holds fires an action
+that leads to a state satisfying a condition of lower cost, so execution is optimal.
+"""
+
+from __future__ import annotations
+
+import heapq
+import itertools
+
+from ..bt import ActionNode, Condition as ConditionNode, Fallback, Node, Sequence
+from ..strips import Action, Condition, Task, condition_holds
+from .mutex import MutexIndex
+from .search import SubgoalSearch, regressions
+from .subset_index import SubsetIndex
+
+
+def plan_subgoal(task: Task, goal: Condition, mutex: MutexIndex | None = None) -> SubgoalSearch:
+    """Run OBTEA for one sub-goal from ``task.init``; all search state is local to the call."""
+    init = task.init
+    if condition_holds(goal, init):
+        return SubgoalSearch(goal, 0.0, ConditionNode(goal))
+    best: dict[Condition, float] = {goal: 0.0}
+    via: dict[Condition, Action] = {}
+    counter = itertools.count()
+    frontier: list[tuple[float, int, Condition]] = [(0.0, next(counter), goal)]
+    expanded: set[Condition] = set()
+    index = SubsetIndex()
+    pairs: list[tuple[Condition, Action]] = []
+    explored = 0
+    while frontier:
+        cost, _, condition = heapq.heappop(frontier)
+        if condition in expanded or cost > best[condition]:
+            continue  # a stale heap entry
+        if condition is not goal and index.has_subset_of(condition):
+            continue  # dominated by a condition expanded after this one was queued
+        expanded.add(condition)
+        index.add(condition)
+        if condition is not goal:
+            pairs.append((condition, via[condition]))
+        if condition_holds(condition, init):
+            return SubgoalSearch(goal, cost, _subgoal_tree(goal, pairs), len(expanded), explored, pairs)
+        for action, regressed in regressions(task, condition, mutex):
+            explored += 1
+            if index.has_subset_of(regressed):
+                continue
+            new_cost = cost + action.cost
+            if new_cost < best.get(regressed, float("inf")):
+                best[regressed] = new_cost
+                via[regressed] = action
+                heapq.heappush(frontier, (new_cost, next(counter), regressed))
+    return SubgoalSearch(goal, None, None, len(expanded), explored)
+
+
+def _subgoal_tree(goal: Condition, pairs: list[tuple[Condition, Action]]) -> Node:
+    """``Fallback(goal, Seq(c1, a1), ...)``; an empty condition leaves the bare action."""
+    return Fallback([ConditionNode(goal), *(pair_node(c, a) for c, a in pairs)])
+
+
+def pair_node(condition: Condition, action: Action) -> Node:
+    """``Sequence(condition, action)``, or the action alone when the condition is empty."""
+    if not condition:
+        return ActionNode(action)
+    return Sequence([ConditionNode(condition), ActionNode(action)])

@@ -1,0 +1,152 @@
+"""Planning a whole goal: one search per DNF term, then compaction and assembly.
+
+Each term of the goal's DNF is planned separately with fresh search state. The reachable
+sub-trees go under one root fallback: for OBTEA in ascending cost ``D(T_i)``, so the
+cheapest reachable sub-goal is the one that runs; for the BT Expansion baseline in DNF order
+(it knows no costs). Unreachable terms are dropped with a warning; when none is reachable
+the goal is unreachable.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+from ..bt import Condition as ConditionNode, Fallback, Node, execute, to_json
+from ..errors import UnreachableGoalError
+from ..logic import Formula, dnf, term_text
+from ..strips import Task
+from . import bt_expansion, obtea
+from .compaction import compact
+from .mutex import MutexIndex
+from .search import SubgoalSearch
+
+log = logging.getLogger(__name__)
+
+Algorithm = Literal["obtea", "bt-expansion"]
+ALGORITHMS: tuple[str, ...] = ("obtea", "bt-expansion")
+#: The paper's compaction depths: 3 for a one-term goal, 500 (unbounded) otherwise.
+SINGLE_TERM_DEPTH, MULTI_TERM_DEPTH = 3, 500
+
+
+@dataclass
+class PlanResult:
+    """A planned goal: the behavior tree, its cost and plan from the initial state, statistics."""
+
+    task: Task
+    dnf: list[list[str]]
+    tree: Node
+    uncompacted: Node
+    cost: float
+    plan: list[str]
+    subgoals: list[SubgoalSearch]
+    algorithm: str
+    seconds: float
+    compaction_depth: int
+    stats: dict[str, Any] = field(default_factory=dict)
+
+    def to_json(self) -> dict[str, Any]:
+        """The output object of DESIGN §5."""
+        return {
+            "goal_dnf": self.dnf,
+            "cost": self.cost,
+            "plan": self.plan,
+            "bt": to_json(self.tree, self.task),
+            "stats": self.stats,
+        }
+
+
+def plan(
+    task: Task,
+    goal: Formula | None = None,
+    *,
+    algorithm: str = "obtea",
+    compaction_depth: int | None = None,
+    use_mutexes: bool = True,
+    step_limit: int = 500,
+) -> PlanResult:
+    """Plan ``goal`` (default: the task's goal) from ``task.init``.
+
+    ``compaction_depth=None`` applies the paper's rule (3 for a one-term goal, 500 otherwise);
+    ``0`` disables compaction. Raises :class:`UnreachableGoalError` when no term is reachable.
+    """
+    if algorithm not in ALGORITHMS:
+        raise ValueError(f"unknown algorithm {algorithm!r}; expected one of {', '.join(ALGORITHMS)}")
+    formula = task.goal if goal is None else goal
+    if formula is None:
+        raise ValueError("no goal to plan for")
+    terms = dnf(formula)
+    dnf_text = [term_text(term) for term in terms]
+    if not terms:
+        raise UnreachableGoalError("the goal is contradictory: every DNF term holds a literal and its negation")
+    conditions = task.conditions(terms)
+    depth = compaction_depth
+    if depth is None:
+        depth = SINGLE_TERM_DEPTH if len(conditions) == 1 else MULTI_TERM_DEPTH
+    mutex = MutexIndex(task.mutex_groups) if use_mutexes and task.mutex_groups else None
+    search = obtea.plan_subgoal if algorithm == "obtea" else bt_expansion.plan_subgoal
+
+    started = time.perf_counter()
+    searches = [search(task, condition, mutex) for condition in conditions]
+    reachable = [s for s in searches if s.cost is not None]
+    for s, text in zip(searches, dnf_text):
+        if s.cost is None:
+            log.warning("sub-goal %s is unreachable from the initial state; dropped", " & ".join(text))
+    if not reachable:
+        raise UnreachableGoalError(
+            f"the goal is unreachable from the initial state (no term of {_dnf_string(dnf_text)} can be reached)"
+        )
+    if algorithm == "obtea":
+        reachable.sort(key=lambda s: s.cost)
+        compacted = [compact(s.term, s.pairs, depth) if s.pairs else s.tree for s in reachable]
+    else:
+        compacted = [s.tree for s in reachable]
+    tree = _assemble(compacted)
+    uncompacted = _assemble([s.tree for s in reachable])
+    seconds = time.perf_counter() - started
+
+    run = execute(tree, task.init, step_limit)
+    if not run.reached:
+        raise UnreachableGoalError(
+            f"the planned tree did not reach the goal within {step_limit} ticks ({algorithm})"
+        )
+    if algorithm == "obtea" and abs(run.metrics.cost - reachable[0].cost) > 1e-9:
+        log.error("executed cost %s differs from the planned optimum %s", run.metrics.cost, reachable[0].cost)
+    stats = {
+        "seconds": seconds,
+        "expanded": sum(s.expanded for s in searches),
+        "explored": sum(s.explored for s in searches),
+    }
+    return PlanResult(
+        task=task,
+        dnf=dnf_text,
+        tree=tree,
+        uncompacted=uncompacted,
+        cost=run.metrics.cost,
+        plan=run.metrics.actions,
+        subgoals=searches,
+        algorithm=algorithm,
+        seconds=seconds,
+        compaction_depth=depth,
+        stats=stats,
+    )
+
+
+def _assemble(subtrees: list[Node]) -> Node:
+    """One root fallback over the sub-trees (a lone sub-tree is the root itself)."""
+    if len(subtrees) == 1:
+        return _simplify(subtrees[0])
+    return Fallback([_simplify(subtree) for subtree in subtrees])
+
+
+def _simplify(node: Node) -> Node:
+    """A fallback holding only the goal condition is that condition."""
+    if isinstance(node, Fallback) and len(node.children) == 1 and isinstance(node.children[0], ConditionNode):
+        return node.children[0]
+    return node
+
+
+def _dnf_string(terms: list[list[str]]) -> str:
+    return " | ".join(" & ".join(term) for term in terms)

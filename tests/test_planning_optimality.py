@@ -1,0 +1,94 @@
+"""OBTEA is optimal, reactive and consistent with the baseline on hundreds of random tasks."""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from pathlib import Path
+
+from obtea.bt import Fallback, Metrics, execute, tick
+from obtea.errors import UnreachableGoalError
+from obtea.logic import dnf, dnf_formula
+from obtea.planning import plan
+from obtea.planning.compaction import compact
+from obtea.planning.obtea import plan_subgoal
+from obtea.strips import read_problem
+from random_tasks import all_states, brute_force_cost, random_task
+
+SEEDS = st.integers(min_value=0, max_value=2**32 - 1)
+MANY = settings(max_examples=350, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+SOME = settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+
+
+@MANY
+@given(SEEDS)
+def test_executed_cost_equals_brute_force_optimum(seed: int) -> None:
+    task = random_task(seed)
+    optimum = brute_force_cost(task, task.goal)
+    if optimum is None:
+        with pytest.raises(UnreachableGoalError):
+            plan(task)
+        return
+    result = plan(task)
+    assert result.cost == pytest.approx(optimum)
+    run = execute(result.tree, task.init)
+    assert run.reached and run.metrics.cost == pytest.approx(optimum)
+    assert run.metrics.actions == result.plan
+
+
+@SOME
+@given(SEEDS)
+def test_every_subtree_is_optimal_from_every_state_it_covers(seed: int) -> None:
+    task = random_task(seed)
+    for term, condition in zip(dnf(task.goal), task.goal_terms()):
+        search = plan_subgoal(task, condition)
+        if search.cost is None:
+            continue
+        term_goal = dnf_formula((term,))
+        covered = [condition, *(c for c, _ in search.pairs)]
+        for state in all_states(task):
+            if not any(all(((l >> 1) in state) != bool(l & 1) for l in c) for c in covered):
+                continue
+            run = execute(search.tree, state)
+            assert run.reached
+            assert run.metrics.cost == pytest.approx(brute_force_cost(task, term_goal, state))
+
+
+@SOME
+@given(SEEDS, st.sampled_from([1, 2, 3, 500]))
+def test_compaction_ticks_like_the_uncompacted_tree_from_every_state(seed: int, depth: int) -> None:
+    task = random_task(seed)
+    for condition in task.goal_terms():
+        search = plan_subgoal(task, condition)
+        if not search.pairs:
+            continue
+        compacted = compact(condition, search.pairs, depth)
+        assert isinstance(search.tree, Fallback)
+        for state in all_states(task):
+            want, want_action = tick(search.tree, state, Metrics())
+            got, got_action = tick(compacted, state, Metrics())
+            assert got == want and got_action is want_action
+
+
+@MANY
+@given(SEEDS)
+def test_bt_expansion_reaches_the_goal_and_is_never_cheaper(seed: int) -> None:
+    task = random_task(seed)
+    try:
+        optimal = plan(task)
+    except UnreachableGoalError:
+        with pytest.raises(UnreachableGoalError):
+            plan(task, algorithm="bt-expansion")
+        return
+    baseline = plan(task, algorithm="bt-expansion")
+    assert baseline.cost >= optimal.cost - 1e-9
+
+
+def test_cheapest_sub_goal_runs_whatever_its_position_in_the_goal() -> None:
+    example = Path(__file__).parent.parent / "examples" / "coffee.json"
+    task = read_problem(example, goal="On(Tea,Table1) | On(Coffee,Table1)")
+    result = plan(task)
+    assert result.plan[-1] == "PutDown(Coffee,Table1)"
+    assert result.cost == 29
