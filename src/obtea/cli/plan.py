@@ -1,0 +1,95 @@
+"""``obtea plan``: plan a goal and print the behavior tree, its cost and plan (DESIGN §5)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from ..bt import to_text
+from ..bt.export import write_tree
+from ..errors import ObteaError, UnreachableGoalError
+from ..planning import ALGORITHMS, PlanResult, plan
+from .common import add_command, add_problem_arguments, load_task, print_json
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = add_command(
+        subparsers,
+        "plan",
+        handle,
+        help="plan a goal into a behavior tree",
+        description=(
+            "Plan the goal of a problem (or --goal) into a behavior tree that reaches it at minimal\n"
+            "cost from the initial state. Exit code 2 when the goal is unreachable.\n\n"
+            "examples:\n"
+            "  obtea plan --problem examples/coffee.json\n"
+            '  obtea plan --problem examples/coffee.json --goal "On(Tea,Table1)" --json\n'
+            '  obtea plan --domain cafe --goal "On_Coffee_Table1" --out tree.xml'
+        ),
+    )
+    add_problem_arguments(parser)
+    add_planner_arguments(parser)
+    parser.add_argument("--json", action="store_true", help="print one JSON object (DESIGN §5)")
+    parser.add_argument("--out", metavar="PATH",
+                        help="also write the tree; the format follows the extension (.xml .dot .svg .png .txt .json)")
+
+
+def add_planner_arguments(parser: argparse.ArgumentParser) -> None:
+    """Options shared by the commands that plan."""
+    parser.add_argument("--algorithm", choices=ALGORITHMS, default="obtea",
+                        help="obtea (optimal, default) or bt-expansion (the cost-blind baseline)")
+    parser.add_argument("--compaction-depth", type=int, metavar="N", default=None,
+                        help="maximum merges per compacted branch; 0 = none (default: 3 for a "
+                             "one-term goal, 500 otherwise, as in the paper)")
+    parser.add_argument("--no-mutex", action="store_true",
+                        help="do not prune conditions with the task's mutex groups")
+
+
+def run_planner(task, args: argparse.Namespace) -> PlanResult:
+    """Plan with the options of :func:`add_planner_arguments`."""
+    if args.compaction_depth is not None and args.compaction_depth < 0:
+        raise ObteaError("--compaction-depth must be 0 or more")
+    return plan(
+        task,
+        algorithm=args.algorithm,
+        compaction_depth=args.compaction_depth,
+        use_mutexes=not args.no_mutex,
+    )
+
+
+def handle(args: argparse.Namespace) -> int:
+    task = load_task(args)
+    try:
+        result = run_planner(task, args)
+    except UnreachableGoalError:
+        if args.json:
+            print_json({"goal_dnf": None, "cost": None, "plan": None, "bt": None, "stats": None})
+        raise
+    if args.out:
+        write_tree(result.tree, task, args.out, domain=getattr(args, "domain_model", None))
+    if args.json:
+        print_json(result.to_json())
+    else:
+        print_result(result)
+    return 0
+
+
+def print_result(result: PlanResult) -> None:
+    """The human-readable report of a plan."""
+    out = sys.stdout
+    out.write(f"goal (DNF): {' | '.join(' & '.join(term) for term in result.dnf)}\n")
+    out.write(f"cost: {_number(result.cost)}\n")
+    out.write(f"plan: {', '.join(result.plan) if result.plan else '(nothing to do: the goal holds)'}\n")
+    stats = result.stats
+    out.write(
+        f"planning: {stats['seconds'] * 1000:.1f} ms, {stats['expanded']} conditions expanded, "
+        f"{stats['explored']} explored ({result.algorithm})\n"
+    )
+    out.write("behavior tree:\n")
+    for line in to_text(result.tree, result.task).splitlines():
+        out.write(f"  {line}\n")
+
+
+def _number(value: float) -> str:
+    return json.dumps(int(value) if float(value).is_integer() else value)
