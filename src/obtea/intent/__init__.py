@@ -1,0 +1,1 @@
+"""Intent understanding: from a natural-language instruction to a goal formula over a domain."""

@@ -1,0 +1,154 @@
+"""Backends that speak the OpenAI HTTP API: OpenAI itself, vLLM, Ollama, llama.cpp servers.
+
+Two endpoints are supported: chat (``/v1/chat/completions``) for instruction-tuned models, and
+plain completions (``/v1/completions``) for base models, which get the conversation rendered as
+text exactly as the embedded backend renders it (:mod:`.rendering`).
+
+Grammar-constrained decoding is not part of the OpenAI API; servers take the grammar in an extra
+body field, chosen with ``grammar_field``:
+
+* ``"grammar"``: ``{"grammar": GBNF}`` (llama.cpp ``llama-server``, ``llama_cpp.server``);
+* ``"structured_outputs"``: ``{"structured_outputs": {"grammar": GBNF}}`` (vLLM >= 0.12);
+* ``"guided_grammar"``: ``{"guided_grammar": GBNF}`` (vLLM before 0.12);
+* ``"none"``: the grammar is not sent (OpenAI itself, Ollama).
+
+Requests use temperature 0 and a fixed seed, time out, and are retried with exponential
+back-off on connection errors, rate limits and server errors.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import time
+
+from ...errors import BackendError
+from .base import Message, check_messages, first_line
+from .rendering import DEFAULT_CUE, completion_prompt
+
+log = logging.getLogger(__name__)
+
+GRAMMAR_FIELDS = ("grammar", "structured_outputs", "guided_grammar", "none")
+APIS = ("chat", "completions")
+DEFAULT_MODEL = "gpt-4o-mini"
+DEFAULT_KEY_ENV = "OPENAI_API_KEY"
+LOCAL_DUMMY_KEY = "sk-no-key-required"
+
+
+def grammar_body(grammar: str | None, field: str) -> dict:
+    """The extra request body that carries ``grammar`` for a server of kind ``field``."""
+    if grammar is None or field == "none":
+        return {}
+    if field == "grammar":
+        return {"grammar": grammar}
+    if field == "structured_outputs":
+        return {"structured_outputs": {"grammar": grammar}}
+    if field == "guided_grammar":
+        return {"guided_grammar": grammar}
+    raise BackendError(f"unknown grammar_field {field!r}; expected one of {', '.join(GRAMMAR_FIELDS)}")
+
+
+class OpenAIBackend:
+    """A model behind an OpenAI-compatible HTTP server."""
+
+    def __init__(
+        self,
+        model: str | None = None,
+        base_url: str | None = None,
+        api_key_env: str = DEFAULT_KEY_ENV,
+        api: str = "chat",
+        grammar_field: str | None = None,
+        timeout: float = 60.0,
+        max_retries: int = 3,
+        backoff: float = 1.0,
+        seed: int = 0,
+        max_tokens: int = 96,
+        cue: str = DEFAULT_CUE,
+    ):
+        try:
+            import openai
+        except ImportError:
+            raise BackendError("the openai backend needs the openai package; run ./install.sh") from None
+        if api not in APIS:
+            raise BackendError(f"unknown api {api!r}; expected one of {', '.join(APIS)}")
+        if grammar_field is None:  # OpenAI itself rejects unknown fields; local servers take GBNF
+            grammar_field = "none" if base_url is None else "grammar"
+        if grammar_field not in GRAMMAR_FIELDS:
+            raise BackendError(
+                f"unknown grammar_field {grammar_field!r}; expected one of {', '.join(GRAMMAR_FIELDS)}"
+            )
+        key = os.environ.get(api_key_env)
+        if not key:
+            if base_url is None:
+                raise BackendError(
+                    f"the openai backend needs an API key in the environment variable {api_key_env} "
+                    "(or a base_url for a local server)"
+                )
+            key = LOCAL_DUMMY_KEY  # local servers ignore the key but the client requires one
+        self._openai = openai
+        self.model = model or DEFAULT_MODEL
+        self.base_url = base_url
+        self.url = base_url or "https://api.openai.com/v1"
+        self.api = api
+        self.grammar_field = grammar_field
+        self.max_retries = max_retries
+        self.backoff = backoff
+        self.seed = seed
+        self.max_tokens = max_tokens
+        self.cue = cue
+        self.name = f"openai:{self.model}"
+        self._client = openai.OpenAI(base_url=base_url, api_key=key, timeout=timeout, max_retries=0)
+        self._warned_grammar = False
+
+    def _request(self, messages: list[Message], grammar: str | None) -> str:
+        common = dict(
+            model=self.model,
+            temperature=0,
+            seed=self.seed,
+            max_tokens=self.max_tokens,
+            stop=["\n"],
+            extra_body=grammar_body(grammar, self.grammar_field) or None,
+        )
+        if self.api == "chat":
+            response = self._client.chat.completions.create(messages=messages, **common)
+            choices = response.choices
+            return (choices[0].message.content or "") if choices else ""
+        response = self._client.completions.create(prompt=completion_prompt(messages, self.cue), **common)
+        return response.choices[0].text if response.choices else ""
+
+    def complete(self, messages: list[Message], grammar: str | None = None) -> str:
+        messages = check_messages(messages)
+        if grammar is not None and self.grammar_field == "none" and not self._warned_grammar:
+            log.warning("%s: grammar_field is 'none', answering without the grammar", self.name)
+            self._warned_grammar = True
+        errors = self._openai
+        retryable = (errors.APIConnectionError, errors.RateLimitError, errors.InternalServerError)
+        attempt = 0
+        while True:
+            attempt += 1
+            try:
+                text = self._request(messages, grammar)
+                log.debug("%s: %r", self.name, text)
+                return first_line(text)
+            except retryable as err:
+                if attempt > self.max_retries:
+                    what = "cannot reach" if isinstance(err, errors.APIConnectionError) else "no answer from"
+                    raise BackendError(
+                        f"{what} the server at {self.url} after {attempt} attempt(s): {_reason(err)}"
+                    ) from None
+                delay = self.backoff * 2 ** (attempt - 1)
+                log.info("%s: %s; retrying in %.1f s", self.url, _reason(err), delay)
+                time.sleep(delay)
+            except errors.APIStatusError as err:
+                raise BackendError(
+                    f"the server at {self.url} refused the request ({err.status_code}): {_reason(err)}"
+                ) from None
+
+
+def _reason(err: Exception) -> str:
+    """A one-line reason from an openai exception (its message, or its cause's)."""
+    text = str(err).strip() or type(err).__name__
+    cause = err.__cause__
+    if cause is not None and str(cause).strip() and text in ("Connection error.", "Request timed out."):
+        text = f"{text.rstrip('.')} ({str(cause).strip()})"
+    return text.splitlines()[0]

@@ -1,0 +1,206 @@
+"""Object grounding: which of a domain's objects does an instruction plausibly mention?
+
+A small model cannot pick the right names among eighty objects, but it can among five. This
+module narrows the object list by matching the instruction against phrases derived from each
+object's name and from the domain's synonym table:
+
+* the name itself, case-insensitively (``vacuumcup``), and split at case changes and digits
+  (``VacuumCup`` -> "vacuum cup", ``WindowTable6`` -> "window table 6");
+* numbers in digits, words or ordinals, before or after the noun ("table 2", "table two",
+  "second table", "2nd table", "table number 2" all mean ``Table2``);
+* simple plurals ("curtains", "coffees", "candies");
+* near-misses of one long word ("yoghurt" -> ``Yogurt``);
+* the domain's synonyms (``Domain.synonyms``: "air conditioner" -> ``AC``);
+* a bare head noun mentions every object named by it ("the lights" -> ``TubeLight``,
+  ``HallLight``) unless a longer phrase covers that word ("the tube light");
+* a predicate named in the instruction ("clean", "activate", "close") keeps every object of its
+  small parameter types (three pieces of furniture, not eighty items).
+
+The result is in domain order, ``[]`` when nothing matches (callers then offer all objects).
+"""
+
+from __future__ import annotations
+
+import difflib
+import re
+from dataclasses import dataclass
+from functools import lru_cache
+
+from ..domain.model import Domain
+
+#: Parameter types with at most this many objects are kept whole when their predicate is named.
+SMALL_TYPE = 8
+#: A bare head noun expands to at most this many objects (more is no narrowing at all).
+MAX_HEAD_OBJECTS = 12
+#: Similarity (difflib ratio) above which a long word counts as a misspelling of a name word.
+FUZZY_RATIO = 0.84
+FUZZY_MIN_LENGTH = 5
+
+_NUMBER_WORDS = {
+    "zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
+    "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13,
+    "fourteen": 14, "fifteen": 15, "sixteen": 16, "seventeen": 17, "eighteen": 18,
+    "nineteen": 19, "twenty": 20,
+}
+_ORDINAL_WORDS = {
+    "first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
+    "eighth": 8, "ninth": 9, "tenth": 10, "eleventh": 11, "twelfth": 12,
+}
+_FILLERS = {"number", "no", "nr", "num", "#"}
+_PREDICATE_PREFIXES = {"is", "has", "can"}
+_CAMEL = re.compile(r"[A-Z]+(?=[A-Z][a-z])|[A-Z]?[a-z]+|[A-Z]+|\d+")
+_ORDINAL_DIGITS = re.compile(r"^(\d+)(st|nd|rd|th)$")
+
+
+def _singular(word: str) -> str:
+    """A crude singular: enough to match "curtains", "candies", "glasses", "boxes"."""
+    if len(word) <= 3 or word.isdigit():
+        return word
+    if word.endswith("ies") and len(word) > 4:
+        return word[:-3] + "y"
+    if word.endswith(("sses", "shes", "ches", "xes", "zes")):
+        return word[:-2]
+    if word.endswith("s") and not word.endswith(("ss", "us", "is")):
+        return word[:-1]
+    return word
+
+
+def _word_tokens(text: str) -> list[str]:
+    """Lower-case words with digits split off letters ("bar2" -> "bar", "2")."""
+    tokens: list[str] = []
+    for raw in re.findall(r"[A-Za-z]+|\d+(?:st|nd|rd|th)?", text):
+        tokens.append(raw.lower())
+    return tokens
+
+
+def normalize(text: str) -> list[str]:
+    """Normalised words of free text: numbers as digits, fillers dropped, singular nouns."""
+    words: list[str] = []
+    for token in _word_tokens(text):
+        ordinal = _ORDINAL_DIGITS.match(token)
+        if ordinal:
+            words.append(ordinal.group(1))
+        elif token in _NUMBER_WORDS:
+            words.append(str(_NUMBER_WORDS[token]))
+        elif token in _ORDINAL_WORDS:
+            words.append(str(_ORDINAL_WORDS[token]))
+        elif token in _FILLERS:
+            continue
+        else:
+            words.append(_singular(token))
+    return words
+
+
+def name_words(name: str) -> list[str]:
+    """``WindowTable6`` -> ["window", "table", "6"]; ``ADMilk`` -> ["ad", "milk"]."""
+    return [_singular(w.lower()) for w in _CAMEL.findall(name)] or [name.lower()]
+
+
+def _object_phrases(name: str) -> set[tuple[str, ...]]:
+    """The word sequences that mention object ``name`` by its own name."""
+    words = name_words(name)
+    phrases = {tuple(words), (_singular(name.lower()),)}
+    if len(words) > 1 and words[-1].isdigit():  # "table 2" also as "2 table", "window 6 table"
+        number, rest = words[-1], words[:-1]
+        phrases.add((number, *rest))
+        phrases.add((*rest[:-1], number, rest[-1]))
+    return phrases
+
+
+@dataclass(frozen=True)
+class _Index:
+    phrases: dict[tuple[str, ...], frozenset[str]]  # phrase -> objects it names
+    heads: dict[str, frozenset[str]]  # head noun -> objects whose name ends with it
+    vocabulary: frozenset[str]  # every word of every phrase (for misspellings)
+    predicate_objects: dict[str, frozenset[str]]  # predicate keyword stem -> objects to keep
+
+
+@lru_cache(maxsize=16)
+def _index_cached(key: tuple) -> _Index:
+    objects, synonyms, predicates = key
+    phrases: dict[tuple[str, ...], set[str]] = {}
+    heads: dict[str, set[str]] = {}
+    for name in objects:
+        for phrase in _object_phrases(name):
+            phrases.setdefault(phrase, set()).add(name)
+        words = [w for w in name_words(name) if not w.isdigit()]
+        if words and len(name_words(name)) > 1:  # "TubeLight" and "Table2" have a head noun
+            heads.setdefault(words[-1], set()).add(name)
+    for phrase, name in synonyms:
+        words = tuple(normalize(phrase))
+        if words:
+            phrases.setdefault(words, set()).add(name)
+    vocabulary = frozenset(w for phrase in phrases for w in phrase if not w.isdigit())
+    predicate_objects: dict[str, set[str]] = {}
+    for predicate_name, small_objects in predicates:
+        for word in name_words(predicate_name):
+            if len(word) >= 3 and word not in _PREDICATE_PREFIXES and small_objects:
+                predicate_objects.setdefault(word, set()).update(small_objects)
+    return _Index(
+        {p: frozenset(o) for p, o in phrases.items()},
+        {h: frozenset(o) for h, o in heads.items() if len(o) <= MAX_HEAD_OBJECTS},
+        vocabulary,
+        {k: frozenset(o) for k, o in predicate_objects.items()},
+    )
+
+
+def _index(domain: Domain) -> _Index:
+    predicates = []
+    for predicate in domain.predicates.values():
+        small: set[str] = set()
+        for parameter in predicate.parameters:
+            members = domain.objects_of_type(parameter.type)
+            if len(members) <= SMALL_TYPE:
+                small.update(members)
+        predicates.append((predicate.name, tuple(sorted(small))))
+    key = (
+        tuple(domain.objects),
+        tuple(sorted((phrase, obj) for phrase, obj in domain.synonyms.items() if obj in domain.objects)),
+        tuple(predicates),
+    )
+    return _index_cached(key)
+
+
+def _spell(words: list[str], vocabulary: frozenset[str]) -> list[str]:
+    """Replace long words that are near-misses of a vocabulary word ("yoghurt" -> "yogurt")."""
+    fixed = []
+    for word in words:
+        if word in vocabulary or len(word) < FUZZY_MIN_LENGTH or word.isdigit():
+            fixed.append(word)
+            continue
+        close = difflib.get_close_matches(word, vocabulary, n=1, cutoff=FUZZY_RATIO)
+        fixed.append(close[0] if close else word)
+    return fixed
+
+
+def _stem_match(keyword: str, word: str) -> bool:
+    """"activ(e)" ~ "activate", "clos(ed)" ~ "close", "clean" ~ "cleaning", "low" ~ "lower"."""
+    stem = keyword[:-1] if len(keyword) > 4 and keyword.endswith(("e", "d")) else keyword
+    stem = stem[:-1] if len(stem) > 4 and stem.endswith("e") else stem
+    return word.startswith(stem)
+
+
+def candidate_objects(instruction: str, domain: Domain) -> list[str]:
+    """The objects ``instruction`` plausibly mentions, in domain order; ``[]`` if none."""
+    index = _index(domain)
+    words = _spell(normalize(instruction), index.vocabulary)
+    found: set[str] = set()
+    covered = [False] * len(words)
+    longest = max((len(p) for p in index.phrases), default=0)
+    for start in range(len(words)):
+        for length in range(min(longest, len(words) - start), 0, -1):
+            names = index.phrases.get(tuple(words[start : start + length]))
+            if names is None:
+                continue
+            if not all(covered[start : start + length]):  # not inside a longer mention
+                found.update(names)
+            for position in range(start, start + length):
+                covered[position] = True
+            break
+    for position, word in enumerate(words):
+        if not covered[position] and word in index.heads:
+            found.update(index.heads[word])
+    for keyword, names in index.predicate_objects.items():
+        if any(_stem_match(keyword, word) for word in words):
+            found.update(names)
+    return [name for name in domain.objects if name in found]
