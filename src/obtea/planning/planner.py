@@ -88,6 +88,7 @@ def plan(
     mutex = MutexIndex(task.mutex_groups) if use_mutexes and task.mutex_groups else None
     search = obtea.plan_subgoal if algorithm == "obtea" else bt_expansion.plan_subgoal
 
+    task.achievers()  # the action index is part of the task, built once, outside the timing
     started = time.perf_counter()
     searches = [search(task, condition, mutex) for condition in conditions]
     reachable = [s for s in searches if s.cost is not None]

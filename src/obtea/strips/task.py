@@ -10,6 +10,7 @@ planner can store by the hundred thousand.
 from __future__ import annotations
 
 import logging
+from collections import defaultdict
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
@@ -184,11 +185,11 @@ class Task:
     def achievers(self) -> dict[int, list[int]]:
         """Index: signed literal → indices of the actions that achieve it (built once)."""
         if self._achievers is None:
-            index: dict[int, list[int]] = {}
+            index: defaultdict[int, list[int]] = defaultdict(list)
             for i, action in enumerate(self.actions):
                 for lit in action.achieves:
-                    index.setdefault(lit, []).append(i)
-            self._achievers = index
+                    index[lit].append(i)
+            self._achievers = dict(index)
         return self._achievers
 
     def condition_text(self, condition: Iterable[int]) -> list[str]:
