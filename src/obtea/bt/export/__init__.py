@@ -1,0 +1,158 @@
+"""Writing behavior trees to files: a registry of export formats chosen by name or extension.
+
+| format       | extension     | what                                                        |
+|--------------|---------------|-------------------------------------------------------------|
+| `btcpp`      | `.xml`        | BehaviorTree.CPP v4 XML, one node type per predicate/schema with ports (Groot2) |
+| `btcpp-flat` |               | BehaviorTree.CPP v4 XML, one node type per ground literal/action, no ports |
+| `pytrees`    | `.py`         | a runnable Python script building a live py_trees tree      |
+| `dot`        | `.dot`, `.gv` | Graphviz DOT text                                           |
+| `svg`, `png` | `.svg`, `.png`| pictures, drawn by Graphviz `dot` (must be installed)       |
+| `text`       | `.txt`        | the indented text form of :func:`obtea.bt.to_text` (readable back) |
+| `json`       | `.json`       | the JSON tree of DESIGN §5 (readable back)                  |
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from ...errors import ObteaError
+from ...fileio import atomic_write_bytes
+from ...strips import Task
+from ...suggest import closest_names
+from ..nodes import Node
+from ..serialize import from_json, to_json, to_text
+from .btcpp import to_btcpp_xml
+from .dot import render, to_dot
+from .text import TreeTextError, read_text
+
+if TYPE_CHECKING:
+    from ...domain.model import Domain
+
+
+@dataclass(frozen=True)
+class ExportOptions:
+    """What some formats need besides the tree and the task."""
+
+    domain: Domain | None = None
+    reactive: bool = False
+
+
+@dataclass(frozen=True)
+class Format:
+    """An export format: its name, file extensions, whether it is binary, and its writer."""
+
+    name: str
+    extensions: tuple[str, ...]
+    binary: bool
+    description: str
+    write: Callable[[Node, Task, ExportOptions], str | bytes]
+
+
+def _pytrees(tree: Node, task: Task, _options: ExportOptions) -> str:
+    from .pytrees import to_pytrees_script  # py_trees is slow to import; only load it when used
+
+    return to_pytrees_script(tree, task)
+
+
+def _json(tree: Node, task: Task, _options: ExportOptions) -> str:
+    return json.dumps(to_json(tree, task), indent=2, ensure_ascii=False) + "\n"
+
+
+FORMATS: dict[str, Format] = {
+    f.name: f
+    for f in (
+        Format("btcpp", (".xml",), False, "BehaviorTree.CPP v4 XML with ports (Groot2)",
+               lambda tree, task, o: to_btcpp_xml(tree, task, o.domain, reactive=o.reactive)),
+        Format("btcpp-flat", (), False, "BehaviorTree.CPP v4 XML, one node type per ground name",
+               lambda tree, task, o: to_btcpp_xml(tree, task, o.domain, flat=True, reactive=o.reactive)),
+        Format("pytrees", (".py",), False, "runnable Python script with a live py_trees tree", _pytrees),
+        Format("dot", (".dot", ".gv"), False, "Graphviz DOT", lambda tree, task, _o: to_dot(tree, task)),
+        Format("svg", (".svg",), False, "SVG picture (Graphviz dot)",
+               lambda tree, task, _o: render(to_dot(tree, task), "svg").decode("utf-8")),
+        Format("png", (".png",), True, "PNG picture (Graphviz dot)",
+               lambda tree, task, _o: render(to_dot(tree, task), "png")),
+        Format("text", (".txt",), False, "indented text", lambda tree, task, _o: to_text(tree, task)),
+        Format("json", (".json",), False, "JSON tree (DESIGN §5)", _json),
+    )
+}
+
+_BY_EXTENSION = {ext: f.name for f in FORMATS.values() for ext in f.extensions}
+
+
+def get_format(name: str) -> Format:
+    """The format called ``name``; an unknown name is an :class:`ObteaError` with suggestions."""
+    if name not in FORMATS:
+        hint = closest_names(name, FORMATS)
+        raise ObteaError(
+            f"unknown export format {name!r}; expected one of {', '.join(FORMATS)}"
+            + (f" (did you mean {hint[0]}?)" if hint else "")
+        )
+    return FORMATS[name]
+
+
+def format_for_path(path: str | Path) -> str:
+    """The format name a file's extension implies (``tree.xml`` → ``btcpp``)."""
+    suffix = Path(path).suffix.lower()
+    if suffix not in _BY_EXTENSION:
+        known = ", ".join(sorted(_BY_EXTENSION))
+        raise ObteaError(
+            f"{path}: cannot tell the export format from the extension {suffix or '(none)'!r}; "
+            f"use one of {known} or name the format (--format)"
+        )
+    return _BY_EXTENSION[suffix]
+
+
+def export_tree(
+    tree: Node, task: Task, format: str, domain: Domain | None = None, *, reactive: bool = False
+) -> str | bytes:
+    """The tree in ``format``: text for text formats, bytes for ``png``."""
+    return get_format(format).write(tree, task, ExportOptions(domain, reactive))
+
+
+def write_tree(
+    tree: Node,
+    task: Task,
+    path: str | Path,
+    format: str | None = None,
+    domain: Domain | None = None,
+    *,
+    reactive: bool = False,
+) -> str:
+    """Write the tree to ``path`` atomically; the format follows the extension unless given.
+
+    ``domain`` names the ports of the BehaviorTree.CPP forms; ``reactive`` writes their
+    Fallback/Sequence as ReactiveFallback/ReactiveSequence. Returns the format's name.
+    """
+    name = format or format_for_path(path)
+    data = export_tree(tree, task, name, domain, reactive=reactive)
+    atomic_write_bytes(path, data if isinstance(data, bytes) else data.encode("utf-8"))
+    return name
+
+
+def read_tree(path: str | Path, task: Task) -> Node:
+    """Read a tree written as ``.json`` or ``.txt`` back, over the task it was planned for."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as err:
+        raise ObteaError(f"{path}: cannot read the tree ({err.strerror})") from None
+    suffix = path.suffix.lower()
+    if suffix == ".json":
+        try:
+            data = json.loads(text)
+        except json.JSONDecodeError as err:
+            raise ObteaError(f"{path}:{err.lineno}:{err.colno}: invalid JSON: {err.msg}") from None
+        return from_json(data, task)
+    if suffix == ".txt":
+        return read_text(text, task, source=str(path))
+    raise ObteaError(f"{path}: trees are read back from .json or .txt files, not {suffix or 'files without extension'}")
+
+
+__all__ = [
+    "FORMATS", "ExportOptions", "Format", "TreeTextError", "export_tree", "format_for_path",
+    "get_format", "read_text", "read_tree", "render", "to_btcpp_xml", "to_dot", "write_tree",
+]
