@@ -41,9 +41,9 @@ def to_dot(tree: Node, task: Task, graph_name: str = "BehaviorTree") -> str:
     """The DOT text of ``tree``; node ids ``n0, n1...`` follow a depth-first walk."""
     lines = [
         f"digraph {_quote(graph_name)} {{",
-        "  graph [ordering=out, nodesep=0.25, ranksep=0.45];",
+        "  graph [ordering=out, nodesep=0.25, ranksep=0.45, splines=line];",
         '  node [fontname="DejaVu Sans", fontsize=12];',
-        "  edge [arrowhead=none];",
+        "  edge [arrowhead=none, tailport=s, headport=n];",
     ]
     counter = 0
     stack: list[tuple[Node, str | None]] = [(tree, None)]

@@ -1,0 +1,225 @@
+"""Shared pieces of the export tests: a hand-made café-like tree, random trees, and a
+BehaviorTree.CPP driver (via ``behaviortreepy``) that ticks an exported flat XML over a
+simulated world."""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from hypothesis import strategies as st
+
+from obtea.bt import ActionNode, Condition, Fallback, Inverter, Node, Sequence
+from obtea.strips import Action, AtomTable, Task, read_problem
+
+EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
+
+
+def coffee_task() -> Task:
+    return read_problem(EXAMPLES / "coffee.json")
+
+
+def coffee_tree(task: Task) -> Node:
+    """A backward-chained tree for On(Coffee,Table1) over ``examples/coffee.json``, written by hand."""
+    actions = {a.name: a for a in task.actions}
+
+    def cond(*texts: str) -> Condition:
+        return Condition([task.parse_literal(t) for t in texts])
+
+    def act(name: str) -> ActionNode:
+        return ActionNode(actions[name])
+
+    near_station = Fallback([cond("RobotNear(CoffeeStation)"), act("MoveTo(CoffeeStation)")])
+    coffee_at_station = Fallback([
+        cond("On(Coffee,CoffeeStation)"),
+        Sequence([cond("HandEmpty", "~Exists(Coffee)"), near_station, act("MakeCoffee")]),
+    ])
+    holding = Fallback([
+        cond("Holding(Coffee)"),
+        Sequence([coffee_at_station, near_station, cond("HandEmpty"), act("PickUp(Coffee)")]),
+    ])
+    near_table = Fallback([cond("RobotNear(Table1)"), act("MoveTo(Table1)")])
+    return Fallback([
+        cond("On(Coffee,Table1)"),
+        Sequence([holding, near_table, act("PutDown(Coffee,Table1)")]),
+    ])
+
+
+# --- random tasks and trees, for property tests -------------------------------------------
+
+ATOMS = ("A", "B(x)", "C(x,y)", "D(y)", "E")
+
+
+@st.composite
+def random_tasks(draw) -> Task:
+    """A small task over five atoms with two to five actions of random effects and costs."""
+    table = AtomTable(ATOMS)
+    n = len(ATOMS)
+    literals = st.integers(0, 2 * n - 1)
+    actions = []
+    for i in range(draw(st.integers(2, 5))):
+        pre = draw(st.frozensets(literals, max_size=2).filter(lambda c: not any(l ^ 1 in c for l in c)))
+        add = draw(st.frozensets(st.integers(0, n - 1), min_size=1, max_size=2))
+        delete = draw(st.frozensets(st.integers(0, n - 1), max_size=2)) - add
+        name = draw(st.sampled_from(["Go", "Take", "Put"])) + f"(o{i})" + draw(st.sampled_from(["", "0", "1"]))
+        actions.append(Action(name, pre, add, delete, draw(st.integers(0, 9))))
+    init = draw(st.frozensets(st.integers(0, n - 1)))
+    return Task(table, actions, init)
+
+
+def random_trees(task: Task, max_leaves: int = 12) -> st.SearchStrategy[Node]:
+    n = len(task.atoms)
+    condition = st.lists(st.integers(0, 2 * n - 1), min_size=1, max_size=3, unique=True).map(Condition)
+    action = st.sampled_from(task.actions).map(ActionNode)
+    leaf = st.one_of(condition, condition, action)
+    return st.recursive(
+        leaf,
+        lambda children: st.one_of(
+            st.lists(children, min_size=1, max_size=4).map(Fallback),
+            st.lists(children, min_size=1, max_size=4).map(Sequence),
+            children.map(Inverter),
+        ),
+        max_leaves=max_leaves,
+    )
+
+
+# --- BehaviorTree.CPP driver ----------------------------------------------------------------
+
+
+@dataclass
+class BtcppRun:
+    status: str
+    actions: list[str] = field(default_factory=list)
+    cost: float = 0.0
+    condition_leaf_ticks: int = 0
+    steps: int = 0
+
+
+def run_flat_btcpp(xml_text: str, task: Task, reactive: bool, step_limit: int = 500) -> BtcppRun:
+    """Load a flat BehaviorTree.CPP export with behaviortreepy and tick it over a simulated world.
+
+    Every condition ID is a Python callback checking its atom (found through the leaf's
+    ``name``); every action ID a stateful action that executes the ground action when its
+    preconditions hold (RUNNING) and fails otherwise. Without reactive controls the driver
+    halts the tree after each RUNNING tick, so each tick starts at the root, as in obtea.
+    """
+    import behaviortreepy as bt
+
+    actions = {a.name: a for a in task.actions}
+    root = ET.fromstring(xml_text)
+    model = {el.get("ID"): el.tag for el in root.find("TreeNodesModel")}
+    ground: dict[str, str] = {}
+    for element in root.find("BehaviorTree").iter():
+        node_id = element.get("ID") or (element.tag if element.tag in model else None)
+        if node_id is not None and node_id in model:
+            assert ground.setdefault(node_id, element.get("name")) == element.get("name")
+
+    run = BtcppRun("RUNNING")
+    world = {"state": task.init}
+    factory = bt.BehaviorTreeFactory()
+
+    def condition(atom_name: str):
+        atom = task.atoms.id(atom_name)
+
+        def tick(_node):
+            run.condition_leaf_ticks += 1
+            return bt.NodeStatus.SUCCESS if atom in world["state"] else bt.NodeStatus.FAILURE
+        return tick
+
+    def action(action_name: str):
+        ground_action = actions[action_name]
+
+        def tick(_node):
+            if not ground_action.applicable(world["state"]):
+                return bt.NodeStatus.FAILURE
+            world["state"] = ground_action.apply(world["state"])
+            run.actions.append(ground_action.name)
+            run.cost += ground_action.cost
+            return bt.NodeStatus.RUNNING
+        return tick
+
+    for node_id, kind in model.items():
+        if kind == "Condition":
+            factory.register_simple_condition(node_id, condition(ground[node_id]))
+        else:
+            tick = action(ground[node_id])
+            factory.register_simple_stateful_action(node_id, tick, tick, lambda _node: None)
+    tree = factory.create_tree_from_text(xml_text)
+    while run.steps < step_limit:
+        run.steps += 1
+        status = tree.tick_once()
+        if status != bt.NodeStatus.RUNNING:
+            run.status = "SUCCESS" if status == bt.NodeStatus.SUCCESS else "FAILURE"
+            break
+        if not reactive:
+            tree.halt_tree()
+    return run
+
+
+# --- structural check of BehaviorTree.CPP XML -----------------------------------------------
+
+FORBIDDEN = set(" \t\n\r<>&\"'/\\:*?|.")
+RESERVED = {"name", "ID", "_autoremap", "_skipIf", "_failureIf", "_successIf", "_while",
+            "_onSuccess", "_onFailure", "_onHalted", "_post"}
+CONTROLS = {"Fallback", "Sequence", "ReactiveFallback", "ReactiveSequence"}
+BUILTIN_LEAVES = {"AlwaysSuccess", "AlwaysFailure"}
+
+
+def btcpp_problems(xml_text: str) -> list[str]:
+    """What BehaviorTree.CPP or Groot2 would object to in an exported XML (empty when fine).
+
+    Checks the root element, one main tree with one child, known control tags, that every
+    leaf's ID is declared in the TreeNodesModel under the same kind with exactly the ports the
+    leaf uses, and BehaviorTree.CPP's rules for IDs and port names.
+    """
+    problems: list[str] = []
+    root = ET.fromstring(xml_text)
+    if root.tag != "root" or root.get("BTCPP_format") != "4" or root.get("main_tree_to_execute") != "MainTree":
+        problems.append(f"bad root element {root.tag} {root.attrib}")
+    trees = root.findall("BehaviorTree")
+    models = root.findall("TreeNodesModel")
+    if len(trees) != 1 or trees[0].get("ID") != "MainTree" or len(trees[0]) != 1:
+        return problems + ["expected one BehaviorTree ID=MainTree with one child"]
+    if len(models) != 1:
+        return problems + ["expected exactly one TreeNodesModel"]
+    declared: dict[str, tuple[str, set[str]]] = {}
+    for element in models[0]:
+        ports = {p.get("name") for p in element}
+        if any(p.tag != "input_port" or p.get("type") != "std::string" for p in element):
+            problems.append(f"model {element.get('ID')}: ports must be input_port of type std::string")
+        if element.get("ID") in declared:
+            problems.append(f"model {element.get('ID')} declared twice")
+        declared[element.get("ID")] = (element.tag, ports)
+    used: set[str] = set()
+    for element in trees[0].iter():
+        tag = element.tag
+        if tag == "BehaviorTree" or tag in CONTROLS or tag in BUILTIN_LEAVES:
+            continue
+        if tag == "Inverter":
+            if len(element) != 1:
+                problems.append("Inverter must have one child")
+            continue
+        node_id = element.get("ID") if tag in ("Condition", "Action") else tag
+        kind = tag if tag in ("Condition", "Action") else (declared.get(tag, ("?",))[0])
+        if node_id not in declared:
+            problems.append(f"leaf {node_id!r} is not declared in TreeNodesModel")
+            continue
+        used.add(node_id)
+        model_kind, ports = declared[node_id]
+        if model_kind != kind:
+            problems.append(f"leaf {node_id!r} is a {kind} but declared as {model_kind}")
+        attributes = set(element.attrib) - {"ID", "name"}
+        if attributes != ports:
+            problems.append(f"leaf {node_id!r} uses ports {sorted(attributes)}, declared {sorted(ports)}")
+        if len(element):
+            problems.append(f"leaf {node_id!r} has children")
+    for node_id, (_kind, ports) in declared.items():
+        if FORBIDDEN & set(node_id):
+            problems.append(f"ID {node_id!r} has a forbidden character")
+        for port in ports:
+            if FORBIDDEN & set(port) or port[0].isdigit() or port in RESERVED:
+                problems.append(f"port {port!r} of {node_id!r} is not allowed")
+        if node_id not in used:
+            problems.append(f"model {node_id!r} is declared but not used")
+    return problems

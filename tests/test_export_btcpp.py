@@ -1,0 +1,150 @@
+"""BehaviorTree.CPP v4 export: structure, naming rules, and execution in BehaviorTree.CPP itself."""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from export_helpers import btcpp_problems, coffee_task, coffee_tree, random_tasks, random_trees, run_flat_btcpp
+from obtea.bt import ActionNode, Condition, Fallback, Inverter, Sequence, execute
+from obtea.bt.export.btcpp import to_btcpp_xml
+from obtea.domain.model import ActionSchema, Domain, Parameter, Predicate
+from obtea.strips import Action, AtomTable, Task
+
+
+def leaves(xml_text: str) -> list[ET.Element]:
+    tree = ET.fromstring(xml_text).find("BehaviorTree")
+    return [e for e in tree.iter() if e.tag in ("Condition", "Action")]
+
+
+def test_ports_form_declares_every_node_type_with_its_ports():
+    task = coffee_task()
+    xml_text = to_btcpp_xml(coffee_tree(task), task)
+    assert btcpp_problems(xml_text) == []
+    on = next(e for e in leaves(xml_text) if e.get("name") == "On(Coffee,Table1)")
+    assert on.attrib == {"ID": "On", "arg0": "Coffee", "arg1": "Table1", "name": "On(Coffee,Table1)"}
+    model = {e.get("ID"): (e.tag, [p.get("name") for p in e]) for e in ET.fromstring(xml_text).find("TreeNodesModel")}
+    assert model["On"] == ("Condition", ["arg0", "arg1"])
+    assert model["PutDown"] == ("Action", ["arg0", "arg1"])
+    assert model["MakeCoffee"] == ("Action", [])
+
+
+def test_conjunctions_become_sequences_and_negations_inverters():
+    task = coffee_task()
+    cond = Condition([task.parse_literal("HandEmpty"), task.parse_literal("~Exists(Coffee)")])
+    root = ET.fromstring(to_btcpp_xml(Fallback([cond]), task)).find("BehaviorTree")[0]
+    conjunction = root[0]
+    assert conjunction.tag == "Sequence" and conjunction.get("name") == "HandEmpty & ~Exists(Coffee)"
+    assert [child.tag for child in conjunction] == ["Condition", "Inverter"]
+    assert conjunction[1][0].attrib == {"ID": "Exists", "arg0": "Coffee", "name": "Exists(Coffee)"}
+
+
+def test_port_names_come_from_the_domain():
+    task = coffee_task()
+    domain = Domain(
+        "cafe",
+        predicates={"On": Predicate("On", (Parameter("?obj", "item"), Parameter("place", "place")))},
+        actions=[ActionSchema("PutDown", (Parameter("obj"), Parameter("name")))],
+    )
+    xml_text = to_btcpp_xml(coffee_tree(task), task, domain)
+    assert btcpp_problems(xml_text) == []
+    by_name = {e.get("name"): e.attrib for e in leaves(xml_text)}
+    assert by_name["On(Coffee,Table1)"] == {"ID": "On", "obj": "Coffee", "place": "Table1", "name": "On(Coffee,Table1)"}
+    # `name` is reserved in BehaviorTree.CPP, so that parameter's port is renamed
+    assert by_name["PutDown(Coffee,Table1)"]["obj"] == "Coffee"
+    assert by_name["PutDown(Coffee,Table1)"]["name_arg"] == "Table1"
+    # predicates the domain does not declare fall back to argN
+    assert by_name["Holding(Coffee)"]["arg0"] == "Coffee"
+
+
+def awkward_task() -> Task:
+    """Names that collide with built-ins, with each other, or hold forbidden characters."""
+    table = AtomTable(["Sequence(a)", "On(x.1,y-2)", "On(z)", "Open(Door)", "Ready"])
+    actions = [
+        Action("Open(Door)", [], [3], []),
+        Action("MoveTo(Bar)0", [], [4], []),
+        Action("MoveTo(Bar)1", [], [4], [], cost=2),
+        Action("Sequence", [], [0], []),
+        Action("Do it now", [], [1], []),
+    ]
+    return Task(table, actions, frozenset())
+
+
+def awkward_tree(task: Task):
+    conditions = [Condition([2 * atom]) for atom in range(len(task.atoms))]
+    return Fallback([*conditions, Inverter(Condition([1])), Sequence([ActionNode(a) for a in task.actions])])
+
+
+@pytest.mark.parametrize("flat", [False, True])
+def test_awkward_names_are_made_valid_and_distinct(flat):
+    task = awkward_task()
+    xml_text = to_btcpp_xml(awkward_tree(task), task, flat=flat)
+    assert btcpp_problems(xml_text) == []
+    ids = {e.get("name"): e.get("ID") for e in leaves(xml_text)}
+    assert ids["Sequence(a)"] != "Sequence" and ids["Sequence"] != "Sequence"  # built-in IDs
+    model = {e.get("ID"): e.tag for e in ET.fromstring(xml_text).find("TreeNodesModel")}
+    action_ids = [e.get("ID") for e in leaves(xml_text) if e.tag == "Action"]
+    condition_ids = {e.get("ID") for e in leaves(xml_text) if e.tag == "Condition"}
+    assert not condition_ids & set(action_ids), "a condition and an action share an ID"
+    assert all(model[i] == "Action" for i in action_ids)
+    if flat:
+        assert len(set(action_ids)) == len(task.actions)  # MoveTo(Bar)0 and MoveTo(Bar)1 differ
+        assert ids["On(x.1,y-2)"] == "On_x_1_y_2"
+    else:
+        moves = [e for e in leaves(xml_text) if e.get("name", "").startswith("MoveTo")]
+        assert [e.attrib for e in moves] == [
+            {"ID": "MoveTo", "arg0": "Bar", "name": "MoveTo(Bar)0"},
+            {"ID": "MoveTo", "arg0": "Bar", "name": "MoveTo(Bar)1"},
+        ]
+        on_ids = {ids["On(x.1,y-2)"], ids["On(z)"]}
+        assert len(on_ids) == 2, "On/2 and On/1 need different node types"
+
+
+def test_reactive_form_uses_reactive_controls_and_compact_leaves():
+    task = coffee_task()
+    xml_text = to_btcpp_xml(coffee_tree(task), task, reactive=True)
+    assert btcpp_problems(xml_text) == []
+    tags = {e.tag for e in ET.fromstring(xml_text).find("BehaviorTree").iter()}
+    assert {"ReactiveFallback", "ReactiveSequence"} <= tags
+    assert not {"Fallback", "Condition", "Action"} & tags
+
+
+def test_empty_composites_and_conditions_become_builtin_leaves():
+    task = coffee_task()
+    xml_text = to_btcpp_xml(Sequence([Fallback([]), Sequence([]), Condition([])]), task)
+    tags = [e.tag for e in ET.fromstring(xml_text).find("BehaviorTree")[0]]
+    assert tags == ["AlwaysFailure", "AlwaysSuccess", "AlwaysSuccess"]
+
+
+# --- execution in BehaviorTree.CPP -----------------------------------------------------------
+
+pytest.importorskip("behaviortreepy")
+
+
+@pytest.mark.parametrize("reactive", [False, True])
+def test_btcpp_runs_the_coffee_tree_like_obtea(reactive):
+    task = coffee_task()
+    tree = coffee_tree(task)
+    expected = execute(tree, task.init)
+    assert expected.reached
+    run = run_flat_btcpp(to_btcpp_xml(tree, task, flat=True, reactive=reactive), task, reactive)
+    assert run.status == "SUCCESS"
+    assert run.actions == expected.metrics.actions
+    assert run.cost == expected.metrics.cost
+    assert run.condition_leaf_ticks == expected.metrics.literal_checks
+    assert run.steps == expected.metrics.steps
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(data=st.data(), reactive=st.booleans())
+def test_btcpp_agrees_with_obtea_on_random_trees(data, reactive):
+    task = data.draw(random_tasks())
+    tree = data.draw(random_trees(task))
+    expected = execute(tree, task.init, step_limit=30)
+    run = run_flat_btcpp(to_btcpp_xml(tree, task, flat=True, reactive=reactive), task, reactive, step_limit=30)
+    assert run.actions == expected.metrics.actions
+    assert run.condition_leaf_ticks == expected.metrics.literal_checks
+    assert run.status == expected.status.name
