@@ -136,21 +136,20 @@ def write_tree(
 def read_tree(path: str | Path, task: Task) -> Node:
     """Read a tree written as ``.json`` or ``.txt`` back, over the task it was planned for."""
     path = Path(path)
+    suffix = path.suffix.lower()
+    if suffix not in (".json", ".txt"):
+        raise ObteaError(f"{path}: trees are read back from .json or .txt files, not {suffix or 'files without extension'}")
     try:
         text = path.read_text(encoding="utf-8")
     except OSError as err:
         raise ObteaError(f"{path}: cannot read the tree ({err.strerror})") from None
-    suffix = path.suffix.lower()
-    if suffix == ".json":
-        try:
-            data = json.loads(text)
-        except json.JSONDecodeError as err:
-            raise ObteaError(f"{path}:{err.lineno}:{err.colno}: invalid JSON: {err.msg}") from None
-        return from_json(data, task)
     if suffix == ".txt":
         return read_text(text, task, source=str(path))
-    raise ObteaError(f"{path}: trees are read back from .json or .txt files, not {suffix or 'files without extension'}")
-
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as err:
+        raise ObteaError(f"{path}:{err.lineno}:{err.colno}: invalid JSON: {err.msg}") from None
+    return from_json(data, task)
 
 __all__ = [
     "FORMATS", "ExportOptions", "Format", "TreeTextError", "export_tree", "format_for_path",

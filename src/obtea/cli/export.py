@@ -1,0 +1,59 @@
+"""``obtea export``: plan a goal (or read a saved tree) and write the tree in another format."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from ..bt import tree_size
+from ..bt.export import FORMATS, export_tree, format_for_path, get_format, read_tree, write_tree
+from ..errors import ObteaError
+from .common import add_command, add_problem_arguments, load_task
+from .plan import add_planner_arguments, run_planner
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    formats = "\n".join(f"  {f.name:<11} {f.description}" for f in FORMATS.values())
+    parser = add_command(
+        subparsers,
+        "export",
+        handle,
+        help="write a behavior tree as BehaviorTree.CPP XML, py_trees, Graphviz, text or JSON",
+        description=(
+            "Plan the goal (or read --tree) and write the behavior tree in another format.\n"
+            "Without --format the format follows the extension of --out "
+            "(.xml .py .dot .svg .png .txt .json).\n\n"
+            f"formats:\n{formats}\n\n"
+            "examples:\n"
+            "  obtea export --problem examples/coffee.json --out tree.xml\n"
+            '  obtea export --domain cafe --goal "On(Coffee,Table1)" --format svg --out coffee.svg\n'
+            "  obtea export --problem examples/coffee.json --format text --out -"
+        ),
+    )
+    add_problem_arguments(parser)
+    add_planner_arguments(parser)
+    parser.add_argument("--tree", metavar="FILE",
+                        help="export this saved tree (.json or .txt, over the same task) instead of planning")
+    parser.add_argument("--format", choices=list(FORMATS), help="output format (default: from the extension of --out)")
+    parser.add_argument("--out", metavar="PATH", required=True, help="output file, or - for standard output")
+    parser.add_argument("--reactive", action="store_true",
+                        help="BehaviorTree.CPP: write ReactiveFallback/ReactiveSequence, which re-check "
+                             "conditions while an action is RUNNING")
+
+
+def handle(args: argparse.Namespace) -> int:
+    if args.out == "-" and args.format is None:
+        raise ObteaError("--out - (standard output) needs --format")
+    name = args.format or format_for_path(args.out)
+    if args.out == "-" and get_format(name).binary:
+        raise ObteaError(f"{name} is a binary format; write it to a file (--out tree.{name})")
+    task = load_task(args)
+    tree = read_tree(args.tree, task) if args.tree else run_planner(task, args).tree
+    domain = getattr(args, "domain_model", None)
+    if args.out == "-":
+        data = export_tree(tree, task, name, domain, reactive=args.reactive)
+        sys.stdout.write(data if isinstance(data, str) else data.decode("utf-8"))
+        return 0
+    write_tree(tree, task, args.out, name, domain, reactive=args.reactive)
+    print(f"wrote {args.out} ({name}, {tree_size(tree).nodes} nodes)")
+    return 0
