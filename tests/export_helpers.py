@@ -223,3 +223,26 @@ def btcpp_problems(xml_text: str) -> list[str]:
         if node_id not in used:
             problems.append(f"model {node_id!r} is declared but not used")
     return problems
+
+
+def planned_trees(seeds: range, starts: int = 3):
+    """(task, tree, start state) for planner trees of the random tasks of ``random_tasks.py``.
+
+    Besides the initial state, each tree is also started from a few other states, where its
+    reactive fallbacks take other branches.
+    """
+    import random
+
+    from obtea.errors import UnreachableGoalError
+    from obtea.planning import plan
+    from random_tasks import all_states, random_task
+
+    for seed in seeds:
+        task = random_task(seed)
+        try:
+            result = plan(task)
+        except UnreachableGoalError:
+            continue
+        others = random.Random(seed).sample(all_states(task), starts)
+        for state in [task.init, *others]:
+            yield task, result.tree, state

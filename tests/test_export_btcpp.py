@@ -8,7 +8,9 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from export_helpers import btcpp_problems, coffee_task, coffee_tree, random_tasks, random_trees, run_flat_btcpp
+from export_helpers import (
+    btcpp_problems, coffee_task, coffee_tree, planned_trees, random_tasks, random_trees, run_flat_btcpp,
+)
 from obtea.bt import ActionNode, Condition, Fallback, Inverter, Sequence, execute
 from obtea.bt.export.btcpp import to_btcpp_xml
 from obtea.domain.model import ActionSchema, Domain, Parameter, Predicate
@@ -148,3 +150,18 @@ def test_btcpp_agrees_with_obtea_on_random_trees(data, reactive):
     assert run.actions == expected.metrics.actions
     assert run.condition_leaf_ticks == expected.metrics.literal_checks
     assert run.status == expected.status.name
+
+
+@pytest.mark.parametrize("reactive", [False, True])
+def test_btcpp_runs_planned_trees_like_obtea(reactive):
+    cases = 0
+    for task, tree, state in planned_trees(range(25)):
+        expected = execute(tree, state, step_limit=50)
+        start = Task(task.atoms, task.actions, state, task.goal)
+        xml_text = to_btcpp_xml(tree, start, flat=True, reactive=reactive)
+        run = run_flat_btcpp(xml_text, start, reactive, step_limit=50)
+        assert (run.status, run.actions, run.cost) == (expected.status.name, expected.metrics.actions, expected.metrics.cost)
+        assert run.condition_leaf_ticks == expected.metrics.literal_checks
+        assert btcpp_problems(to_btcpp_xml(tree, task)) == []
+        cases += 1
+    assert cases >= 40

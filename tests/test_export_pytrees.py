@@ -9,7 +9,7 @@ import py_trees
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from export_helpers import coffee_task, coffee_tree, random_tasks, random_trees
+from export_helpers import coffee_task, coffee_tree, planned_trees, random_tasks, random_trees
 from obtea.bt import execute
 from obtea.bt.export.pytrees import ActionLeaf, ConditionLeaf, build_tree, run, to_pytrees_script
 
@@ -56,3 +56,14 @@ def test_exported_script_runs_and_executes_the_plan(tmp_path):
     assert f"success after {expected.steps} ticks, cost {expected.cost:g}" in lines
     assert [line.strip() for line in lines[-len(expected.actions):]] == expected.actions
     assert "[o] Fallback" in done.stdout  # py_trees' own rendering of the tree
+
+
+def test_py_trees_runs_planned_trees_like_obtea():
+    cases = 0
+    for task, node, state in planned_trees(range(40)):
+        expected = execute(node, state, step_limit=50)
+        tree, world = build_tree(node, task, state)
+        got = run(tree, world, step_limit=50)
+        assert (got.status, got.state, got.metrics) == (expected.status, expected.state, expected.metrics)
+        cases += 1
+    assert cases >= 60
