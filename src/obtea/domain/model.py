@@ -3,35 +3,66 @@
 A :class:`Domain` is what a user writes (natively or in PDDL) and what the intent stage reads
 to build its prompt and grammar; :mod:`obtea.domain.grounding` turns it into a ground
 :class:`~obtea.strips.Task`.
+
+A parameter's type is a type name or a union of type names written ``a|b`` (PDDL's
+``(either a b)``); an object belongs to a type when its declared type is that type or one of
+its descendants.
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
+
+from ..logic import Formula
 
 ROOT_TYPE = "object"
 
 
+def type_names(type_expr: str) -> tuple[str, ...]:
+    """The member types of a type expression: ``"item|hand"`` → ``("item", "hand")``."""
+    return tuple(part.strip() for part in type_expr.split("|") if part.strip())
+
+
 @dataclass(frozen=True)
 class Parameter:
-    """A typed parameter ``?name - type`` of a predicate or an action schema."""
+    """A typed parameter ``?name - type`` of a predicate or an action schema (``type`` may be
+    a union ``a|b``)."""
 
     name: str
     type: str = ROOT_TYPE
 
+    @property
+    def types(self) -> tuple[str, ...]:
+        return type_names(self.type)
+
+    def __str__(self) -> str:
+        return f"?{self.name.lstrip('?')} - {self.type}"
+
 
 @dataclass(frozen=True)
 class Predicate:
-    """A condition predicate with typed parameters, e.g. ``On(obj - item, place - place)``."""
+    """A condition predicate with typed parameters, e.g. ``On(obj - item, place - place)``.
+
+    ``goal_types`` optionally narrows, per parameter, the objects a goal usefully mentions
+    (what a prompt lists): ``Exists`` is declared over every item, but only the makable items
+    can ever change, so its goal type is ``makable``. Empty means the declared types.
+    """
 
     name: str
     parameters: tuple[Parameter, ...] = ()
     description: str = ""
+    goal_types: tuple[str, ...] = ()
 
     @property
     def arity(self) -> int:
         return len(self.parameters)
+
+    def signature(self) -> str:
+        """``On(?o - item, ?p - place)``."""
+        if not self.parameters:
+            return self.name
+        return f"{self.name}({', '.join(str(p) for p in self.parameters)})"
 
 
 @dataclass(frozen=True)
@@ -42,11 +73,17 @@ class AtomTemplate:
     predicate: str
     args: tuple[str, ...] = ()
 
+    def __str__(self) -> str:
+        return f"{self.predicate}({','.join(self.args)})" if self.args else self.predicate
+
 
 @dataclass(frozen=True)
 class LiteralTemplate:
     atom: AtomTemplate
     positive: bool = True
+
+    def __str__(self) -> str:
+        return str(self.atom) if self.positive else f"~{self.atom}"
 
 
 @dataclass(frozen=True)
@@ -64,7 +101,12 @@ class ForallEffect:
 
 @dataclass(frozen=True)
 class ActionSchema:
-    """A parameterised action: signed preconditions, add/delete effects, forall effects, cost."""
+    """A parameterised action: signed preconditions, add/delete effects, forall effects, cost.
+
+    ``label`` is the template of the ground actions' names, e.g. ``Turn(?a,On)`` for a schema
+    ``TurnOn(?a)``; several schemas may share one label family (the café's ``MoveTo`` over
+    items and over places). Without a label a ground action is named ``name(arg,...)``.
+    """
 
     name: str
     parameters: tuple[Parameter, ...] = ()
@@ -74,6 +116,40 @@ class ActionSchema:
     foralls: tuple[ForallEffect, ...] = ()
     cost: float = 1.0
     distinct: tuple[tuple[str, str], ...] = ()  # parameter pairs that must bind different objects
+    label: str | None = None
+    description: str = ""
+
+    @property
+    def family(self) -> str:
+        """The name ground actions are printed with, before the parenthesis (``MoveTo``)."""
+        return (self.label or self.name).partition("(")[0]
+
+    def ground_name(self, binding: Mapping[str, str]) -> str:
+        """The name of the ground action for a parameter binding (``?x`` → object)."""
+        if self.label is None:
+            args = [binding[p.name] for p in self.parameters]
+            return f"{self.name}({','.join(args)})" if args else self.name
+        family, paren, rest = self.label.partition("(")
+        if not paren:
+            return family
+        args = [binding.get(arg.strip(), arg.strip()) for arg in rest.rstrip(")").split(",") if arg.strip()]
+        return f"{family}({','.join(args)})"
+
+    def signature(self) -> str:
+        params = ", ".join(str(p) for p in self.parameters)
+        return f"{self.name}({params})"
+
+
+@dataclass(frozen=True)
+class MutexDeclaration:
+    """A declared mutex group pattern: atom templates whose ``*`` positions vary inside one
+    group and whose ``?v`` variables make one group per binding — ``["Holding(?o)",
+    "On(?o,*)"]`` says an object is held or on one place, never two of these."""
+
+    atoms: tuple[AtomTemplate, ...]
+
+    def __str__(self) -> str:
+        return " | ".join(str(a) for a in self.atoms)
 
 
 @dataclass
@@ -81,7 +157,8 @@ class Domain:
     """Types (each with its parent), objects with their type, predicates, action schemas.
 
     ``synonyms`` maps lower-case phrases people use ("air conditioner") to object names
-    (``AC``); ``init`` is the default initial state as atom strings ``P(a,b)``.
+    (``AC``); ``init`` is the default initial state as atom strings ``P(a,b)``; ``goal`` a
+    default goal (a PDDL problem's); ``mutexes`` declared mutex groups.
     """
 
     name: str
@@ -92,20 +169,32 @@ class Domain:
     init: list[str] = field(default_factory=list)
     synonyms: dict[str, str] = field(default_factory=dict)
     source: str = "<domain>"
+    goal: Formula | None = None
+    mutexes: list[MutexDeclaration] = field(default_factory=list)
+    description: str = ""
 
     def is_subtype(self, child: str, ancestor: str) -> bool:
-        """True when ``child`` is ``ancestor`` or one of its descendants."""
+        """True when ``child`` is ``ancestor`` or one of its descendants (``ancestor`` may be
+        a union ``a|b``)."""
+        targets = set(type_names(ancestor))
+        if ROOT_TYPE in targets:
+            return True
         seen = set()
         current: str | None = child
         while current is not None and current not in seen:
-            if current == ancestor:
+            if current in targets:
                 return True
             seen.add(current)
             current = self.types.get(current)
-        return ancestor == ROOT_TYPE
+        return False
+
+    def type_within(self, narrow: str, wide: str) -> bool:
+        """True when every member type of ``narrow`` lies within ``wide`` (both may be unions)."""
+        return all(self.is_subtype(member, wide) for member in type_names(narrow))
 
     def objects_of_type(self, type_name: str) -> list[str]:
-        """Objects whose type is ``type_name`` or a sub-type of it, in declaration order."""
+        """Objects whose type is ``type_name`` or a sub-type of it (``type_name`` may be a
+        union ``a|b``), in declaration order."""
         return [obj for obj, kind in self.objects.items() if self.is_subtype(kind, type_name)]
 
     def objects_by_type(self) -> dict[str, list[str]]:
@@ -119,8 +208,33 @@ class Domain:
         """For each parameter of ``predicate``, the objects it accepts."""
         return [self.objects_of_type(p.type) for p in self.predicates[predicate].parameters]
 
+    def goal_domains(self, predicate: str) -> list[list[str]]:
+        """For each parameter of ``predicate``, the objects a goal usefully mentions (the
+        predicate's ``goal_types`` where given, else its declared types) — what a prompt lists."""
+        pred = self.predicates[predicate]
+        kinds = pred.goal_types or tuple(p.type for p in pred.parameters)
+        return [self.objects_of_type(kind) for kind in kinds]
+
     def predicate_names(self) -> list[str]:
         return list(self.predicates)
 
     def subtypes(self, type_name: str) -> Iterable[str]:
         return [t for t in self.types if self.is_subtype(t, type_name)]
+
+    def static_predicates(self) -> list[str]:
+        """Predicates no action changes: their atoms are fixed by the initial state."""
+        changed = set()
+        for schema in self.actions:
+            changed.update(a.predicate for a in (*schema.add, *schema.delete))
+            for forall in schema.foralls:
+                changed.update(a.predicate for a in (*forall.add, *forall.delete))
+        return [name for name in self.predicates if name not in changed]
+
+    def fluent_predicates(self) -> list[str]:
+        """Predicates some action changes (the ones a goal is about)."""
+        static = set(self.static_predicates())
+        return [name for name in self.predicates if name not in static]
+
+    def action_families(self) -> list[str]:
+        """The distinct names ground actions are printed with, in schema order."""
+        return list(dict.fromkeys(schema.family for schema in self.actions))

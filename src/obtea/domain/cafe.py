@@ -1,0 +1,106 @@
+"""The café domain of the paper, shipped as data (``obtea/data/cafe/cafe.toml``).
+
+* :func:`load_cafe_domain` — the typed domain (objects, predicates, schemas, synonyms, init);
+* :func:`cafe_task` — the ground task with the "human experience" costs or the paper's
+  random costs;
+* :func:`paper_cost_tasks` — the paper's random-cost protocol: ``lists`` action lists drawn
+  in sequence from one seed, each with 1 to ``multiple_num + 1`` copies per action family;
+"""
+
+from __future__ import annotations
+
+import random
+from functools import lru_cache
+from importlib import resources
+
+from ..errors import DomainError
+from ..logic import Formula
+from ..strips import Action, AtomTable, Task
+from .grounding import ground, resolve_goal
+from .model import Domain
+from .native import parse_native
+
+COST_SETS = ("human", "paper")
+
+# The paper's "cost set based on human experience" (REFERENCE §1.3): the schema costs of
+# cafe.toml. Listed here so that code and tests can name them.
+HUMAN_COSTS = {"Make": 2, "MoveTo": 10, "PickUp": 2, "PutDown": 100,
+               "PutDown(Anything,Anywhere)": 0, "Clean": 1, "Turn": 1}
+
+
+@lru_cache(maxsize=1)
+def _cafe_text() -> str:
+    return resources.files("obtea").joinpath("data", "cafe", "cafe.toml").read_text(encoding="utf-8")
+
+
+def load_cafe_domain() -> Domain:
+    """The café domain (a fresh object each call, so callers may change it)."""
+    return parse_native(_cafe_text(), source="cafe")
+
+
+@lru_cache(maxsize=1)
+def _human_task() -> Task:
+    return ground(load_cafe_domain())
+
+
+def cafe_task(
+    costs: str = "human",
+    goal: str | Formula | None = None,
+    *,
+    seed: int = 1,
+    multiple_num: int = 0,
+) -> Task:
+    """The ground café task from the default initial state.
+
+    ``costs="human"``: the paper's human-experience costs. ``costs="paper"``: the first action
+    list of :func:`paper_cost_tasks` (``seed``, ``multiple_num``). ``goal`` is validated.
+    """
+    if costs not in COST_SETS:
+        raise DomainError(f"unknown café cost set {costs!r}; choose one of {', '.join(COST_SETS)}")
+    formula = resolve_goal(load_cafe_domain(), goal) if goal is not None else None
+    if costs == "paper":
+        task = paper_cost_tasks(seed=seed, lists=1, multiple_num=multiple_num)[0]
+    else:
+        task = _copy_task(_human_task(), list(_human_task().actions))
+    task.goal = formula
+    return task
+
+
+def paper_cost_tasks(seed: int = 1, lists: int = 10, multiple_num: int = 5) -> list[Task]:
+    """The café tasks of the paper's random-cost protocol (REFERENCE §1.3, §2).
+
+    ``random.seed(seed)`` once; then for each of ``lists`` action lists: for each action family
+    in alphabetical order (Clean, Make, MoveTo, PickUp, PutDown, Turn) draw
+    ``randint(1, multiple_num + 1)`` copies of each of its ground actions, named with the copy
+    index appended (``MoveTo(Bar)0``); sort all by name and give each ``randint(1, 100)``.
+    ``seed=1, lists=10, multiple_num=5`` are the paper's Table-3 settings.
+    """
+    return [_copy_task(_human_task(), actions, name=f"cafe-paper-{seed}-{k}")
+            for k, actions in enumerate(paper_cost_action_lists(_human_task(), seed, lists, multiple_num))]
+
+
+def paper_cost_action_lists(task: Task, seed: int, lists: int, multiple_num: int) -> list[list[Action]]:
+    """The protocol of :func:`paper_cost_tasks` on any ground task (families are the action
+    names before their parenthesis)."""
+    if lists < 1 or multiple_num < 0:
+        raise DomainError(f"paper costs need lists ≥ 1 and copies ≥ 0 (got {lists}, {multiple_num})")
+    families: dict[str, list[Action]] = {}
+    for action in task.actions:
+        families.setdefault(action.name.partition("(")[0], []).append(action)
+    rng = random.Random(seed)
+    result = []
+    for _ in range(lists):
+        copies: list[tuple[str, Action]] = []
+        for family in sorted(families):
+            count = rng.randint(1, multiple_num + 1)
+            for index in range(count):
+                copies.extend((f"{a.name}{index}", a) for a in families[family])
+        copies.sort(key=lambda pair: pair[0])
+        result.append([Action(name, a.pre, a.add, a.delete, rng.randint(1, 100)) for name, a in copies])
+    return result
+
+
+def _copy_task(task: Task, actions: list[Action], name: str | None = None) -> Task:
+    """A task sharing nothing mutable with ``task`` (its own atom table)."""
+    return Task(AtomTable(task.atoms.names()), actions, task.init, task.goal, task.mutex_groups,
+                name=name or task.name)
