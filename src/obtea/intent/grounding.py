@@ -32,6 +32,8 @@ from ..domain.model import Domain
 SMALL_TYPE = 8
 #: A bare head noun expands to at most this many objects (more is no narrowing at all).
 MAX_HEAD_OBJECTS = 12
+#: A modifier word ("hall", "bottled") names the objects it qualifies if there are this few.
+MAX_MODIFIER_OBJECTS = 3
 #: Similarity (difflib ratio) above which a long word counts as a misspelling of a name word.
 FUZZY_RATIO = 0.84
 FUZZY_MIN_LENGTH = 5
@@ -46,7 +48,8 @@ _ORDINAL_WORDS = {
     "first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
     "eighth": 8, "ninth": 9, "tenth": 10, "eleventh": 11, "twelfth": 12,
 }
-_FILLERS = {"number", "no", "nr", "num", "#"}
+_FILLERS = {"number", "no", "nr", "num"}
+_LIST_WORDS = {"and", "or"}
 _PREDICATE_PREFIXES = {"is", "has", "can"}
 _CAMEL = re.compile(r"[A-Z]+(?=[A-Z][a-z])|[A-Z]?[a-z]+|[A-Z]+|\d+")
 _ORDINAL_DIGITS = re.compile(r"^(\d+)(st|nd|rd|th)$")
@@ -99,7 +102,7 @@ def name_words(name: str) -> list[str]:
 def _object_phrases(name: str) -> set[tuple[str, ...]]:
     """The word sequences that mention object ``name`` by its own name."""
     words = name_words(name)
-    phrases = {tuple(words), (_singular(name.lower()),)}
+    phrases = {tuple(words), (compact(name),)}
     if len(words) > 1 and words[-1].isdigit():  # "table 2" also as "2 table", "window 6 table"
         number, rest = words[-1], words[:-1]
         phrases.add((number, *rest))
@@ -107,69 +110,89 @@ def _object_phrases(name: str) -> set[tuple[str, ...]]:
     return phrases
 
 
+def compact(name: str) -> str:
+    """An object name as one lower-case singular word: ``Softdrink`` and "soft drinks" agree."""
+    return _singular(name.lower())
+
+
 @dataclass(frozen=True)
 class _Index:
     phrases: dict[tuple[str, ...], frozenset[str]]  # phrase -> objects it names
     heads: dict[str, frozenset[str]]  # head noun -> objects whose name ends with it
+    modifiers: dict[str, frozenset[str]]  # distinctive non-head name word -> its objects
     vocabulary: frozenset[str]  # every word of every phrase (for misspellings)
-    predicate_objects: dict[str, frozenset[str]]  # predicate keyword stem -> objects to keep
+    keywords: dict[str, frozenset[str]]  # predicate keyword -> objects of its small types
+    small_types: tuple[frozenset[str], ...]  # small parameter types, kept whole once touched
+    longest: int  # words in the longest phrase
 
 
 @lru_cache(maxsize=16)
-def _index_cached(key: tuple) -> _Index:
-    objects, synonyms, predicates = key
+def _index_cached(objects: tuple[str, ...], synonyms: tuple, predicates: tuple) -> _Index:
     phrases: dict[tuple[str, ...], set[str]] = {}
     heads: dict[str, set[str]] = {}
+    modifiers: dict[str, set[str]] = {}
     for name in objects:
         for phrase in _object_phrases(name):
             phrases.setdefault(phrase, set()).add(name)
         words = [w for w in name_words(name) if not w.isdigit()]
         if words and len(name_words(name)) > 1:  # "TubeLight" and "Table2" have a head noun
             heads.setdefault(words[-1], set()).add(name)
+            for word in words[:-1]:
+                modifiers.setdefault(word, set()).add(name)
     for phrase, name in synonyms:
         words = tuple(normalize(phrase))
         if words:
             phrases.setdefault(words, set()).add(name)
-    vocabulary = frozenset(w for phrase in phrases for w in phrase if not w.isdigit())
-    predicate_objects: dict[str, set[str]] = {}
-    for predicate_name, small_objects in predicates:
+    whole_names = {p[0] for p in phrases if len(p) == 1}
+    keywords: dict[str, set[str]] = {}
+    small_types = []
+    for predicate_name, types in predicates:
+        small_types += [frozenset(t) for t in types]
         for word in name_words(predicate_name):
-            if len(word) >= 3 and word not in _PREDICATE_PREFIXES and small_objects:
-                predicate_objects.setdefault(word, set()).update(small_objects)
+            if len(word) >= 3 and word not in _PREDICATE_PREFIXES and types:
+                keywords.setdefault(word, set()).update(*types)
     return _Index(
-        {p: frozenset(o) for p, o in phrases.items()},
-        {h: frozenset(o) for h, o in heads.items() if len(o) <= MAX_HEAD_OBJECTS},
-        vocabulary,
-        {k: frozenset(o) for k, o in predicate_objects.items()},
+        phrases={p: frozenset(o) for p, o in phrases.items()},
+        heads={h: frozenset(o) for h, o in heads.items() if len(o) <= MAX_HEAD_OBJECTS},
+        modifiers={
+            m: frozenset(o) for m, o in modifiers.items()
+            if len(o) <= MAX_MODIFIER_OBJECTS and len(m) >= 3 and m not in whole_names
+        },
+        vocabulary=frozenset(w for phrase in phrases for w in phrase if not w.isdigit()),
+        keywords={k: frozenset(o) for k, o in keywords.items()},
+        small_types=tuple(sorted(set(small_types), key=sorted)),
+        longest=max((len(p) for p in phrases), default=1),
     )
 
 
 def _index(domain: Domain) -> _Index:
+    """The (cached) phrase index of ``domain``, rebuilt only when its names change."""
     predicates = []
     for predicate in domain.predicates.values():
-        small: set[str] = set()
+        types = []
         for parameter in predicate.parameters:
             members = domain.objects_of_type(parameter.type)
-            if len(members) <= SMALL_TYPE:
-                small.update(members)
-        predicates.append((predicate.name, tuple(sorted(small))))
-    key = (
-        tuple(domain.objects),
-        tuple(sorted((phrase, obj) for phrase, obj in domain.synonyms.items() if obj in domain.objects)),
-        tuple(predicates),
-    )
-    return _index_cached(key)
+            if 0 < len(members) <= SMALL_TYPE:
+                types.append(tuple(members))
+        predicates.append((predicate.name, tuple(types)))
+    synonyms = tuple(sorted((p, o) for p, o in domain.synonyms.items() if o in domain.objects))
+    return _index_cached(tuple(domain.objects), synonyms, tuple(predicates))
 
 
 def _spell(words: list[str], vocabulary: frozenset[str]) -> list[str]:
-    """Replace long words that are near-misses of a vocabulary word ("yoghurt" -> "yogurt")."""
+    """Map words onto the vocabulary where they plainly mean one of its words:
+    "flooring" -> "floor", "yoghurt" -> "yogurt" (long words only, to avoid false friends)."""
     fixed = []
     for word in words:
-        if word in vocabulary or len(word) < FUZZY_MIN_LENGTH or word.isdigit():
+        if word in vocabulary or word.isdigit():
             fixed.append(word)
-            continue
-        close = difflib.get_close_matches(word, vocabulary, n=1, cutoff=FUZZY_RATIO)
-        fixed.append(close[0] if close else word)
+        elif word.endswith("ing") and word[:-3] in vocabulary:
+            fixed.append(word[:-3])
+        elif len(word) >= FUZZY_MIN_LENGTH:
+            close = difflib.get_close_matches(word, vocabulary, n=1, cutoff=FUZZY_RATIO)
+            fixed.append(close[0] if close else word)
+        else:
+            fixed.append(word)
     return fixed
 
 
@@ -180,27 +203,45 @@ def _stem_match(keyword: str, word: str) -> bool:
     return word.startswith(stem)
 
 
-def candidate_objects(instruction: str, domain: Domain) -> list[str]:
-    """The objects ``instruction`` plausibly mentions, in domain order; ``[]`` if none."""
-    index = _index(domain)
-    words = _spell(normalize(instruction), index.vocabulary)
+def _mentions(words: list[str], index: _Index) -> tuple[set[str], list[bool]]:
+    """Objects named by phrases (longest match first), and which words those phrases cover."""
     found: set[str] = set()
     covered = [False] * len(words)
-    longest = max((len(p) for p in index.phrases), default=0)
     for start in range(len(words)):
-        for length in range(min(longest, len(words) - start), 0, -1):
-            names = index.phrases.get(tuple(words[start : start + length]))
+        for length in range(min(max(index.longest, 3), len(words) - start), 0, -1):
+            span = words[start : start + length]
+            names = index.phrases.get(tuple(span))
+            if names is None and length > 1:  # "soft drink" names Softdrink
+                names = index.phrases.get(("".join(span),))
             if names is None:
                 continue
             if not all(covered[start : start + length]):  # not inside a longer mention
                 found.update(names)
-            for position in range(start, start + length):
-                covered[position] = True
+            end = start + length
+            covered[start:end] = [True] * length
+            # "tables 1 and 3": the same phrase with each further number
+            while span[-1].isdigit() and end + 1 < len(words) and words[end] in _LIST_WORDS \
+                    and words[end + 1].isdigit():
+                found.update(index.phrases.get((*span[:-1], words[end + 1]), ()))
+                covered[end : end + 2] = [True, True]
+                end += 2
             break
+    return found, covered
+
+
+def candidate_objects(instruction: str, domain: Domain) -> list[str]:
+    """The objects ``instruction`` plausibly mentions, in domain order; ``[]`` if none."""
+    index = _index(domain)
+    words = _spell(normalize(instruction), index.vocabulary)
+    found, covered = _mentions(words, index)
     for position, word in enumerate(words):
-        if not covered[position] and word in index.heads:
-            found.update(index.heads[word])
-    for keyword, names in index.predicate_objects.items():
+        if not covered[position]:
+            found.update(index.heads.get(word, ()))  # "the lights"
+            found.update(index.modifiers.get(word, ()))  # "the light in the hall"
+    for keyword, names in index.keywords.items():
         if any(_stem_match(keyword, word) for word in words):
             found.update(names)
+    for members in index.small_types:  # "the tube light": the other lights are alternatives
+        if found & members:
+            found.update(members)
     return [name for name in domain.objects if name in found]
