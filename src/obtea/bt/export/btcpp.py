@@ -38,7 +38,7 @@ from ..nodes import ActionNode, Condition, Fallback, Inverter, Node, Sequence
 from .names import identifier, split_ground_name, unique
 
 if TYPE_CHECKING:
-    from ...domain.model import Domain, Parameter
+    from ...domain.model import Domain
 
 log = logging.getLogger(__name__)
 
@@ -99,40 +99,56 @@ class _NodeTypes:
         name = split_ground_name(ground)
         key = (kind, name.schema, len(name.args))
         if key not in self.by_key:
-            ports = _port_names(self._parameters(kind, name.schema, len(name.args)), len(name.args))
+            ports = _port_names(self._parameter_names(kind, name.schema, len(name.args)), len(name.args))
             self.by_key[key] = NodeType(kind, unique(identifier(name.schema), self.taken), ports)
         node_type = self.by_key[key]
         return node_type, dict(zip(node_type.ports, name.args))
 
-    def _parameters(self, kind: str, schema: str, arity: int) -> tuple[Parameter, ...] | None:
+    def _parameter_names(self, kind: str, schema: str, arity: int) -> list[str | None]:
+        """For each argument position, the domain's parameter name there (``None``: unknown).
+
+        A condition's names are its predicate's parameters. A ground action is printed with
+        its schema's label (``Make(?x)``, ``Turn(?a,On)``) or ``name(params)``; every schema of
+        the printed family and arity is consulted, and a position keeps a name when the schemas
+        with a parameter there all call it the same (a constant in a label, like ``On`` in
+        ``Turn(?a,On)``, names nothing).
+        """
+        unknown: list[str | None] = [None] * arity
         if self.domain is None:
-            return None
+            return unknown
         if kind == "Condition":
             predicate = self.domain.predicates.get(schema)
-            parameters = predicate.parameters if predicate else None
-        else:
-            found = next((a for a in self.domain.actions if a.name == schema), None)
-            parameters = found.parameters if found else None
-        if parameters is None:
-            log.debug("%s %s is not in domain %s; ports are named arg0, arg1, ...", kind, schema, self.domain.name)
-            return None
-        if len(parameters) != arity:
-            log.warning("%s %s has %d arguments but domain %s declares %d parameters; "
-                        "ports are named arg0, arg1, ...", kind, schema, arity, self.domain.name, len(parameters))
-            return None
-        return parameters
+            if predicate is None or predicate.arity != arity:
+                log.debug("predicate %s/%d is not in domain %s; ports are named argN", schema, arity, self.domain.name)
+                return unknown
+            return [p.name for p in predicate.parameters]
+        candidates: list[set[str]] = [set() for _ in range(arity)]
+        for action_schema in self.domain.actions:
+            if action_schema.family != schema:
+                continue
+            label = action_schema.label
+            parameters = {p.name for p in action_schema.parameters}
+            args = (
+                [arg.strip() for arg in label.partition("(")[2].rstrip(")").split(",") if arg.strip()]
+                if label is not None
+                else [p.name for p in action_schema.parameters]
+            )
+            if len(args) == arity:
+                for position, arg in enumerate(args):
+                    if arg in parameters:
+                        candidates[position].add(arg)
+        return [next(iter(names)) if len(names) == 1 else None for names in candidates]
 
     def all(self) -> list[NodeType]:
         return list(self.by_key.values())
 
 
-def _port_names(parameters: tuple[Parameter, ...] | None, arity: int) -> tuple[str, ...]:
-    """Valid, distinct port names: the parameters' names (without ``?``) or ``arg0, arg1...``."""
-    raw = [p.name.lstrip("?") for p in parameters] if parameters else [f"arg{i}" for i in range(arity)]
+def _port_names(parameters: list[str | None], arity: int) -> tuple[str, ...]:
+    """Valid, distinct port names: the parameters' names (without ``?``), else ``argN``."""
     taken: set[str] = set()
     names = []
-    for text in raw:
-        name = identifier(text)
+    for position, text in enumerate(parameters):
+        name = identifier(text.lstrip("?")) if text else f"arg{position}"
         if name in RESERVED_ATTRIBUTES or name.startswith("_"):
             name = f"{name.strip('_')}_arg"
         names.append(unique(name, taken))
