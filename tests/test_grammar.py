@@ -233,3 +233,11 @@ def test_gbnf_text_names_every_predicate_rule_once():
     assert len(rule_names) == len(set(rule_names))
     assert rule_names[0] == "root"
     assert 'atom-On ::= "On_" type-item "_" type-place' in text
+
+
+def test_predicates_can_be_chosen_and_unknown_ones_are_named():
+    accepts = recognizer(goal_rules(domain(), predicates=["On", "HandEmpty"]))
+    assert accepts("On_Coffee_Bar & HandEmpty")
+    assert not accepts("Active_AC")
+    with pytest.raises(UnknownNameError, match=r"unknown predicate 'Of'; did you mean On"):
+        goal_grammar(domain(), predicates=["Of"])

@@ -60,8 +60,26 @@ def _joined(item: Symbol, separator: Ref, limit: int) -> list[Alternative]:
     return alternatives
 
 
-def type_domains(domain: Domain, objects: Iterable[str] | None) -> dict[str, list[str]]:
-    """For each parameter type used by a predicate, the objects the grammar offers for it.
+def goal_predicates(domain: Domain) -> list[str]:
+    """The predicates a goal is about: those some action changes (all, for a domain without
+    actions). A static predicate such as the café's ``MadeAt`` is fixed by the initial state."""
+    fluent = domain.fluent_predicates() if domain.actions else []
+    return fluent or domain.predicate_names()
+
+
+def goal_parameter_types(domain: Domain, predicate: str) -> tuple[str, ...]:
+    """The type (expression) of each parameter of ``predicate`` as a goal uses it: the
+    predicate's ``goal_types`` where given (``Exists`` over ``makable`` items), else its
+    declared types."""
+    declared = domain.predicates[predicate]
+    return declared.goal_types or tuple(p.type for p in declared.parameters)
+
+
+def type_domains(
+    domain: Domain, objects: Iterable[str] | None, predicates: Iterable[str] | None = None
+) -> dict[str, list[str]]:
+    """For each goal parameter type of ``predicates`` (default :func:`goal_predicates`), the
+    objects the grammar offers for it.
 
     With ``objects``, a type keeps only those objects, unless none of them has the type, in
     which case it keeps all its objects (so every predicate stays expressible).
@@ -73,13 +91,12 @@ def type_domains(domain: Domain, objects: Iterable[str] | None) -> dict[str, lis
         if unknown:
             raise UnknownNameError("object", unknown[0], closest_names(unknown[0], domain.objects))
     domains: dict[str, list[str]] = {}
-    for predicate in domain.predicates.values():
-        for parameter in predicate.parameters:
-            if parameter.type in domains:
-                continue
-            every = domain.objects_of_type(parameter.type)
-            kept = every if wanted is None else [o for o in every if o in wanted]
-            domains[parameter.type] = kept or every
+    for predicate in goal_predicates(domain) if predicates is None else predicates:
+        for kind in goal_parameter_types(domain, predicate):
+            if kind not in domains:
+                every = domain.objects_of_type(kind)
+                kept = every if wanted is None else [o for o in every if o in wanted]
+                domains[kind] = kept or every
     return domains
 
 
@@ -89,13 +106,18 @@ def goal_rules(
     max_literals_per_term: int = 3,
     max_terms: int = 3,
     style: str = "dataset",
+    predicates: Iterable[str] | None = None,
 ) -> Rules:
     """The goal grammar of ``domain`` as a BNF structure (see :func:`goal_grammar`)."""
     if style not in STYLES:
         raise ObteaError(f"unknown goal style {style!r}; expected one of {', '.join(STYLES)}")
     if max_literals_per_term < 1 or max_terms < 1:
         raise ObteaError("max_literals_per_term and max_terms must be at least 1")
-    domains = type_domains(domain, objects)
+    chosen = goal_predicates(domain) if predicates is None else list(predicates)
+    for name in chosen:
+        if name not in domain.predicates:
+            raise UnknownNameError("predicate", name, closest_names(name, domain.predicates))
+    domains = type_domains(domain, objects, chosen)
     if style == "dataset":
         for obj in (o for objs in domains.values() for o in objs):
             if "_" in obj:
@@ -108,20 +130,21 @@ def goal_rules(
     type_rules: dict[str, str] = {t: _rule_name("type", t, taken) for t in domains}
     atom_alternatives: list[Alternative] = []
     predicate_rules: Rules = {}
-    for predicate in domain.predicates.values():
-        if any(not domains[p.type] for p in predicate.parameters):
+    for name in chosen:
+        kinds = goal_parameter_types(domain, name)
+        if any(not domains[kind] for kind in kinds):
             continue  # a parameter type without objects: no ground atom exists
-        rule = _rule_name("atom", predicate.name, taken)
-        args = [Ref(type_rules[p.type]) for p in predicate.parameters]
+        rule = _rule_name("atom", name, taken)
+        args = [Ref(type_rules[kind]) for kind in kinds]
         sequence: list[Symbol]
         if not args:
-            sequence = [predicate.name]
+            sequence = [name]
         elif style == "dataset":
-            sequence = [f"{predicate.name}_"]
+            sequence = [f"{name}_"]
             for index, arg in enumerate(args):
                 sequence += ([] if index == 0 else ["_"]) + [arg]
         else:
-            sequence = [f"{predicate.name}("]
+            sequence = [f"{name}("]
             for index, arg in enumerate(args):
                 sequence += ([] if index == 0 else [",", Ref("ws")]) + [arg]
             sequence.append(")")
@@ -178,12 +201,15 @@ def goal_grammar(
     max_literals_per_term: int = 3,
     max_terms: int = 3,
     style: str = "dataset",
+    predicates: Iterable[str] | None = None,
 ) -> str:
     """A GBNF grammar of the goals over ``domain`` in ``style`` ("dataset" or "paper").
 
-    Each predicate takes only the objects of its parameter types; ``objects`` (e.g. from
+    Each predicate takes only the objects of its parameter types (its ``goal_types`` where the
+    domain gives them); ``objects`` (e.g. from
     :func:`obtea.intent.grounding.candidate_objects`) narrows every type to those objects, and
-    a type none of whose objects remain keeps all of them. Every string the grammar generates
+    a type none of whose objects remain keeps all of them. ``predicates`` defaults to the
+    predicates actions change (:func:`goal_predicates`). Every string the grammar generates
     parses with :func:`obtea.logic.parse_goal` given the domain's predicate names.
     """
-    return to_gbnf(goal_rules(domain, objects, max_literals_per_term, max_terms, style))
+    return to_gbnf(goal_rules(domain, objects, max_literals_per_term, max_terms, style, predicates))

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 from ..domain.model import Domain
+from .grammar import goal_parameter_types, goal_predicates
 
 #: Parameter types with at most this many objects are kept whole when their predicate is named.
 SMALL_TYPE = 8
@@ -168,13 +169,13 @@ def _index_cached(objects: tuple[str, ...], synonyms: tuple, predicates: tuple) 
 def _index(domain: Domain) -> _Index:
     """The (cached) phrase index of ``domain``, rebuilt only when its names change."""
     predicates = []
-    for predicate in domain.predicates.values():
+    for name in goal_predicates(domain):
         types = []
-        for parameter in predicate.parameters:
-            members = domain.objects_of_type(parameter.type)
+        for kind in goal_parameter_types(domain, name):
+            members = domain.objects_of_type(kind)
             if 0 < len(members) <= SMALL_TYPE:
                 types.append(tuple(members))
-        predicates.append((predicate.name, tuple(types)))
+        predicates.append((name, tuple(types)))
     synonyms = tuple(sorted((p, o) for p, o in domain.synonyms.items() if o in domain.objects))
     return _index_cached(tuple(domain.objects), synonyms, tuple(predicates))
 
