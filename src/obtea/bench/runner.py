@@ -1,0 +1,168 @@
+"""Running many independent benchmark jobs: a process pool, a progress bar, a resumable log.
+
+A *job* is a picklable value with a ``key`` (a tuple of JSON-compatible values naming it
+uniquely within a run, e.g. ``("random", 9, 1, 417)``) and a ``run()`` method that returns
+the job's result rows (dicts). Everything a job computes depends on the job alone, never on
+which process runs it or when, so results are the same whatever the number of workers.
+
+With a results file, every finished job's rows are appended to it at once as JSON lines
+(each row carries the job key under ``"job"``); a restarted run reads the file and skips the
+jobs already there. A line cut off by an interruption is dropped on restart.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import os
+from collections.abc import Iterable, Iterator
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from pathlib import Path
+from typing import Any, Protocol
+
+from ..errors import ObteaError
+from ..fileio import atomic_write_text
+
+log = logging.getLogger(__name__)
+
+Row = dict[str, Any]
+
+
+class Job(Protocol):
+    @property
+    def key(self) -> tuple: ...
+
+    def run(self) -> list[Row]: ...
+
+
+def default_jobs() -> int:
+    """All cores this process may use."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
+
+
+class ResultsLog:
+    """The JSON-lines results file: rows of finished jobs, appended as they come."""
+
+    def __init__(self, path: str | Path):
+        self.path = Path(path)
+
+    def load(self) -> dict[tuple, list[Row]]:
+        """Rows already in the file, by job key; rewrites the file without a cut-off last line."""
+        if not self.path.exists():
+            return {}
+        try:
+            lines = self.path.read_text(encoding="utf-8").splitlines()
+        except OSError as err:
+            raise ObteaError(f"{self.path}: cannot read the results file ({err.strerror})") from None
+        done: dict[tuple, list[Row]] = {}
+        kept: list[str] = []
+        for number, line in enumerate(lines, 1):
+            if not line.strip():
+                continue
+            try:
+                row = json.loads(line)
+                key = tuple(row["job"])
+            except (json.JSONDecodeError, KeyError, TypeError):
+                if number == len(lines):
+                    log.warning("%s:%d: dropping a cut-off last line", self.path, number)
+                    atomic_write_text(self.path, "".join(k + "\n" for k in kept))
+                    break
+                raise ObteaError(f"{self.path}:{number}: not a results row (JSON object with 'job')") from None
+            done.setdefault(key, []).append(row)
+            kept.append(line)
+        return done
+
+    def append(self, rows: list[Row]) -> None:
+        """Append one job's rows as whole lines, flushed to disk before returning."""
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        text = "".join(json.dumps(row, separators=(",", ":")) + "\n" for row in rows)
+        with open(self.path, "a", encoding="utf-8") as handle:
+            handle.write(text)
+            handle.flush()
+            os.fsync(handle.fileno())
+
+
+def _run_job(job: Job) -> list[Row]:
+    return job.run()
+
+
+def run_jobs(
+    jobs: Iterable[Job],
+    *,
+    workers: int = 1,
+    results: str | Path | None = None,
+    progress: bool = True,
+    description: str = "bench",
+    total: int | None = None,
+) -> list[Row]:
+    """Run the jobs (skipping those the results file already holds); rows in job order.
+
+    Jobs are consumed lazily, so a generator of jobs is never materialised beyond what the
+    workers have in hand. Each row gets the job's key under ``"job"``.
+    """
+    if workers < 1:
+        raise ObteaError(f"--jobs must be at least 1 (got {workers})")
+    store = ResultsLog(results) if results is not None else None
+    done = store.load() if store else {}
+    order: list[tuple] = []
+    rows_by_key: dict[tuple, list[Row]] = {}
+
+    def pending() -> Iterator[Job]:
+        for job in jobs:
+            key = tuple(job.key)
+            order.append(key)
+            if key in done:
+                rows_by_key[key] = done[key]
+                bar.update(1)
+            else:
+                yield job
+
+    def finish(job: Job, rows: list[Row]) -> None:
+        key = list(job.key)
+        for row in rows:
+            row["job"] = key
+        rows_by_key[tuple(job.key)] = rows
+        if store:
+            store.append(rows)
+        bar.update(1)
+
+    from tqdm import tqdm
+
+    bar = tqdm(total=total, desc=description, unit="job", disable=not progress, dynamic_ncols=True)
+    try:
+        if workers == 1:
+            for job in pending():
+                finish(job, job.run())
+        else:
+            _run_pool(pending(), workers, finish)
+    finally:
+        bar.close()
+    return [row for key in order for row in rows_by_key.get(key, [])]
+
+
+def _run_pool(jobs: Iterator[Job], workers: int, finish) -> None:
+    """Keep ``2 * workers`` jobs in flight; finish them as they complete."""
+    with ProcessPoolExecutor(max_workers=workers) as pool:
+        in_flight: dict[Future, Job] = {}
+        try:
+            for job in jobs:
+                in_flight[pool.submit(_run_job, job)] = job
+                if len(in_flight) >= 2 * workers:
+                    _collect(in_flight, finish, FIRST_COMPLETED)
+            while in_flight:
+                _collect(in_flight, finish, FIRST_COMPLETED)
+        except BaseException:
+            for future in in_flight:
+                future.cancel()
+            pool.shutdown(wait=False, cancel_futures=True)
+            raise
+
+
+def _collect(in_flight: dict[Future, Job], finish, how) -> None:
+    finished, _ = wait(list(in_flight), return_when=how)
+    for future in finished:
+        job = in_flight.pop(future)
+        finish(job, future.result())
