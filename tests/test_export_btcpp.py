@@ -165,3 +165,15 @@ def test_btcpp_runs_planned_trees_like_obtea(reactive):
         assert btcpp_problems(to_btcpp_xml(tree, task)) == []
         cases += 1
     assert cases >= 40
+
+
+def test_the_structural_check_catches_undeclared_ids_and_port_mismatches():
+    task = coffee_task()
+    good = to_btcpp_xml(coffee_tree(task), task)
+    root = ET.fromstring(good)
+    model = root.find("TreeNodesModel")
+    model.remove(next(e for e in model if e.get("ID") == "MakeCoffee"))
+    next(e for e in model if e.get("ID") == "On").remove(next(iter(next(e for e in model if e.get("ID") == "On"))))
+    problems = btcpp_problems(ET.tostring(root, encoding="unicode"))
+    assert "leaf 'MakeCoffee' is not declared in TreeNodesModel" in problems
+    assert any(p.startswith("leaf 'On' uses ports ['arg0', 'arg1'], declared ['arg1']") for p in problems)
