@@ -48,7 +48,11 @@ def test_port_names_come_from_the_domain():
     task = coffee_task()
     domain = Domain(
         "cafe",
-        predicates={"On": Predicate("On", (Parameter("?obj", "item"), Parameter("place", "place")))},
+        predicates={
+            "On": Predicate("On", (Parameter("?obj", "item"), Parameter("place", "place"))),
+            "Holding": Predicate("Holding", (Parameter("?1st"),)),
+            "RobotNear": Predicate("RobotNear", (Parameter("?ID"),)),
+        },
         actions=[ActionSchema("PutDown", (Parameter("obj"), Parameter("name")))],
     )
     xml_text = to_btcpp_xml(coffee_tree(task), task, domain)
@@ -58,8 +62,11 @@ def test_port_names_come_from_the_domain():
     # `name` is reserved in BehaviorTree.CPP, so that parameter's port is renamed
     assert by_name["PutDown(Coffee,Table1)"]["obj"] == "Coffee"
     assert by_name["PutDown(Coffee,Table1)"]["name_arg"] == "Table1"
+    # a port may not start with a digit nor be a reserved attribute
+    assert by_name["Holding(Coffee)"]["arg_1st"] == "Coffee"
+    assert by_name["RobotNear(Table1)"]["ID_arg"] == "Table1"
     # predicates the domain does not declare fall back to argN
-    assert by_name["Holding(Coffee)"]["arg0"] == "Coffee"
+    assert by_name["Exists(Coffee)"]["arg0"] == "Coffee"
 
 
 def awkward_task() -> Task:

@@ -65,9 +65,6 @@ RESERVED_ATTRIBUTES = frozenset({
     "_onSuccess", "_onFailure", "_onHalted", "_post",
 })
 
-#: Characters BehaviorTree.CPP forbids in node IDs and port names.
-FORBIDDEN_CHARACTERS = " \t\n\r<>&\"'/\\:*?|."
-
 MAIN_TREE = "MainTree"
 
 
@@ -149,8 +146,10 @@ def _port_names(parameters: list[str | None], arity: int) -> tuple[str, ...]:
     names = []
     for position, text in enumerate(parameters):
         name = identifier(text.lstrip("?")) if text else f"arg{position}"
-        if name in RESERVED_ATTRIBUTES or name.startswith("_"):
-            name = f"{name.strip('_')}_arg"
+        if name.startswith("_"):  # a name starting with a digit; ports may not
+            name = f"arg{name}"
+        if name in RESERVED_ATTRIBUTES:
+            name = f"{name}_arg"
         names.append(unique(name, taken))
     return tuple(names)
 
