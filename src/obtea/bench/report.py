@@ -66,5 +66,5 @@ def markdown_table(headers: Sequence[str], rows: Iterable[Sequence[Any]]) -> str
 
 
 def _looks_numeric(text: str) -> bool:
-    head = text.split(" ")[0].replace(".", "", 1).replace("–", "0").replace("×", "")
+    head = text.split(" ")[0].replace(",", "").replace(".", "", 1).replace("–", "0").replace("×", "")
     return head.lstrip("-").isdigit()

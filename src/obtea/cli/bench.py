@@ -1,0 +1,253 @@
+"""``obtea bench``: the benchmarks that reproduce the paper's tables and figures.
+
+Subcommands: ``cafe`` (the café goals, Table 3), ``random`` (random test sets, cases 0-9),
+``compaction`` (condition ticks against compaction depth), ``scaling`` (planning time
+against problem size), and ``intent`` (goal interpretation) when that module is installed.
+Every run uses a process pool, shows a progress bar on stderr, can resume from a results file,
+and prints a markdown table, or with ``--json`` one object ``{"rows": [...]}``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import sys
+from typing import Any, Callable
+
+from ..bench import cafe_bench, compaction_bench, plots, random_bench, scaling_bench
+from ..bench.random_problems import CASES
+from ..bench.runner import default_jobs, run_jobs
+from ..errors import ObteaError
+from ..intent.dataset import DIFFICULTIES
+from .common import add_command, print_json
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = add_command(
+        subparsers, "bench", _handle_help,
+        help="run the benchmarks of the paper (café, random sets, compaction, scaling)",
+        description=(
+            "Benchmarks that reproduce the paper's tables and figures.\n\n"
+            "examples:\n"
+            "  obtea bench cafe --lists 2\n"
+            "  obtea bench random --case 0 --runs 100 --results case0.jsonl\n"
+            "  obtea bench compaction --plot compaction.png\n"
+            "  obtea bench scaling --runs 5 --plot scaling.png"
+        ),
+    )
+    parser.set_defaults(bench_parser=parser)
+    benches = parser.add_subparsers(dest="bench", metavar="BENCH")
+    _register_cafe(benches)
+    _register_random(benches)
+    _register_compaction(benches)
+    _register_scaling(benches)
+    if importlib.util.find_spec(f"{__package__}.bench_intent") is not None:
+        from .bench_intent import register as register_intent
+
+        register_intent(benches)
+
+
+def _handle_help(args: argparse.Namespace) -> int:
+    args.bench_parser.print_help()
+    return 0
+
+
+def _add_run_options(parser: argparse.ArgumentParser, *, plot: bool) -> None:
+    parser.add_argument("--jobs", type=int, default=default_jobs(), metavar="N",
+                        help="worker processes (default: all cores, here %(default)s)")
+    parser.add_argument("--results", metavar="FILE",
+                        help="JSON-lines file of per-problem rows, written as they finish; "
+                             "a rerun skips the problems already in it")
+    parser.add_argument("--json", action="store_true", help='print one JSON object {"rows": [...]}')
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+    if plot:
+        parser.add_argument("--plot", metavar="PATH", help="also write the figure as PNG")
+
+
+def _add_cafe_options(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--costs", choices=cafe_bench.COST_SETTINGS, default="paper",
+                        help="paper: random costs 1-100 and 1-6 copies per action class, --lists lists "
+                             "(default); human: the fixed human-experience costs, one list")
+    parser.add_argument("--lists", type=int, default=10, metavar="N",
+                        help="action lists of the paper setting (default 10)")
+    parser.add_argument("--seed", type=int, default=cafe_bench.PAPER_SEED,
+                        help="seed of the paper setting's costs and copies (default 1)")
+    parser.add_argument("--difficulty", choices=DIFFICULTIES, action="append",
+                        help="only these difficulties (repeatable; default all)")
+    parser.add_argument("--goals", type=int, metavar="N",
+                        help="only the first N goals of each difficulty (default all 100)")
+
+
+def _register_cafe(benches: argparse._SubParsersAction) -> None:
+    parser = add_command(
+        benches, "cafe", _handle_cafe,
+        help="OBTEA vs BT Expansion on the 100 café goals (the paper's Table 3)",
+        description=(
+            "Plan each café goal from the café initial state with OBTEA and with BT Expansion,\n"
+            "tick the tree to the goal, and average cost, condition ticks, literal checks,\n"
+            "planning time and tree size per difficulty (per list over goals, then over lists).\n"
+            "'ticks' count the literals of every visited condition (the paper's counter), 'nodes'\n"
+            "condition-node visits, 'checks' literals evaluated with short-circuit.\n\n"
+            "examples:\n"
+            "  obtea bench cafe                        # paper protocol, 10 lists, all goals\n"
+            "  obtea bench cafe --costs human --json\n"
+            "  obtea bench cafe --lists 1 --goals 5 --difficulty easy"
+        ),
+    )
+    _add_cafe_options(parser)
+    _add_run_options(parser, plot=False)
+
+
+def _cafe_setting(args: argparse.Namespace) -> cafe_bench.CafeSetting:
+    return cafe_bench.CafeSetting(costs=args.costs, lists=args.lists, seed=args.seed)
+
+
+def _cafe_examples(args: argparse.Namespace):
+    if args.goals is not None and args.goals < 1:
+        raise ObteaError("--goals must be at least 1")
+    return cafe_bench.cafe_goals(tuple(args.difficulty or DIFFICULTIES), args.goals)
+
+
+def _handle_cafe(args: argparse.Namespace) -> int:
+    setting = _cafe_setting(args)
+    examples = _cafe_examples(args)
+    rows = _run(args, cafe_bench.cafe_jobs(setting, examples), len(examples) * setting.list_count, "café")
+    summary = cafe_bench.summarize(rows)
+    _emit(args, summary, cafe_bench.table,
+          f"café, {setting.costs} costs, {setting.list_count} action list(s)")
+    return 0
+
+
+def _register_random(benches: argparse._SubParsersAction) -> None:
+    parser = add_command(
+        benches, "random", _handle_random,
+        help="OBTEA vs BT Expansion on the paper's random test sets (cases 0-9)",
+        description=(
+            "Generate the paper's random problems (the first --runs of a case from --seed) and plan\n"
+            "each with OBTEA and BT Expansion (compaction depth 500), ticking the trees from the\n"
+            "start state. Cases (|O|, |Pc|, |Pa|, MAC):\n"
+            + "".join(f"  {n}: ({c.objects}, {c.cond_predicates}, {c.action_predicates}, {c.max_copies})\n"
+                      for n, c in CASES.items())
+            + "\nexamples:\n"
+            "  obtea bench random --case 0 --runs 100\n"
+            "  obtea bench random --case 3 4 5 --results random.jsonl --json"
+        ),
+    )
+    parser.add_argument("--case", type=int, nargs="+", required=True, choices=sorted(CASES), metavar="N",
+                        help="case number(s) 0-9")
+    parser.add_argument("--runs", type=int, default=1000, metavar="N", help="problems per case (default 1000)")
+    parser.add_argument("--seed", type=int, default=1, help="seed of the problem sequence (default 1)")
+    _add_run_options(parser, plot=False)
+
+
+def _handle_random(args: argparse.Namespace) -> int:
+    _check_runs(args.runs)
+    cases = list(dict.fromkeys(args.case))
+
+    def jobs():
+        for case in cases:
+            yield from random_bench.random_jobs(case, args.runs, args.seed)
+
+    rows = _run(args, jobs(), args.runs * len(cases), "random")
+    summary = random_bench.summarize(rows)
+    _emit(args, summary, random_bench.table, f"random sets, {args.runs} problems per case, seed {args.seed}")
+    return 0
+
+
+def _register_compaction(benches: argparse._SubParsersAction) -> None:
+    parser = add_command(
+        benches, "compaction", _handle_compaction,
+        help="condition ticks against the maximum compaction depth on the café goals",
+        description=(
+            "Plan every café goal with OBTEA once, compact its sub-trees with each maximum depth\n"
+            "0..--max-depth (0 = none), and tick each tree from the initial state.\n\n"
+            "examples:\n"
+            "  obtea bench compaction --plot compaction.png\n"
+            "  obtea bench compaction --lists 1 --goals 5"
+        ),
+    )
+    _add_cafe_options(parser)
+    parser.add_argument("--max-depth", type=int, default=compaction_bench.DEFAULT_MAX_DEPTH, metavar="N",
+                        help="largest depth (default 19)")
+    _add_run_options(parser, plot=True)
+
+
+def _handle_compaction(args: argparse.Namespace) -> int:
+    if args.max_depth < 0:
+        raise ObteaError("--max-depth must be 0 or more")
+    _check_plot(args)
+    setting = _cafe_setting(args)
+    examples = _cafe_examples(args)
+    jobs = compaction_bench.compaction_jobs(setting, examples, args.max_depth)
+    rows = _run(args, jobs, len(examples) * setting.list_count, "compaction")
+    summary = compaction_bench.summarize(rows)
+    title = f"café, {setting.costs} costs, {setting.list_count} list(s)"
+    if args.plot:
+        plots.compaction_plot(summary, args.plot, f"Compaction depth: {title}")
+    _emit(args, summary, compaction_bench.table, title)
+    return 0
+
+
+def _register_scaling(benches: argparse._SubParsersAction) -> None:
+    parser = add_command(
+        benches, "scaling", _handle_scaling,
+        help="planning time and explored conditions against the number of ground actions",
+        description=(
+            "Random problems of growing size, planned by OBTEA and BT Expansion. Series:\n"
+            "  objects: more objects with the schemas of cases 7-9 (the added actions are\n"
+            "           groundings on other objects, irrelevant to the goal);\n"
+            "  schemas: more action schemas on 2 objects (the added actions are relevant).\n\n"
+            "examples:\n"
+            "  obtea bench scaling --runs 5 --plot scaling.png\n"
+            "  obtea bench scaling --series schemas --sizes 100 1000 10000"
+        ),
+    )
+    parser.add_argument("--series", choices=scaling_bench.SERIES, default="objects",
+                        help="what grows (default objects)")
+    parser.add_argument("--sizes", type=int, nargs="+", default=list(scaling_bench.DEFAULT_SIZES), metavar="N",
+                        help="target numbers of ground actions (default 100 300 ... 100000)")
+    parser.add_argument("--runs", type=int, default=10, metavar="N", help="problems per size (default 10)")
+    parser.add_argument("--seed", type=int, default=1, help="seed of each size's sequence (default 1)")
+    _add_run_options(parser, plot=True)
+
+
+def _handle_scaling(args: argparse.Namespace) -> int:
+    _check_runs(args.runs)
+    _check_plot(args)
+    sizes = list(dict.fromkeys(args.sizes))
+    for size in sizes:
+        scaling_bench.case_for(args.series, size)  # reject bad sizes before any work
+    jobs = scaling_bench.scaling_jobs(args.series, sizes, args.runs, args.seed)
+    rows = _run(args, jobs, args.runs * len(sizes), "scaling")
+    summary = scaling_bench.summarize(rows)
+    title = f"scaling ({args.series}), {args.runs} problems per size"
+    if args.plot:
+        plots.scaling_plot(summary, args.plot, title)
+    _emit(args, summary, scaling_bench.table, title)
+    return 0
+
+
+def _check_plot(args: argparse.Namespace) -> None:
+    """Refuse a figure name that cannot be written, before any work is done."""
+    if args.plot and not args.plot.lower().endswith(".png"):
+        raise ObteaError(f"--plot {args.plot}: the figure is written as PNG; use a .png file name")
+
+
+def _check_runs(runs: int) -> None:
+    if runs < 1:
+        raise ObteaError(f"--runs must be at least 1 (got {runs})")
+
+
+def _run(args: argparse.Namespace, jobs, total: int, description: str) -> list[dict[str, Any]]:
+    return run_jobs(jobs, workers=args.jobs, results=args.results, progress=not args.no_progress,
+                    description=description, total=total)
+
+
+def _emit(args: argparse.Namespace, summary: list[dict[str, Any]],
+          table: Callable[[list[dict[str, Any]]], str], title: str) -> None:
+    if args.json:
+        print_json({"rows": summary})
+        return
+    out = sys.stdout
+    out.write(f"{title}\n\n")
+    out.write(table(summary) if summary else "(no results)\n")
