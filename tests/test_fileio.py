@@ -4,7 +4,7 @@ import os
 
 import pytest
 
-from obtea.fileio import atomic_write_text
+from obtea.fileio import atomic_write_bytes, atomic_write_text
 
 
 def test_atomic_write_replaces_the_file_and_respects_the_umask(tmp_path) -> None:
@@ -21,5 +21,5 @@ def test_atomic_write_replaces_the_file_and_respects_the_umask(tmp_path) -> None
 def test_a_failed_write_leaves_no_temporary_file(tmp_path) -> None:
     target = tmp_path / "tree.txt"
     with pytest.raises(TypeError):
-        atomic_write_text(target, None)  # type: ignore[arg-type]
+        atomic_write_bytes(target, 123)  # type: ignore[arg-type]  # fails inside the write
     assert list(tmp_path.iterdir()) == []
