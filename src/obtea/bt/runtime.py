@@ -31,7 +31,7 @@ class Metrics:
     * ``steps``: ticks of the root; ``actions``: names of the executed actions, in order.
     """
 
-    cost: float = 0.0
+    cost: float = 0  # stays an int when all action costs are ints
     condition_ticks: int = 0
     literal_checks: int = 0
     reference_condition_ticks: int = 0
