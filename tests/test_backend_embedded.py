@@ -12,7 +12,7 @@ import pytest
 
 from obtea.domain.model import Domain, Parameter, Predicate
 from obtea.errors import BackendError
-from obtea.intent.backends import EmbeddedBackend, make_backend
+from obtea.intent.backends import EmbeddedBackend, completion_prompt, make_backend
 from obtea.intent.grammar import goal_grammar, type_domains
 from obtea.intent.grounding import candidate_objects
 from obtea.logic import Atom, atoms, parse_goal
@@ -88,6 +88,44 @@ def test_answers_are_deterministic_single_lines(embedded):
 def test_the_backend_is_named_after_its_model_and_the_model_is_loaded_once(embedded):
     assert embedded.name == "embedded:gemma-3-270m-q4_k_m"
     assert EmbeddedBackend()._llama is embedded._llama
+
+
+@pytest.mark.slow
+def test_fast_grammar_decoding_gives_llama_cpp_s_own_constrained_greedy_answer(embedded):
+    """The decoder consults the grammar about the top candidates only; the answer must be
+    the one llama-cpp-python's full-vocabulary grammar sampling gives."""
+    from llama_cpp import LlamaGrammar
+
+    d = cafe()
+    for instruction, objects in [("Bring the chips to table two.", None), ("Is the AC on?", ["AC", "Bar"])]:
+        grammar = goal_grammar(d, objects)
+        ours = embedded.complete(ask(instruction), grammar)
+        with embedded._lock:
+            reference = embedded._llama.create_completion(
+                completion_prompt(ask(instruction)), max_tokens=embedded.max_tokens, temperature=0.0,
+                stop=["\n"], grammar=LlamaGrammar.from_string(grammar, verbose=False),
+            )["choices"][0]["text"].strip()
+        assert ours == reference
+
+
+@pytest.mark.slow
+def test_the_shared_prompt_prefix_is_not_evaluated_again(embedded, monkeypatch):
+    embedded.complete(ask("Bring the chips to the bar."))
+    evaluated: list[int] = []
+    original = embedded._llama.eval
+    monkeypatch.setattr(embedded._llama, "eval", lambda tokens: (evaluated.append(len(tokens)), original(tokens)))
+    embedded.complete(ask("Close the curtain."))
+    prompt_tokens = len(embedded._llama.tokenize(completion_prompt(ask("Close the curtain.")).encode()))
+    assert evaluated and evaluated[0] < 20 < prompt_tokens  # only the new instruction
+
+
+@pytest.mark.slow
+def test_sampling_with_a_temperature_stays_inside_the_grammar():
+    d = cafe()
+    backend = EmbeddedBackend(temperature=1.0, seed=3)
+    grammar = goal_grammar(d)
+    for _ in range(3):
+        parse_goal(backend.complete(ask("Bring water to table 1."), grammar), d.predicate_names())
 
 
 @pytest.mark.slow

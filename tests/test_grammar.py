@@ -130,7 +130,7 @@ def test_every_generated_goal_parses_and_is_well_typed(seed, style, objects, ter
 def test_llama_cpp_accepts_the_grammar(llama_vocab, style, objects):
     from llama_cpp import LlamaGrammar
 
-    from obtea.intent.backends.embedded import check_grammar
+    from obtea.intent.backends.decoding import check_grammar
 
     text = goal_grammar(domain(), objects, style=style)
     check_grammar(llama_vocab, text)
@@ -138,7 +138,7 @@ def test_llama_cpp_accepts_the_grammar(llama_vocab, style, objects):
 
 
 def test_a_grammar_llama_cpp_rejects_is_a_backend_error(llama_vocab):
-    from obtea.intent.backends.embedded import check_grammar
+    from obtea.intent.backends.decoding import check_grammar
 
     with pytest.raises(BackendError, match="rejected the GBNF grammar"):
         check_grammar(llama_vocab, "root ::= undefined-rule")
@@ -241,3 +241,13 @@ def test_predicates_can_be_chosen_and_unknown_ones_are_named():
     assert not accepts("Active_AC")
     with pytest.raises(UnknownNameError, match=r"unknown predicate 'Of'; did you mean On"):
         goal_grammar(domain(), predicates=["Of"])
+
+
+def test_without_fallback_predicates_over_unnamed_types_are_left_out():
+    accepts = recognizer(goal_rules(domain(), ["Coffee", "Table2"], fallback=False))
+    assert accepts("On_Coffee_Table2 | RobotNear_Coffee | HandEmpty")
+    assert not accepts("IsClean_Floor") and not accepts("Active_AC")
+    only_furniture = recognizer(goal_rules(domain(), ["Floor"], predicates=["On", "IsClean"], fallback=False))
+    assert only_furniture("IsClean_Floor") and not only_furniture("On_Coffee_Bar")
+    nothing_left = recognizer(goal_rules(domain(), ["Floor"], predicates=["On"], fallback=False))
+    assert nothing_left("On_Coffee_Bar")  # no predicate would remain: all objects after all

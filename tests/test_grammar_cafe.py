@@ -46,7 +46,8 @@ def test_narrowed_cafe_grammar_is_much_smaller():
 def test_llama_cpp_accepts_the_cafe_grammar():
     import llama_cpp
 
-    from obtea.intent.backends.embedded import check_grammar, default_model_path
+    from obtea.intent.backends.decoding import check_grammar
+    from obtea.intent.backends.embedded import default_model_path
 
     vocab = llama_cpp.Llama(str(default_model_path()), vocab_only=True, verbose=False)
     check_grammar(vocab, goal_grammar(CAFE))

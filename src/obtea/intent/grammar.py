@@ -6,8 +6,9 @@ parentheses, with optional single spaces around operators. A model decoding unde
 produce a syntax error, an unknown predicate or an ill-typed argument; what is left to check is
 meaning. The language is finite (at most ``max_terms`` disjuncts of at most
 ``max_literals_per_term`` conjuncts, a conjunct being a literal or a parenthesised group of the
-same shape over literals), so a small model cannot run on forever; a newline may end the goal,
-which lets a completion model stop where it would naturally stop.
+same shape over literals), so a small model cannot run on forever; a line end (one to four
+newlines, as tokenizers merge them) may end the goal, which lets a completion model stop where
+it would naturally stop instead of being forced into another ``|``.
 
 The grammar is first built as a plain BNF structure (:func:`goal_rules`, rule name to
 alternatives, each a sequence of terminals and rule references) and then printed in llama.cpp's
@@ -25,6 +26,7 @@ from ..errors import DomainError, ObteaError, UnknownNameError
 from ..suggest import closest_names
 
 STYLES = ("dataset", "paper")
+MAX_NEWLINES = 4
 
 
 @dataclass(frozen=True)
@@ -76,13 +78,17 @@ def goal_parameter_types(domain: Domain, predicate: str) -> tuple[str, ...]:
 
 
 def type_domains(
-    domain: Domain, objects: Iterable[str] | None, predicates: Iterable[str] | None = None
+    domain: Domain,
+    objects: Iterable[str] | None,
+    predicates: Iterable[str] | None = None,
+    fallback: bool = True,
 ) -> dict[str, list[str]]:
     """For each goal parameter type of ``predicates`` (default :func:`goal_predicates`), the
     objects the grammar offers for it.
 
     With ``objects``, a type keeps only those objects, unless none of them has the type, in
-    which case it keeps all its objects (so every predicate stays expressible).
+    which case it keeps all its objects (so every predicate stays expressible) or, with
+    ``fallback=False``, none.
     """
     wanted: set[str] | None = None
     if objects is not None:
@@ -96,7 +102,7 @@ def type_domains(
             if kind not in domains:
                 every = domain.objects_of_type(kind)
                 kept = every if wanted is None else [o for o in every if o in wanted]
-                domains[kind] = kept or every
+                domains[kind] = kept or (every if fallback else [])
     return domains
 
 
@@ -107,6 +113,7 @@ def goal_rules(
     max_terms: int = 3,
     style: str = "dataset",
     predicates: Iterable[str] | None = None,
+    fallback: bool = True,
 ) -> Rules:
     """The goal grammar of ``domain`` as a BNF structure (see :func:`goal_grammar`)."""
     if style not in STYLES:
@@ -117,7 +124,9 @@ def goal_rules(
     for name in chosen:
         if name not in domain.predicates:
             raise UnknownNameError("predicate", name, closest_names(name, domain.predicates))
-    domains = type_domains(domain, objects, chosen)
+    domains = type_domains(domain, objects, chosen, fallback)
+    if not fallback and not any(all(domains[k] for k in goal_parameter_types(domain, name)) for name in chosen):
+        domains = type_domains(domain, objects, chosen)  # nothing left to say: fall back after all
     if style == "dataset":
         for obj in (o for objs in domains.values() for o in objs):
             if "_" in obj:
@@ -126,7 +135,7 @@ def goal_rules(
                     "use the paper syntax (style='paper')"
                 )
     taken = {"root", "goal", "term", "unit", "group", "inner", "iterm", "literal", "atom",
-             "and", "or", "ws"}
+             "and", "or", "ws", "end"}
     type_rules: dict[str, str] = {t: _rule_name("type", t, taken) for t in domains}
     atom_alternatives: list[Alternative] = []
     predicate_rules: Rules = {}
@@ -153,7 +162,7 @@ def goal_rules(
     if not atom_alternatives:
         raise DomainError(f"domain {domain.name!r} has no predicate with objects for every parameter")
     rules: Rules = {
-        "root": [(Ref("ws"), Ref("goal"), "\n"), (Ref("ws"), Ref("goal"))],
+        "root": [(Ref("ws"), Ref("goal"), Ref("end")), (Ref("ws"), Ref("goal"))],
         "goal": _joined(Ref("term"), Ref("or"), max_terms),
         "term": _joined(Ref("unit"), Ref("and"), max_literals_per_term),
         "unit": [(Ref("literal"),), (Ref("group"),)],
@@ -166,6 +175,9 @@ def goal_rules(
         "and": [(Ref("ws"), "&", Ref("ws"))],
         "or": [(Ref("ws"), "|", Ref("ws"))],
         "ws": [(), (" ",)],
+        # Line ends a model may emit as one token ("\n\n" before a blank line); the caller
+        # stops at the first newline, so the grammar need not say what follows.
+        "end": [("\n" * count,) for count in range(1, MAX_NEWLINES + 1)],
     }
     rules.update(predicate_rules)
     for type_name, rule in type_rules.items():
@@ -202,14 +214,17 @@ def goal_grammar(
     max_terms: int = 3,
     style: str = "dataset",
     predicates: Iterable[str] | None = None,
+    fallback: bool = True,
 ) -> str:
     """A GBNF grammar of the goals over ``domain`` in ``style`` ("dataset" or "paper").
 
     Each predicate takes only the objects of its parameter types (its ``goal_types`` where the
     domain gives them); ``objects`` (e.g. from
     :func:`obtea.intent.grounding.candidate_objects`) narrows every type to those objects, and
-    a type none of whose objects remain keeps all of them. ``predicates`` defaults to the
+    a type none of whose objects remain keeps all of them (with ``fallback=False`` the
+    predicates over such a type are left out instead, unless that leaves none). ``predicates``
+    defaults to the
     predicates actions change (:func:`goal_predicates`). Every string the grammar generates
     parses with :func:`obtea.logic.parse_goal` given the domain's predicate names.
     """
-    return to_gbnf(goal_rules(domain, objects, max_literals_per_term, max_terms, style, predicates))
+    return to_gbnf(goal_rules(domain, objects, max_literals_per_term, max_terms, style, predicates, fallback))
