@@ -160,3 +160,17 @@ def test_key_is_read_from_the_named_variable_and_openai_gets_no_grammar(monkeypa
 def test_bad_choices_are_clear_errors(server, option, value):
     with pytest.raises(BackendError, match=f"unknown {option}"):
         backend(server, **{option: value})
+
+
+def test_options_left_out_come_from_the_environment(server, monkeypatch):
+    monkeypatch.setenv("OPENAI_BASE_URL", server.url)
+    monkeypatch.setenv("OBTEA_OPENAI_MODEL", "env-model")
+    monkeypatch.setenv("OBTEA_OPENAI_API", "completions")
+    monkeypatch.setenv("OBTEA_GRAMMAR_FIELD", "structured_outputs")
+    chosen = make_backend("openai", backoff=0)
+    assert chosen.name == "openai:env-model"
+    chosen.complete(MESSAGES, GRAMMAR)
+    path, body = server.requests[0]
+    assert path == "/v1/completions"
+    assert body["structured_outputs"] == {"grammar": GRAMMAR}
+    assert make_backend("openai", api="chat").api == "chat"  # an explicit option wins

@@ -12,8 +12,12 @@ body field, chosen with ``grammar_field``:
 * ``"guided_grammar"``: ``{"guided_grammar": GBNF}`` (vLLM before 0.12);
 * ``"none"``: the grammar is not sent (OpenAI itself, Ollama).
 
-Requests use temperature 0 and a fixed seed, time out, and are retried with exponential
-back-off on connection errors, rate limits and server errors.
+Options left out are read from the environment where set: ``OPENAI_BASE_URL``,
+``OBTEA_OPENAI_MODEL``, ``OBTEA_OPENAI_API`` and ``OBTEA_GRAMMAR_FIELD``; the key comes from the
+variable named by ``api_key_env`` (``OPENAI_API_KEY``), and local servers get a dummy key.
+
+Requests use temperature 0 (unless told otherwise) and a fixed seed, time out, and are retried
+with exponential back-off on connection errors, rate limits and server errors.
 """
 
 from __future__ import annotations
@@ -56,11 +60,12 @@ class OpenAIBackend:
         model: str | None = None,
         base_url: str | None = None,
         api_key_env: str = DEFAULT_KEY_ENV,
-        api: str = "chat",
+        api: str | None = None,
         grammar_field: str | None = None,
         timeout: float = 60.0,
         max_retries: int = 3,
         backoff: float = 1.0,
+        temperature: float = 0.0,
         seed: int = 0,
         max_tokens: int = 96,
         cue: str = DEFAULT_CUE,
@@ -69,6 +74,10 @@ class OpenAIBackend:
             import openai
         except ImportError:
             raise BackendError("the openai backend needs the openai package; run ./install.sh") from None
+        base_url = base_url or os.environ.get("OPENAI_BASE_URL") or None
+        model = model or os.environ.get("OBTEA_OPENAI_MODEL") or None
+        api = api or os.environ.get("OBTEA_OPENAI_API") or "chat"
+        grammar_field = grammar_field or os.environ.get("OBTEA_GRAMMAR_FIELD") or None
         if api not in APIS:
             raise BackendError(f"unknown api {api!r}; expected one of {', '.join(APIS)}")
         if grammar_field is None:  # OpenAI itself rejects unknown fields; local servers take GBNF
@@ -93,6 +102,7 @@ class OpenAIBackend:
         self.grammar_field = grammar_field
         self.max_retries = max_retries
         self.backoff = backoff
+        self.temperature = temperature
         self.seed = seed
         self.max_tokens = max_tokens
         self.cue = cue
@@ -103,7 +113,7 @@ class OpenAIBackend:
     def _request(self, messages: list[Message], grammar: str | None) -> str:
         common = dict(
             model=self.model,
-            temperature=0,
+            temperature=self.temperature,
             seed=self.seed,
             max_tokens=self.max_tokens,
             stop=["\n"],
