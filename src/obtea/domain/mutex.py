@@ -8,12 +8,13 @@ Inference is a simple invariant analysis on the ground task, in the spirit of th
 proofs of classical planners' translators:
 
 1. *Candidates*: the atoms of one predicate that agree on all argument positions but one
-   (``RobotNear(*)``, ``On(Coffee,*)``), then each such candidate extended by atoms of other
-   predicates over the fixed arguments (``On(Coffee,*)`` plus ``Holding(Coffee)``; every
-   subset of up to four such atoms).
+   (``RobotNear(*)``, ``On(Coffee,*)``), then unions of such candidates and single atoms of
+   different predicates over the same fixed arguments (``On(Coffee,*)`` with
+   ``Holding(Coffee)``; ``at(ball1,*)`` with ``carry(ball1,*)``).
 2. *Joint proof by induction* (a greatest fixpoint): keep the candidates with at most one
    atom true initially; assume all kept candidates hold before an action, and drop a
-   candidate unless every action adding an atom ``g`` of it adds only one, and either
+   candidate unless every action adding an atom ``g`` of it (and not requiring two atoms of
+   a kept group, which it never can) adds only one, and either
    requires an atom of the group that it deletes (or ``g`` itself), or makes sure every other
    atom of the group that can ever be true is false afterwards: it deletes it, requires it
    false, or requires an atom that a kept group makes mutex with it. Repeat until no
@@ -168,27 +169,28 @@ class _Analysis:
                 buckets.setdefault(key, set()).add(ident)
         return [frozenset(members) for members in buckets.values() if len(members) > 1]
 
-    def extended_candidates(self, base: Sequence[Group], max_extra: int = 4) -> list[Group]:
-        """Each base candidate plus atoms of other predicates over its fixed arguments: every
-        non-empty subset of them when there are at most ``max_extra``, else each alone."""
-        by_args: dict[tuple[str, ...], list[int]] = {}
-        for ident, atom in enumerate(self.parsed):
-            if atom.args:
-                by_args.setdefault(atom.args, []).append(ident)
-        extended = []
+    def extended_candidates(self, base: Sequence[Group], max_parts: int = 5) -> list[Group]:
+        """Unions of parts over the same fixed arguments ``K``, from different predicates: base
+        candidates whose fixed arguments are ``K`` and single atoms whose arguments are ``K``
+        (``On(Coffee,*)``, ``Holding(Coffee)``, ``Exists(Coffee)``). Every union of two or more
+        parts when there are at most ``max_parts``, else the pairs."""
+        parts: dict[tuple[str, ...], list[tuple[str, Group]]] = {}
         for group in base:
             sample = [self.parsed[i] for i in itertools.islice(group, 2)]
             varying = [i for i in range(len(sample[0].args)) if sample[0].args[i] != sample[1].args[i]]
-            if len(varying) != 1:
-                continue
-            fixed = sample[0].args[: varying[0]] + sample[0].args[varying[0] + 1 :]
-            extra = [o for o in by_args.get(fixed, ()) if self.parsed[o].predicate != sample[0].predicate]
-            if len(extra) <= max_extra:
-                subsets = itertools.chain.from_iterable(
-                    itertools.combinations(extra, size) for size in range(1, len(extra) + 1))
-            else:
-                subsets = ((o,) for o in extra)
-            extended.extend(group | frozenset(subset) for subset in subsets)
+            if len(varying) == 1:
+                fixed = sample[0].args[: varying[0]] + sample[0].args[varying[0] + 1 :]
+                parts.setdefault(fixed, []).append((sample[0].predicate, group))
+        for ident, atom in enumerate(self.parsed):
+            if atom.args and atom.args in parts:
+                parts[atom.args].append((atom.predicate, frozenset((ident,))))
+        extended = []
+        for options in parts.values():
+            sizes = range(2, len(options) + 1) if len(options) <= max_parts else (2,)
+            for size in sizes:
+                for combination in itertools.combinations(options, size):
+                    if len({predicate for predicate, _ in combination}) == size:
+                        extended.append(frozenset().union(*(group for _, group in combination)))
         return extended
 
     def accept(self, groups: Iterable[Group]) -> None:
@@ -215,6 +217,8 @@ class _Analysis:
         for atom in live:
             others = live - {atom}
             for action in self.adders.get(atom, ()):
+                if self._inapplicable(action):
+                    continue
                 if len(action.add & group) > 1:
                     return False
                 if self._swaps_within(action, group, atom):
@@ -233,6 +237,11 @@ class _Analysis:
                 if atom in group and (atom == added or atom in action.delete):
                     return True
         return False
+
+    def _inapplicable(self, action: Action) -> bool:
+        """The action requires two atoms of one accepted group, so it never applies."""
+        positive = [lit >> 1 for lit in action.pre if not lit & 1]
+        return any(not self.partners.get(atom, set()).isdisjoint(positive) for atom in positive)
 
     def _excluded(self, action: Action, atoms: set[int]) -> bool:
         """Every atom is false when the action applies: required false, or mutex (by an

@@ -1,0 +1,10 @@
+; Four balls from room a to room c through b, with two grippers.
+(define (problem four-balls)
+  (:domain gripper-costs)
+  (:objects a b c - room ball1 ball2 ball3 ball4 - ball left right - gripper)
+  (:init (at-robby a) (at ball1 a) (at ball2 a) (at ball3 a) (at ball4 a)
+         (free left) (free right)
+         (connected a b) (connected b a) (connected b c) (connected c b)
+         (= (total-cost) 0))
+  (:goal (and (at ball1 c) (at ball2 c) (at ball3 c) (at ball4 c)))
+  (:metric minimize (total-cost)))

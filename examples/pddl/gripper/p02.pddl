@@ -1,0 +1,10 @@
+; The right gripper is broken; bring two balls to c and end the plan outside c.
+(define (problem broken-gripper)
+  (:domain gripper-costs)
+  (:objects a b c - room ball1 ball2 - ball left right - gripper)
+  (:init (at-robby a) (at ball1 a) (at ball2 b)
+         (free left) (free right) (broken right)
+         (connected a b) (connected b a) (connected b c) (connected c b)
+         (= (total-cost) 0))
+  (:goal (and (at ball1 c) (at ball2 c) (not (at-robby c))))
+  (:metric minimize (total-cost)))

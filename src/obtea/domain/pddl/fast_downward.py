@@ -1,0 +1,129 @@
+"""Solving a ground task optimally with Fast Downward, to cross-check obtea's costs.
+
+Fast Downward comes from the ``up-fast-downward`` package (a development dependency), and is
+run the way its ``fast-downward-opt`` engine runs it: A* with the LM-cut heuristic, optimal for
+integer action costs. Two routes lead there:
+
+* ``via="driver"`` (default): write the task as PDDL (:func:`~obtea.domain.pddl.write_pddl`)
+  and run the package's Fast Downward driver on the files — seconds even for the café task;
+* ``via="unified-planning"``: read the same PDDL with ``unified-planning``'s ``PDDLReader``
+  and solve with ``OneshotPlanner(name="fast-downward-opt")``. Same planner, but the reader
+  needs minutes for the 1.1 MB café PDDL, so it suits small problems.
+
+:class:`~obtea.errors.BackendError` says when the packages are missing.
+"""
+
+from __future__ import annotations
+
+import importlib.resources
+import logging
+import re
+import subprocess
+import sys
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+from ...errors import BackendError
+from ...logic import Formula
+from ...strips import Condition, Task
+from .writer import PddlNames, write_pddl
+
+log = logging.getLogger(__name__)
+
+SEARCH = "astar(lmcut())"  # what up-fast-downward's fast-downward-opt engine runs
+_UNSOLVABLE = {10, 11}  # Fast Downward's TRANSLATE_UNSOLVABLE, SEARCH_UNSOLVABLE
+
+
+@dataclass
+class FastDownwardResult:
+    """``cost`` of an optimal plan (None when the goal is proven unreachable) and the plan
+    as task action names."""
+
+    status: str
+    cost: float | None
+    plan: list[str]
+
+
+def fast_downward_available() -> bool:
+    """True when ``up-fast-downward`` (and so the Fast Downward driver) is importable."""
+    try:
+        import up_fast_downward  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def solve_with_fast_downward(task: Task, goal: Formula | Condition | None = None, *,
+                             via: str = "driver", timeout: float | None = 300) -> FastDownwardResult:
+    """Plan optimally from the task's initial state to ``goal`` (default: the task's goal).
+
+    A disjunctive goal is solved term by term (LM-cut supports no axioms, which is how Fast
+    Downward compiles ``or``); the cheapest term's plan is returned.
+    """
+    if via not in ("driver", "unified-planning"):
+        raise ValueError(f"via must be 'driver' or 'unified-planning', not {via!r}")
+    if not isinstance(goal, frozenset):
+        terms = task.goal_terms(goal)
+        if len(terms) > 1:
+            results = [solve_with_fast_downward(task, term, via=via, timeout=timeout) for term in terms]
+            solved = [r for r in results if r.cost is not None]
+            return min(solved, key=lambda r: r.cost) if solved else results[0]
+        goal = terms[0]
+    with tempfile.TemporaryDirectory(prefix="obtea-fd-") as folder:
+        domain_file, problem_file = Path(folder, "domain.pddl"), Path(folder, "problem.pddl")
+        names = write_pddl(task, domain_file, problem_file, goal)
+        if via == "driver":
+            return _run_driver(task, names, domain_file, problem_file, Path(folder), timeout)
+        return _run_unified_planning(task, names, domain_file, problem_file, timeout)
+
+
+def _result(task: Task, plan: list[str]) -> FastDownwardResult:
+    by_name = {action.name: action for action in task.actions}
+    return FastDownwardResult("SOLVED_OPTIMALLY", sum(by_name[name].cost for name in plan), plan)
+
+
+def _run_driver(task: Task, names: PddlNames, domain_file: Path, problem_file: Path, folder: Path,
+                timeout: float | None) -> FastDownwardResult:
+    try:
+        driver = importlib.resources.files("up_fast_downward").joinpath("downward/fast-downward.py")
+    except ModuleNotFoundError:
+        raise BackendError("Fast Downward cross-checks need the up-fast-downward package") from None
+    plan_file = folder / "plan"
+    with importlib.resources.as_file(driver) as script:
+        command = [sys.executable, str(script), "--plan-file", str(plan_file), str(domain_file),
+                   str(problem_file), "--search", SEARCH]
+        try:
+            done = subprocess.run(command, cwd=folder, capture_output=True, text=True, timeout=timeout)
+        except subprocess.TimeoutExpired:
+            raise BackendError(f"Fast Downward did not finish within {timeout} s") from None
+    if done.returncode in _UNSOLVABLE:
+        return FastDownwardResult("UNSOLVABLE_PROVEN", None, [])
+    if done.returncode != 0 or not plan_file.exists():
+        tail = (done.stdout + done.stderr).strip().splitlines()[-3:]
+        raise BackendError(f"Fast Downward failed (exit code {done.returncode}): {' | '.join(tail)}")
+    steps = re.findall(r"^\((.+)\)\s*$", plan_file.read_text(), re.MULTILINE)
+    return _result(task, [names.task_action(step.split()[0]) for step in steps])
+
+
+def _run_unified_planning(task: Task, names: PddlNames, domain_file: Path, problem_file: Path,
+                          timeout: float | None) -> FastDownwardResult:
+    try:
+        from unified_planning.engines import PlanGenerationResultStatus
+        from unified_planning.io import PDDLReader
+        from unified_planning.shortcuts import OneshotPlanner, get_environment
+    except ImportError as err:
+        raise BackendError(f"this cross-check needs unified-planning and up-fast-downward ({err})") from None
+    problem = PDDLReader().parse_problem(str(domain_file), str(problem_file))
+    get_environment().credits_stream = None
+    try:
+        planner = OneshotPlanner(name="fast-downward-opt")
+    except Exception as err:  # the engine is not installed or cannot start
+        raise BackendError(f"cannot start Fast Downward through unified-planning: {err}") from None
+    with planner:
+        result = planner.solve(problem, timeout=timeout)
+    if result.status == PlanGenerationResultStatus.SOLVED_OPTIMALLY:
+        return _result(task, [names.task_action(step.action.name) for step in result.plan.actions])
+    if result.status == PlanGenerationResultStatus.UNSOLVABLE_PROVEN:
+        return FastDownwardResult("UNSOLVABLE_PROVEN", None, [])
+    raise BackendError(f"Fast Downward did not solve the task optimally: {result.status.name}")
