@@ -1,0 +1,119 @@
+"""``obtea bench intent``: goal-interpretation accuracy on the 100 café instructions.
+
+Registered by ``obtea bench`` (:mod:`obtea.cli.bench`) through :func:`register`. Prints the
+paper's table (GA after 0/1/5 feedback rounds, IA as logical equivalence, and the
+reference's lenient literal-inclusion IA) per difficulty, or ``{"rows": [...]}`` with
+``--json``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from tqdm import tqdm
+
+from ..domain.cafe import load_cafe_domain
+from ..errors import ObteaError
+from ..fileio import atomic_write_text
+from ..intent.dataset import DIFFICULTIES, cafe_instructions
+from ..intent.evaluation import DEFAULT_LEVELS, ResultsFile, Setting, evaluate, markdown_table, summarize
+from .common import add_command, print_json
+from .interpret import add_backend_arguments, add_prompt_arguments, backend_from_args
+
+
+def register(benches: argparse._SubParsersAction) -> None:
+    parser = add_command(
+        benches, "intent", handle,
+        help="goal-interpretation accuracy (GA, IA) on the 100 café instructions",
+        description=(
+            "Interpret the 100 café instructions and score the goals: GA-fF = grammatical within f\n"
+            "feedback rounds; IA = logically equivalent to the ground truth after the last round;\n"
+            "the lenient IA is the reference's literal inclusion. Rows per difficulty and overall.\n\n"
+            "examples:\n"
+            "  obtea bench intent --shots 0,1,5 --jsonl intent.jsonl --transcript intent-transcript.jsonl\n"
+            "  obtea bench intent --backend replay --transcript intent-transcript.jsonl --shots 5\n"
+            "  obtea bench intent --shots 5 --retrieve --no-grammar --difficulty hard --limit 10"
+        ),
+    )
+    add_backend_arguments(parser)
+    add_prompt_arguments(parser, single=False)
+    parser.add_argument("--shots", default="0,1,5", metavar="LIST",
+                        help="comma-separated demonstration counts, one setting each (default 0,1,5)")
+    parser.add_argument("--feedback", default=",".join(map(str, DEFAULT_LEVELS)), metavar="LIST",
+                        help="feedback levels f reported as GA-fF/IA-fF (default 0,1,5); the "
+                             "interpreter runs up to the largest")
+    parser.add_argument("--runs", type=int, default=1, metavar="N",
+                        help="repetitions of every setting, averaged (default 1: the embedded model "
+                             "is deterministic; the paper used 5 with a sampling model)")
+    parser.add_argument("--difficulty", default=",".join(DIFFICULTIES), metavar="LIST",
+                        help="comma-separated difficulties (default easy,medium,hard)")
+    parser.add_argument("--limit", type=int, metavar="N",
+                        help="only the first N items of each difficulty (default all)")
+    parser.add_argument("--jsonl", metavar="FILE",
+                        help="per-item results, one JSON object a line, written as they finish; "
+                             "a rerun skips the items already in it")
+    parser.add_argument("--markdown", metavar="FILE", help="also write the table to FILE")
+    parser.add_argument("--json", action="store_true", help='print one JSON object {"rows": [...]}')
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+
+
+def _int_list(text: str, option: str) -> list[int]:
+    try:
+        values = [int(part) for part in text.split(",") if part.strip()]
+    except ValueError:
+        raise ObteaError(f"{option} takes comma-separated whole numbers, not {text!r}") from None
+    if not values or any(v < 0 for v in values):
+        raise ObteaError(f"{option} needs numbers ≥ 0, got {text!r}")
+    return list(dict.fromkeys(values))
+
+
+def _difficulties(text: str) -> tuple[str, ...]:
+    chosen = tuple(dict.fromkeys(part.strip() for part in text.split(",") if part.strip()))
+    unknown = [d for d in chosen if d not in DIFFICULTIES]
+    if unknown or not chosen:
+        raise ObteaError(f"--difficulty takes {', '.join(DIFFICULTIES)}, not {text!r}")
+    return chosen
+
+
+def settings_from_args(args: argparse.Namespace) -> tuple[list[Setting], list[int]]:
+    """The settings to run (one per shot count) and the feedback levels to report."""
+    shots = _int_list(args.shots, "--shots")
+    levels = sorted(_int_list(args.feedback, "--feedback"))
+    settings = [
+        Setting(k, retrieve=args.retrieve and k > 0, grammar=not args.no_grammar,
+                narrow=not args.no_narrow, max_feedback=levels[-1])
+        for k in shots
+    ]
+    return settings, levels
+
+
+def handle(args: argparse.Namespace) -> int:
+    settings, levels = settings_from_args(args)
+    if args.runs < 1:
+        raise ObteaError("--runs must be at least 1")
+    if args.limit is not None and args.limit < 1:
+        raise ObteaError("--limit must be at least 1")
+    everything = cafe_instructions()
+    chosen = _difficulties(args.difficulty)
+    items = []
+    for difficulty in chosen:
+        group = [item for item in everything if item.difficulty == difficulty]
+        items.extend(group[: args.limit] if args.limit else group)
+    domain = load_cafe_domain()
+    backend = backend_from_args(args)
+    results_file = ResultsFile(args.jsonl) if args.jsonl else None
+    with tqdm(total=len(settings) * args.runs * len(items), file=sys.stderr, unit="item",
+              disable=args.no_progress, desc="intent") as bar:
+        results = evaluate(items, domain, backend, settings, runs=args.runs,
+                           results_file=results_file, pool_items=everything,
+                           on_result=lambda _result: bar.update())
+    rows = summarize(results, settings, levels)
+    table = markdown_table(rows, levels)
+    if args.markdown:
+        atomic_write_text(args.markdown, table)
+    if args.json:
+        print_json({"rows": rows})
+    else:
+        sys.stdout.write(table)
+    return 0

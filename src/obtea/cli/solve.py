@@ -1,0 +1,91 @@
+"""``obtea solve`` (also plain ``obtea "instruction"``): the whole pipeline.
+
+Instruction → goal (language model, checkers, feedback) → DNF → optimal behavior tree, its
+plan and cost; optionally the tree written to a file. Exit code 1 when no valid goal came
+out of the model, 2 when the goal is unreachable from the initial state.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from ..bt.export import write_tree
+from ..domain import Domain, ground, load_domain
+from ..domain.cafe import cafe_task
+from ..errors import UnreachableGoalError
+from ..logic import Formula, to_text
+from ..strips import Task
+from .common import add_command, print_json
+from .interpret import (
+    InvalidInterpretation,
+    add_backend_arguments,
+    add_domain_arguments,
+    add_prompt_arguments,
+    interpret_from_args,
+)
+from .plan import add_planner_arguments, print_result, run_planner
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = add_command(
+        subparsers, "solve", handle,
+        help="instruction in, behavior tree out (the whole pipeline; the default command)",
+        description=(
+            "Interpret an instruction as a goal, then plan the behavior tree that reaches it at\n"
+            "minimal cost. `obtea \"...\"` is short for `obtea solve \"...\"`.\n"
+            "Exit code 1 when no valid goal came out, 2 when the goal is unreachable.\n\n"
+            "examples:\n"
+            '  obtea "Could you please bring me a coffee at table one?"\n'
+            '  obtea "Turn on the AC and close the curtains" --out tree.xml\n'
+            '  obtea solve "Bring water to table 2" --json'
+        ),
+    )
+    parser.add_argument("instruction", help="what the person asks, in their words")
+    add_domain_arguments(parser)
+    add_backend_arguments(parser)
+    add_prompt_arguments(parser)
+    add_planner_arguments(parser)
+    parser.add_argument("--out", metavar="PATH",
+                        help="also write the tree; the format follows the extension (.xml .dot .svg .png .txt .json)")
+    parser.add_argument("--json", action="store_true",
+                        help="print one JSON object: the interpretation (goal, dnf, valid, attempts) "
+                             "and the plan (goal_dnf, cost, plan, bt, stats)")
+
+
+def task_for_goal(spec: str, domain: Domain, goal: Formula) -> Task:
+    """The ground task of the domain with ``goal`` (the café's ground task is cached)."""
+    if spec == "cafe":
+        return cafe_task(goal=goal)
+    return ground(domain, goal=goal)
+
+
+def handle(args: argparse.Namespace) -> int:
+    domain = load_domain(args.domain, args.problem)
+    result = interpret_from_args(args.instruction, domain, args)
+    output = result.to_json()
+    if not result.valid:
+        if args.json:
+            print_json(output)
+        raise InvalidInterpretation(result)
+    task = task_for_goal(args.domain, domain, result.goal)
+    try:
+        planned = run_planner(task, args)
+    except UnreachableGoalError:
+        if args.json:
+            print_json({**output, "goal_dnf": output["dnf"], "cost": None, "plan": None, "bt": None,
+                        "stats": None})
+        raise
+    if args.out:
+        write_tree(planned.tree, task, args.out, domain=domain)
+    if args.json:
+        print_json({**output, **planned.to_json()})
+        return 0
+    sys.stdout.write(f"instruction: {args.instruction}\n")
+    sys.stdout.write(f"goal: {to_text(result.goal)}\n")
+    if len(result.attempts) > 1:
+        sys.stdout.write(f"(valid after {len(result.attempts) - 1} feedback round(s))\n")
+    print_result(planned)
+    if args.out:
+        sys.stdout.write(f"tree written to {args.out}\n")
+    return 0
