@@ -7,6 +7,7 @@ import json
 import sys
 from typing import Any, Callable
 
+from ..errors import ObteaError
 from ..strips import Task, read_problem
 
 _COMMON = argparse.ArgumentParser(add_help=False)
@@ -42,11 +43,48 @@ def print_json(data: Any) -> None:
 
 
 def add_problem_arguments(parser: argparse.ArgumentParser) -> None:
-    """``--problem FILE`` (a ground problem file) and ``--goal FORMULA``."""
-    parser.add_argument("--problem", metavar="FILE", help="ground problem file (JSON, DESIGN §4)")
+    """Where the task comes from: ``--problem FILE`` (a ground problem file), or ``--domain
+    NAME|FILE`` (grounded; a PDDL domain takes its problem with ``--problem P.pddl``), with
+    ``--goal FORMULA`` and the domain cost options ``--costs``, ``--seed``, ``--copies``."""
+    parser.add_argument("--problem", metavar="FILE",
+                        help="ground problem file (JSON, DESIGN §4); with --domain FILE.pddl, the PDDL problem")
+    parser.add_argument("--domain", metavar="NAME|FILE",
+                        help="a domain to ground: cafe (built in), FILE.pddl (with --problem P.pddl) "
+                             "or a native FILE.toml / FILE.json")
     parser.add_argument("--goal", metavar="FORMULA", help="goal formula; overrides the file's goal")
+    costs = parser.add_argument_group("domain costs (with --domain)")
+    costs.add_argument("--costs", choices=("human", "paper"), default="human",
+                       help="human: the domain's own action costs (default); paper: the paper's "
+                            "random-cost protocol (random.seed(SEED), 1..COPIES+1 copies per action "
+                            "family, costs randint(1,100))")
+    costs.add_argument("--seed", type=int, default=1, help="seed of the paper costs (default 1)")
+    costs.add_argument("--copies", type=int, default=0, metavar="N",
+                       help="paper costs: up to N extra copies of each action family (the paper's "
+                            "multiple_num; 5 in its Table 3; default 0)")
 
 
 def load_task(args: argparse.Namespace) -> Task:
-    """The task the arguments describe."""
-    return read_problem(args.problem, goal=args.goal)
+    """The task the arguments describe; with ``--domain`` the domain is kept in
+    ``args.domain_model`` for commands that export per predicate."""
+    domain_spec = getattr(args, "domain", None)
+    if domain_spec is None:
+        if args.problem is None:
+            raise ObteaError("give --problem FILE (a ground problem) or --domain NAME|FILE (cafe, "
+                             "a .pddl domain with --problem P.pddl, or a .toml/.json domain)")
+        if getattr(args, "costs", "human") != "human":
+            raise ObteaError("--costs paper needs --domain (a problem file has its own costs)")
+        return read_problem(args.problem, goal=args.goal)
+    from ..domain import ground, load_domain
+    from ..domain.costs import paper_cost_action_lists
+
+    domain = load_domain(domain_spec, args.problem)
+    if domain.goal is None and args.goal is None:
+        raise ObteaError(f"{domain.source}: the domain has no goal; give --goal FORMULA")
+    task = ground(domain, goal=args.goal)
+    if args.costs == "paper":
+        if args.copies < 0:
+            raise ObteaError("--copies must be 0 or more")
+        actions = paper_cost_action_lists(task, args.seed, 1, args.copies)[0]
+        task = Task(task.atoms, actions, task.init, task.goal, task.mutex_groups, name=task.name)
+    args.domain_model = domain
+    return task

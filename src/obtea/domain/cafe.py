@@ -9,13 +9,13 @@
 
 from __future__ import annotations
 
-import random
 from functools import lru_cache
 from importlib import resources
 
 from ..errors import DomainError
 from ..logic import Formula
 from ..strips import Action, AtomTable, Task
+from .costs import paper_cost_action_lists
 from .grounding import ground, resolve_goal
 from .model import Domain
 from .native import parse_native
@@ -77,27 +77,6 @@ def paper_cost_tasks(seed: int = 1, lists: int = 10, multiple_num: int = 5) -> l
     """
     return [_copy_task(_human_task(), actions, name=f"cafe-paper-{seed}-{k}")
             for k, actions in enumerate(paper_cost_action_lists(_human_task(), seed, lists, multiple_num))]
-
-
-def paper_cost_action_lists(task: Task, seed: int, lists: int, multiple_num: int) -> list[list[Action]]:
-    """The protocol of :func:`paper_cost_tasks` on any ground task (families are the action
-    names before their parenthesis)."""
-    if lists < 1 or multiple_num < 0:
-        raise DomainError(f"paper costs need lists ≥ 1 and copies ≥ 0 (got {lists}, {multiple_num})")
-    families: dict[str, list[Action]] = {}
-    for action in task.actions:
-        families.setdefault(action.name.partition("(")[0], []).append(action)
-    rng = random.Random(seed)
-    result = []
-    for _ in range(lists):
-        copies: list[tuple[str, Action]] = []
-        for family in sorted(families):
-            count = rng.randint(1, multiple_num + 1)
-            for index in range(count):
-                copies.extend((f"{a.name}{index}", a) for a in families[family])
-        copies.sort(key=lambda pair: pair[0])
-        result.append([Action(name, a.pre, a.add, a.delete, rng.randint(1, 100)) for name, a in copies])
-    return result
 
 
 def _copy_task(task: Task, actions: list[Action], name: str | None = None) -> Task:

@@ -80,7 +80,7 @@ def validate_atom(domain: Domain, atom: Atom) -> list[GoalProblem]:
         elif not domain.is_subtype(kind, param.type):
             problems.append(GoalProblem(
                 "type", arg, text,
-                f"argument {position} of {atom.predicate} must be a {param.type}; {arg} is a {kind}",
+                f"argument {position} of {atom.predicate} must be of type {param.type}; {arg} is of type {kind}",
                 suggest_objects(domain, arg, valid), position,
             ))
     return problems

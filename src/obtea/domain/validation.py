@@ -165,8 +165,8 @@ class _Checker:
         for index, (arg, param) in enumerate(zip(atom.args, pred.parameters), start=1):
             kind = scope[arg] if is_variable(arg) else self.domain.objects[arg]
             if not self.domain.type_within(kind, param.type):
-                self.fail(f"{where}: argument {index} ({arg}) is a {kind} but {atom.predicate} "
-                          f"expects a {param.type} there", arg, atom.predicate, after_line=line)
+                self.fail(f"{where}: argument {index} ({arg}) is of type {kind} but {atom.predicate} "
+                          f"expects type {param.type} there", arg, atom.predicate, after_line=line)
 
     def check_ground_atom(self, atom: Atom, where: str, needle: str) -> None:
         template = AtomTemplate(atom.predicate, atom.args)
@@ -178,8 +178,8 @@ class _Checker:
                 self.fail(f"{where} atom {needle}: unknown object {arg!r}{self.hint(arg, self.domain.objects)}",
                           needle, arg)
             if not self.domain.is_subtype(kind, param.type):
-                self.fail(f"{where} atom {needle}: argument {index} ({arg}) is a {kind} but "
-                          f"{atom.predicate} expects a {param.type} there", needle, arg)
+                self.fail(f"{where} atom {needle}: argument {index} ({arg}) is of type {kind} but "
+                          f"{atom.predicate} expects type {param.type} there", needle, arg)
 
 
 def check_ground_atoms(domain: Domain, texts: Iterable[str], where: str) -> None:
