@@ -125,7 +125,7 @@ class ReplayBackend:
             with_grammar = "with this grammar" if grammar is not None else "without a grammar"
             raise BackendError(
                 f"transcript {self.transcript} has no answer for the prompt "
-                f"{prompt_preview(messages)!r} ({with_grammar}); record it first with --record"
+                f"{prompt_preview(messages)!r} ({with_grammar}); record it first with a live backend (--transcript FILE)"
             )
         index = self._served.get(key, 0)
         self._served[key] = index + 1
