@@ -139,14 +139,15 @@ class _Checker:
         self.check_type_expr(param.type, f"{where}: parameter {param.name}", param.name, after_line=line)
         scope[param.name] = param.type
 
-    def check_terms(self, terms: Iterable[str], scope: dict[str, str], where: str, line: int | None) -> None:
+    def check_terms(self, terms: Iterable[str], scope: dict[str, str], where: str, line: int | None,
+                    context: str = "") -> None:
         for term in terms:
             if is_variable(term):
                 if term not in scope:
-                    self.fail(f"{where}: {term} is not a parameter in scope", term, after_line=line)
+                    self.fail(f"{where}: {term} is not a parameter in scope", context, term, after_line=line)
             elif term not in self.domain.objects:
                 self.fail(f"{where}: unknown object {term!r}{self.hint(term, self.domain.objects)}",
-                          term, after_line=line)
+                          context, term, after_line=line)
 
     def check_atom_shape(self, atom: AtomTemplate, where: str, needle: str, line: int | None = None) -> None:
         pred = self.domain.predicates.get(atom.predicate)
@@ -156,17 +157,17 @@ class _Checker:
                       after_line=line)
         if len(atom.args) != pred.arity:
             self.fail(f"{where}: {atom.predicate} takes {pred.arity} argument(s) ({pred.signature()}), "
-                      f"not {len(atom.args)}", atom.predicate, after_line=line)
+                      f"not {len(atom.args)}", needle, atom.predicate, after_line=line)
 
     def check_template(self, atom: AtomTemplate, scope: dict[str, str], where: str, line: int | None) -> None:
-        self.check_atom_shape(atom, where, atom.predicate, line)
-        self.check_terms(atom.args, scope, where, line)
+        self.check_atom_shape(atom, where, str(atom), line)
+        self.check_terms(atom.args, scope, where, line, str(atom))
         pred = self.domain.predicates[atom.predicate]
         for index, (arg, param) in enumerate(zip(atom.args, pred.parameters), start=1):
             kind = scope[arg] if is_variable(arg) else self.domain.objects[arg]
             if not self.domain.type_within(kind, param.type):
                 self.fail(f"{where}: argument {index} ({arg}) is of type {kind} but {atom.predicate} "
-                          f"expects type {param.type} there", arg, atom.predicate, after_line=line)
+                          f"expects type {param.type} there", str(atom), arg, atom.predicate, after_line=line)
 
     def check_ground_atom(self, atom: Atom, where: str, needle: str) -> None:
         template = AtomTemplate(atom.predicate, atom.args)
