@@ -87,3 +87,10 @@ def test_bad_options_are_one_line_errors(capsys, argv, message):
     args = parser.parse_args(["bench", *argv, "--no-progress"])
     with pytest.raises(ObteaError, match=message):
         args.handler(args)
+
+
+def test_the_intent_benchmark_is_a_bench_subcommand():
+    parser = argparse.ArgumentParser(prog="obtea")
+    bench.register(parser.add_subparsers(dest="command"))
+    args = parser.parse_args(["bench", "intent", "--backend", "replay", "--shots", "0"])
+    assert args.bench == "intent" and args.handler is not None
