@@ -27,7 +27,7 @@ SYSTEM_RULES = """\
 You translate what a person asks a service robot into a goal: a logical formula over the \
 conditions the robot can make true.
 [Condition Predicates] lists the conditions; the type of each argument is written in angle \
-brackets. [Objects] lists the objects of each type. [Examples] shows instructions with their goals.
+brackets. [Objects] lists the objects of each type.{examples}
 Rules:
 1. Write a condition as the predicate and its arguments joined by underscores, for example \
 On_Coffee_Table1. Use only the listed predicates, and for each argument an object of its type.
@@ -109,8 +109,9 @@ def demonstration_text(example: Example, domain: Domain) -> str:
 
 def system_text(domain: Domain, demonstrations: Sequence[Example] = ()) -> str:
     """The system turn: rules, the domain's predicates and objects, and the demonstrations."""
+    examples = " [Examples] shows instructions with their goals." if demonstrations else ""
     sections = [
-        SYSTEM_RULES,
+        SYSTEM_RULES.format(examples=examples),
         "[Condition Predicates]\n" + "\n".join(predicate_lines(domain)),
         "[Objects]\n" + "\n".join(object_lines(domain)),
     ]

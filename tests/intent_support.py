@@ -1,0 +1,49 @@
+"""Shared pieces of the intent tests: a small café-like domain and a scripted backend."""
+
+from __future__ import annotations
+
+from obtea.domain.model import Domain, Parameter, Predicate
+
+
+def small_cafe() -> Domain:
+    """A café with a few items and places, typed like the built-in one (hand-built for tests)."""
+    types = {
+        "object": None, "thing": "object", "item": "thing", "makable": "item", "place": "thing",
+        "table": "place", "appliance": "object", "furnishing": "object", "control": "object",
+    }
+    objects = {
+        "Coffee": "makable", "Water": "makable", "Dessert": "makable",
+        "Chips": "item", "Yogurt": "item", "VacuumCup": "item", "NFCJuice": "item",
+        "Bar": "place", "Bar2": "place", "WaterStation": "place", "CoffeeStation": "place",
+        "Table1": "table", "Table2": "table", "Table3": "table",
+        "AC": "appliance", "TubeLight": "appliance", "HallLight": "appliance",
+        "Curtain": "furnishing", "ACTemperature": "control",
+    }
+    predicates = {
+        "RobotNear": Predicate("RobotNear", (Parameter("x", "thing"),)),
+        "On": Predicate("On", (Parameter("o", "item"), Parameter("p", "place"))),
+        "Holding": Predicate("Holding", (Parameter("o", "item"),)),
+        "Exists": Predicate("Exists", (Parameter("o", "makable"),)),
+        "IsClean": Predicate("IsClean", (Parameter("f", "table"),)),
+        "Active": Predicate("Active", (Parameter("a", "appliance"),)),
+        "Closed": Predicate("Closed", (Parameter("f", "furnishing"),)),
+        "Low": Predicate("Low", (Parameter("c", "control"),)),
+    }
+    synonyms = {"air conditioner": "AC", "crisps": "Chips", "juice": "NFCJuice"}
+    return Domain("cafe", types, objects, predicates, synonyms=synonyms)
+
+
+class ScriptedBackend:
+    """Answers from a list, in order, and remembers every conversation and grammar it saw."""
+
+    name = "scripted"
+
+    def __init__(self, answers: list[str]):
+        self.answers = list(answers)
+        self.calls: list[tuple[list[dict], str | None]] = []
+
+    def complete(self, messages: list[dict], grammar: str | None = None) -> str:
+        self.calls.append(([dict(m) for m in messages], grammar))
+        if not self.answers:
+            raise AssertionError("the scripted backend ran out of answers")
+        return self.answers.pop(0)
