@@ -136,3 +136,24 @@ def test_interpretation_json():
     assert [a["answer"] for a in data["attempts"]] == ["On_Cofee_Table1", "On_Coffee_Table1 | Active_AC"]
     assert data["attempts"][0]["errors"][0]["kind"] == "object"
     assert data["attempts"][1]["errors"] == []
+
+
+def test_retrieval_by_default_draws_from_demonstrations_and_shipped_items():
+    from obtea.intent.dataset import cafe_instructions, retrieval_pool
+
+    query = cafe_instructions()[40]
+    backend = ScriptedBackend(["Active_AC"])
+    result = interpret(query.instruction, CAFE, backend, shots=5, retrieve=True, grammar=False)
+    pool = retrieval_pool("cafe")
+    assert len(pool) == 130
+    assert len(result.demonstrations) == 5 and all(d in pool for d in result.demonstrations)
+    assert all(d.instruction != query.instruction for d in result.demonstrations)
+
+
+def test_a_custom_pool_without_difficulties_gives_its_first_demonstrations():
+    from obtea.intent.dataset import parse_examples
+
+    pool = parse_examples("Instruction: a\nGoal: Active_AC\n\nInstruction: b\nGoal: Closed_Curtain\n", "custom")
+    backend = ScriptedBackend(["Active_AC"])
+    result = interpret("Turn on the AC", CAFE, backend, shots=1, pool=pool, grammar=False)
+    assert [d.instruction for d in result.demonstrations] == ["a"]

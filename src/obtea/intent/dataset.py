@@ -91,17 +91,24 @@ def _package_file(domain: str, name: str) -> str | None:
     return target.read_text(encoding="utf-8") if target.is_file() else None
 
 
-def cafe_instructions(difficulties: tuple[str, ...] = DIFFICULTIES) -> list[Example]:
-    """The 100 café evaluation items (30 easy, 30 medium, 40 hard), in file order."""
+def shipped_instructions(domain: str, difficulties: tuple[str, ...] = DIFFICULTIES) -> list[Example]:
+    """The instruction/goal items shipped for a domain (``[]`` when it has none), in file order."""
     items: list[Example] = []
     for difficulty in difficulties:
         if difficulty not in DIFFICULTIES:
             raise DatasetError(f"unknown difficulty {difficulty!r}; expected {', '.join(DIFFICULTIES)}")
         name = f"instructions/{difficulty}_instr_goal.txt"
-        text = _package_file("cafe", name)
-        if text is None:
-            raise DatasetError(f"the package data file cafe/{name} is missing; reinstall obtea")
-        items.extend(parse_examples(text, difficulty, f"cafe/{name}"))
+        text = _package_file(domain, name)
+        if text is not None:
+            items.extend(parse_examples(text, difficulty, f"{domain}/{name}"))
+    return items
+
+
+def cafe_instructions(difficulties: tuple[str, ...] = DIFFICULTIES) -> list[Example]:
+    """The 100 café evaluation items (30 easy, 30 medium, 40 hard), in file order."""
+    items = shipped_instructions("cafe", difficulties)
+    if not items:
+        raise DatasetError("the package data files cafe/instructions/*.txt are missing; reinstall obtea")
     return items
 
 
@@ -114,3 +121,9 @@ def demonstration_pool(domain: str) -> list[Example]:
         if text is not None:
             pool.extend(parse_examples(text, difficulty, f"{domain}/{name}"))
     return pool
+
+
+def retrieval_pool(domain: str) -> list[Example]:
+    """What retrieval draws from outside an evaluation: the demonstrations and the shipped
+    instruction items of the domain (for the café, 30 + 100 pairs)."""
+    return demonstration_pool(domain) + shipped_instructions(domain)

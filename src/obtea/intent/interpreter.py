@@ -23,7 +23,7 @@ from ..domain.model import Domain
 from ..logic import DNF, Formula, dnf, term_text, to_text
 from .backends import Backend
 from .checker import Problem, check_goal
-from .dataset import Example, demonstration_pool
+from .dataset import Example, demonstration_pool, retrieval_pool
 from .feedback import Blacklists, feedback_message
 from .grammar import goal_grammar
 from .grounding import candidate_objects
@@ -129,10 +129,11 @@ def interpret(
     """Interpret ``instruction`` as a goal over ``domain`` with up to ``max_feedback`` rounds.
 
     ``pool`` holds the demonstrations to choose from (default: the ones shipped for the
-    domain); ``difficulty`` picks the paper's per-difficulty fixed demonstrations.
+    domain, and for retrieval also its shipped instruction items); ``difficulty`` picks the
+    paper's per-difficulty fixed demonstrations.
     """
     if pool is None:
-        pool = demonstration_pool(domain.name)
+        pool = retrieval_pool(domain.name) if retrieve else demonstration_pool(domain.name)
     demonstrations = choose_demonstrations(instruction, pool, shots, retrieve, difficulty)
     if len(demonstrations) < shots:
         log.info("only %d demonstrations available for %d shots", len(demonstrations), shots)
