@@ -9,6 +9,20 @@ from __future__ import annotations
 import re
 
 
+_ATOM = re.compile(r"^([\w\-]+)\((.*)\)$")
+
+
+def _patterns(needle: str) -> list[re.Pattern]:
+    """The needle as a whole word; an atom ``P(a,b)`` also in PDDL form ``(P a b)``."""
+    patterns = [re.compile(rf"(?<![\w?\-]){re.escape(needle)}(?![\w\-])", re.IGNORECASE)]
+    atom = _ATOM.match(needle)
+    if atom:
+        parts = [atom.group(1)] + [a.strip() for a in atom.group(2).split(",") if a.strip()]
+        body = r"\s+".join(re.escape(p) for p in parts)
+        patterns.append(re.compile(rf"\(\s*{body}\s*\)", re.IGNORECASE))
+    return patterns
+
+
 class SourceLocator:
     """Line lookup in one source text; ``where(*needles)`` gives ``"file:line"`` or ``"file"``."""
 
@@ -23,10 +37,10 @@ class SourceLocator:
         for needle in needles:
             if not needle:
                 continue
-            pattern = re.compile(rf"(?<![\w?\-]){re.escape(needle)}(?![\w\-])", re.IGNORECASE)
-            match = pattern.search(self._text, after)
-            if match:
-                return self.line_at(match.start())
+            for pattern in _patterns(needle):
+                match = pattern.search(self._text, after)
+                if match:
+                    return self.line_at(match.start())
         return None
 
     def offset_of_line(self, line: int) -> int:

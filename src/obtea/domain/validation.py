@@ -123,7 +123,7 @@ class _Checker:
                     self.fail(
                         f"{where}: the conditional effect depends on {lit.atom.predicate}, which "
                         "actions change; only static predicates and (in)equalities can be "
-                        "flattened at grounding time", lit.atom.predicate, after_line=line)
+                        "flattened at grounding time", str(lit.atom), lit.atom.predicate, after_line=line)
             for atom in (*forall.add, *forall.delete):
                 self.check_template(atom, inner, f"{where}: forall effect {atom}", line)
             for left, right in forall.distinct:

@@ -65,6 +65,8 @@ def solve_with_fast_downward(task: Task, goal: Formula | Condition | None = None
         raise ValueError(f"via must be 'driver' or 'unified-planning', not {via!r}")
     if not isinstance(goal, frozenset):
         terms = task.goal_terms(goal)
+        if not terms:  # the goal is unsatisfiable
+            return FastDownwardResult("UNSOLVABLE_PROVEN", None, [])
         if len(terms) > 1:
             results = [solve_with_fast_downward(task, term, via=via, timeout=timeout) for term in terms]
             solved = [r for r in results if r.cost is not None]

@@ -41,6 +41,12 @@ from ..model import (
 from ..syntax import parse_atom
 from ..validation import validate_domain
 
+# The construct that needs a requirement, to find the line of a missing-requirement error.
+_REQUIREMENT_CONSTRUCTS = {
+    ":disjunctive-preconditions": "or", ":negative-preconditions": "not", ":equality": "=",
+    ":conditional-effects": "when", ":universal-preconditions": "forall",
+    ":existential-preconditions": "exists", ":typing": "-", ":action-costs": "total-cost",
+}
 _MUTEX_COMMENT = re.compile(r";+\s*@?mutex:?\s+(.*)$", re.IGNORECASE | re.MULTILINE)
 
 
@@ -129,7 +135,8 @@ def _parse(parser_class: Any, text: str, source: str, requirements: set | None =
         if type(err).__module__.startswith("pddl"):
             message = str(err)
             at = SourceLocator(source, text)
-            needles = re.findall(r"'([^']+)'", message) + re.findall(r":[a-z\-]+", message)
+            needles = re.findall(r"'([^']+)'", message)
+            needles += [_REQUIREMENT_CONSTRUCTS.get(r, r) for r in re.findall(r":[a-z\-]+", message)]
             raise DomainError(f"{at.where(*needles)}: {_explain(message)}") from None
         raise
     finally:

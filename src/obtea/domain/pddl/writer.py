@@ -21,10 +21,10 @@ from ...logic import And, Atom, Formula, Not, Or, nnf
 from ...strips import Condition, Task
 
 _VALID = re.compile(r"^[A-Za-z][-_A-Za-z0-9]*$")
-_RESERVED = {
+_RESERVED = {  # words the pddl package and Fast Downward do not accept as names
     "and", "or", "not", "imply", "forall", "exists", "when", "either", "object", "define",
-    "domain", "problem", "increase", "decrease", "assign", "total-cost", "number", "at", "over",
-    "start", "end", "all", "preference", "minimize", "maximize",
+    "domain", "problem", "increase", "decrease", "assign", "scale-up", "scale-down", "oneof",
+    "total-cost", "number", "minimize", "maximize",
 }
 
 
@@ -192,7 +192,7 @@ def _formula_text(formula: Formula, atom_text) -> str:
         return f"({word} {' '.join(text(part) for part in node.operands)})"
 
     body = text(formula)
-    return body if body.startswith("(and") else f"(and {body})"
+    return body if body.startswith(("(and", "(or")) else f"(and {body})"
 
 
 def _has_or(formula: Formula) -> bool:
