@@ -109,3 +109,12 @@ def test_normalize():
     assert normalize("Bring 2 coffees to the 3rd Table, number four!") == \
         ["bring", "2", "coffee", "to", "the", "3", "table", "4"]
     assert normalize("bar2") == ["bar", "2"]
+
+
+def test_pddl_style_lower_case_hyphenated_names():
+    names = ["red-cup", "table_2", "robot1", "blue_block"] + [f"spare{i}" for i in range(8)]
+    domain = Domain("pddl", {"object": None}, {name: "object" for name in names},
+                    {"at": Predicate("at", (Parameter("x"), Parameter("y")))})
+    assert candidate_objects("bring the red cup to table 2", domain) == ["red-cup", "table_2"]
+    assert candidate_objects("move robot 1 next to the blue block", domain) == ["robot1", "blue_block"]
+    assert candidate_objects("the cups", domain) == ["red-cup"]
