@@ -16,6 +16,7 @@ shared.
 from __future__ import annotations
 
 import atexit
+import ctypes
 import logging
 import threading
 from functools import lru_cache
@@ -37,6 +38,7 @@ DEFAULT_MAX_TOKENS = 96
 
 _models: dict[tuple[str, int, int], tuple[Any, threading.Lock]] = {}
 _models_lock = threading.Lock()
+_native_log_callbacks: list[Any] = []
 
 
 @atexit.register
@@ -53,7 +55,21 @@ def _llama_module():
         import llama_cpp
     except ImportError as err:
         raise BackendError(f"the embedded backend needs llama-cpp-python ({err}); {INSTALL_HINT}") from None
+    _route_native_log(llama_cpp)
     return llama_cpp
+
+
+@lru_cache(maxsize=1)
+def _route_native_log(llama_cpp) -> None:
+    """Send llama.cpp's own messages to this module's logger (debug level) instead of stderr,
+    where some of them appear even with ``verbose=False``."""
+
+    @llama_cpp.llama_log_callback
+    def forward(level: int, text: bytes, user_data: ctypes.c_void_p) -> None:
+        log.debug("llama.cpp: %s", text.decode("utf-8", errors="replace").rstrip())
+
+    _native_log_callbacks.append(forward)  # ctypes keeps no reference of its own
+    llama_cpp.llama_log_set(forward, ctypes.c_void_p(0))
 
 
 def default_model_path() -> Path:
