@@ -135,10 +135,6 @@ class ActionSchema:
         args = [binding.get(arg.strip(), arg.strip()) for arg in rest.rstrip(")").split(",") if arg.strip()]
         return f"{family}({','.join(args)})"
 
-    def signature(self) -> str:
-        params = ", ".join(str(p) for p in self.parameters)
-        return f"{self.name}({params})"
-
 
 @dataclass(frozen=True)
 class MutexDeclaration:
@@ -234,7 +230,3 @@ class Domain:
         """Predicates some action changes (the ones a goal is about)."""
         static = set(self.static_predicates())
         return [name for name in self.predicates if name not in static]
-
-    def action_families(self) -> list[str]:
-        """The distinct names ground actions are printed with, in schema order."""
-        return list(dict.fromkeys(schema.family for schema in self.actions))
