@@ -133,3 +133,9 @@ def test_cafe_task_validates_its_goal_and_cost_set():
     assert len(paper.actions) == 1426
     with pytest.raises(DomainError, match="unknown café cost set"):
         cafe_task("random")
+
+
+def test_a_static_goal_atom_that_holds_is_true_initially():
+    task = cafe_task(goal="MadeAt(Coffee,CoffeeStation) & Active_AC")
+    assert task.atoms.id("MadeAt(Coffee,CoffeeStation)") in task.init
+    assert task.atoms.id("MadeAt(Coffee,Bar)") is None

@@ -16,7 +16,7 @@ from ..errors import DomainError
 from ..logic import Formula
 from ..strips import Action, AtomTable, Task
 from .costs import paper_cost_action_lists
-from .grounding import ground, resolve_goal
+from .grounding import ground, resolve_goal, true_static_goal_atoms
 from .model import Domain
 from .native import parse_native
 
@@ -57,12 +57,15 @@ def cafe_task(
     """
     if costs not in COST_SETS:
         raise DomainError(f"unknown café cost set {costs!r}; choose one of {', '.join(COST_SETS)}")
-    formula = resolve_goal(load_cafe_domain(), goal) if goal is not None else None
+    domain = load_cafe_domain()
+    formula = resolve_goal(domain, goal) if goal is not None else None
     if costs == "paper":
         task = paper_cost_tasks(seed=seed, lists=1, multiple_num=multiple_num)[0]
     else:
         task = _copy_task(_human_task(), list(_human_task().actions))
     task.goal = formula
+    if formula is not None:  # goal atoms of static predicates that hold, hold forever
+        task.init = task.init | {task.atoms.intern(name) for name in true_static_goal_atoms(domain, formula)}
     return task
 
 

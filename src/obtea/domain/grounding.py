@@ -117,6 +117,13 @@ def resolve_goal(domain: Domain, goal: str | Formula | None) -> Formula | None:
     return formula
 
 
+def true_static_goal_atoms(domain: Domain, formula: Formula) -> list[str]:
+    """The goal's atoms of static predicates that hold initially (so always)."""
+    static = set(domain.static_predicates())
+    facts = {str(Atom.from_text(text)) for text in domain.init}
+    return [str(atom) for atom in atoms(formula) if atom.predicate in static and str(atom) in facts]
+
+
 class _Grounder:
     """One grounding run: the atom table, the static facts and their index."""
 
