@@ -50,7 +50,7 @@ def test_bench_cafe_json_rows(capsys):
 
 def test_bench_cafe_paper_costs_table(capsys):
     out = run(capsys, "cafe", "--lists", "1", "--goals", "1", "--difficulty", "easy", "--jobs", "1")
-    assert "café, paper costs, 1 action list(s)" in out
+    assert "café, paper costs (seed 1, 1 action list, 1-6 copies per action class)" in out
     assert "| easy " in out and "1×1" in out
 
 

@@ -52,10 +52,19 @@ class CafeSetting:
             raise ObteaError(f"unknown cost setting {self.costs!r}; expected {' or '.join(COST_SETTINGS)}")
         if self.lists < 1:
             raise ObteaError(f"--lists must be at least 1 (got {self.lists})")
+        if self.copies < 0:
+            raise ObteaError(f"--copies must be 0 or more (got {self.copies})")
 
     @property
     def list_count(self) -> int:
         return self.lists if self.costs == "paper" else 1
+
+    def describe(self) -> str:
+        if self.costs == "human":
+            return "human-experience costs, 1 action list"
+        lists = f"{self.lists} action list{'s' if self.lists != 1 else ''}"
+        copies = f"1-{self.copies + 1} copies per action class" if self.copies else "no copies"
+        return f"paper costs (seed {self.seed}, {lists}, {copies})"
 
     def key(self) -> tuple:
         if self.costs == "human":

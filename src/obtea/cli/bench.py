@@ -72,6 +72,9 @@ def _add_cafe_options(parser: argparse.ArgumentParser) -> None:
                         help="action lists of the paper setting (default 10)")
     parser.add_argument("--seed", type=int, default=cafe_bench.PAPER_SEED,
                         help="seed of the paper setting's costs and copies (default 1)")
+    parser.add_argument("--copies", type=int, default=cafe_bench.PAPER_COPIES, metavar="N",
+                        help="paper setting: up to N extra copies of each action class "
+                             "(default 5; 0 = one copy of each action)")
     parser.add_argument("--difficulty", choices=DIFFICULTIES, action="append",
                         help="only these difficulties (repeatable; default all)")
     parser.add_argument("--goals", type=int, metavar="N",
@@ -99,7 +102,7 @@ def _register_cafe(benches: argparse._SubParsersAction) -> None:
 
 
 def _cafe_setting(args: argparse.Namespace) -> cafe_bench.CafeSetting:
-    return cafe_bench.CafeSetting(costs=args.costs, lists=args.lists, seed=args.seed)
+    return cafe_bench.CafeSetting(costs=args.costs, lists=args.lists, seed=args.seed, copies=args.copies)
 
 
 def _cafe_examples(args: argparse.Namespace):
@@ -113,8 +116,7 @@ def _handle_cafe(args: argparse.Namespace) -> int:
     examples = _cafe_examples(args)
     rows = _run(args, cafe_bench.cafe_jobs(setting, examples), len(examples) * setting.list_count, "café")
     summary = cafe_bench.summarize(rows)
-    _emit(args, summary, cafe_bench.table,
-          f"café, {setting.costs} costs, {setting.list_count} action list(s)")
+    _emit(args, summary, cafe_bench.table, f"café, {setting.describe()}")
     return 0
 
 
@@ -181,7 +183,7 @@ def _handle_compaction(args: argparse.Namespace) -> int:
     jobs = compaction_bench.compaction_jobs(setting, examples, args.max_depth)
     rows = _run(args, jobs, len(examples) * setting.list_count, "compaction")
     summary = compaction_bench.summarize(rows)
-    title = f"café, {setting.costs} costs, {setting.list_count} list(s)"
+    title = f"café, {setting.describe()}"
     if args.plot:
         plots.compaction_plot(summary, args.plot, f"Compaction depth: {title}")
     _emit(args, summary, compaction_bench.table, title)
