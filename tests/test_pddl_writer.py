@@ -5,12 +5,15 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from obtea.domain import ground, load_domain
 from obtea.domain.pddl import parse_pddl, task_to_pddl, write_pddl
 from obtea.errors import DomainError
 from obtea.logic import parse_goal
 from obtea.strips import Action, AtomTable, Task
+from random_tasks import random_task
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples" / "pddl"
 
@@ -72,3 +75,28 @@ def test_a_disjunctive_goal_declares_its_requirement():
     task = Task(table, [Action("a", [], [0], [], 1)], frozenset(), parse_goal("p | q"))
     domain_text, problem_text, _ = task_to_pddl(task)
     assert ":disjunctive-preconditions" in domain_text and "(:goal (or (p) (q)))" in problem_text
+
+
+def statically_simplified(task: Task) -> tuple[dict, set]:
+    """What grounding the written PDDL must give: the task's actions with preconditions on
+    atoms no action changes evaluated against init (0-ary atoms are their own predicates)."""
+    changed = {a for action in task.actions for a in action.add | action.delete}
+    expected = {}
+    for action in task.actions:
+        static = [lit for lit in action.pre if lit >> 1 not in changed]
+        if all(((lit >> 1) in task.init) != bool(lit & 1) for lit in static):
+            pre, add, delete, cost = signature(task, action)
+            kept = frozenset(task.atoms.literal_text(lit) for lit in action.pre if lit >> 1 in changed)
+            expected[action.name] = (kept, add, delete, cost)
+    return expected, {task.atoms.name(a) for a in task.init if a in changed}
+
+
+@settings(max_examples=30, deadline=None)
+@given(seed=st.integers(0, 10**6))
+def test_random_ground_tasks_survive_the_round_trip(seed):
+    task = random_task(seed)
+    again, names = round_trip(task)
+    expected, init = statically_simplified(task)
+    got = {names.task_action(a.name): signature(again, a) for a in again.actions}
+    assert got == expected
+    assert {again.atoms.name(a) for a in again.init} >= init

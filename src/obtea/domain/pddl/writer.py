@@ -76,7 +76,7 @@ def task_to_pddl(
     ``goal`` is a formula, a condition (frozenset of signed literals) or None for the task's
     goal.
     """
-    formula = _goal_formula(task, goal)
+    formula = nnf(_goal_formula(task, goal))
     domain_name = _Namer("d")(None, name or task.name or "obtea")
     predicates = _Namer("p")
     objects = _Namer("o")
@@ -181,7 +181,7 @@ def _goal_formula(task: Task, goal: Formula | Condition | None) -> Formula:
 
 
 def _formula_text(formula: Formula, atom_text) -> str:
-    formula = nnf(formula)
+    """PDDL text of a formula in negation normal form."""
 
     def text(node: Formula) -> str:
         if isinstance(node, Atom):
