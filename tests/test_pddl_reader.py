@@ -121,3 +121,10 @@ def test_errors_leave_the_traceback_limit_alone():
     with pytest.raises(DomainError):
         parse_pddl("(define (domain", None, "bad.pddl")
     assert getattr(sys, "tracebacklimit", None) == before
+
+
+def test_a_problem_given_as_the_domain_is_named_as_such():
+    with pytest.raises(DomainError, match="p.pddl: this is a PDDL problem file, where a domain file was expected"):
+        parse_pddl(PROBLEM, None, "p.pddl")
+    with pytest.raises(DomainError, match="d.pddl: this is a PDDL domain file, where a problem file was expected"):
+        parse_pddl(DOMAIN, DOMAIN, "lights.pddl", "d.pddl")

@@ -125,6 +125,12 @@ def _parse(parser_class: Any, text: str, source: str, requirements: set | None =
             goal_parser._extended_requirements = _extend_domain_requirements(set(requirements))
         return parser(text)
     except UnexpectedInput as err:
+        kinds = {"DomainParser": "domain", "ProblemParser": "problem"}
+        expected = kinds.get(parser_class.__name__)
+        found = re.match(r"\s*(?:;[^\n]*\n\s*)*\(\s*define\s*\(\s*(domain|problem)\b", text, re.IGNORECASE)
+        if expected and found and found.group(1).lower() != expected:
+            raise DomainError(f"{source}: this is a PDDL {found.group(1).lower()} file, where a {expected} "
+                              "file was expected (--domain DOMAIN.pddl --problem PROBLEM.pddl)") from None
         raise DomainError(f"{source}:{err.line}:{err.column}: PDDL syntax error: {_syntax_message(err, text)}") from None
     except (LarkError, ValueError, AssertionError) as err:  # semantic checks of the pddl package
         message = str(err) or type(err).__name__
