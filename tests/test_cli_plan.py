@@ -86,3 +86,15 @@ def test_help_lists_the_subcommands(capsys) -> None:
     out = capsys.readouterr().out
     for command in ("plan", "run", "interpret", "export", "domain", "ground", "bench"):
         assert command in out
+
+
+def test_a_closed_pipe_ends_quietly() -> None:
+    import subprocess
+    import sys
+
+    command = [sys.executable, "-m", "obtea.cli.main", "plan", "--problem", EXAMPLE]
+    proc = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    proc.stdout.readline()
+    proc.stdout.close()  # the reader goes away, like `| head -1`
+    err = proc.stderr.read().decode()
+    assert proc.wait() == 0 and "Traceback" not in err
