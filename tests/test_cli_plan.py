@@ -92,7 +92,9 @@ def test_a_closed_pipe_ends_quietly() -> None:
     import subprocess
     import sys
 
-    command = [sys.executable, "-m", "obtea.cli.main", "plan", "--problem", EXAMPLE]
+    # the baseline's café tree prints ~200 kB, more than a pipe holds
+    command = [sys.executable, "-m", "obtea.cli.main", "plan", "--domain", "cafe", "--goal", "On_Water_Table1",
+               "--algorithm", "bt-expansion"]
     proc = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     proc.stdout.readline()
     proc.stdout.close()  # the reader goes away, like `| head -1`
