@@ -148,3 +148,14 @@ def test_setting_keys_and_labels():
     assert Setting(5, retrieve=True).label == "5-shot retrieved, grammar, narrowed"
     assert Setting(0, grammar=False).label == "0-shot, no grammar"
     assert Setting(1, narrow=False).label == "1-shot, grammar, all objects"
+
+
+def test_mixed_fixed_demonstrations_ignore_the_item_difficulty():
+    assert Setting(5, mixed=True).key.endswith(",mixed=1") and Setting(5).key.endswith("feedback=5")
+    assert Setting(5, mixed=True).label == "5-shot mixed, grammar, narrowed"
+    hard = items()[2]
+    backend = ScriptedBackend(["On_Water_Table1 & ~Active_AC", "On_Water_Table1 & ~Active_AC"])
+    evaluate([hard], CAFE, backend, [Setting(1, grammar=False), Setting(1, grammar=False, mixed=True)])
+    per_difficulty, mixed = (messages[0]["content"] for messages, _ in backend.calls)
+    assert "Instruction: Please bring a sandwich or some bread to table three" in per_difficulty
+    assert "Instruction: Could you bring a banana over to the reading nook?" in mixed

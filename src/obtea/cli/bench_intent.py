@@ -43,6 +43,9 @@ def register(benches: argparse._SubParsersAction) -> None:
     parser.add_argument("--feedback", default=",".join(map(str, DEFAULT_LEVELS)), metavar="LIST",
                         help="feedback levels f reported as GA-fF/IA-fF (default 0,1,5); the "
                              "interpreter runs up to the largest")
+    parser.add_argument("--mixed", action="store_true",
+                        help="fixed demonstrations alternate easy, medium, hard (as obtea interpret "
+                             "does) instead of being those of the item's difficulty (the paper's)")
     parser.add_argument("--runs", type=int, default=1, metavar="N",
                         help="repetitions of every setting, averaged (default 1: the embedded model "
                              "is deterministic; the paper used 5 with a sampling model)")
@@ -82,7 +85,8 @@ def settings_from_args(args: argparse.Namespace) -> tuple[list[Setting], list[in
     levels = sorted(_int_list(args.feedback, "--feedback"))
     settings = [
         Setting(k, retrieve=args.retrieve and k > 0, grammar=not args.no_grammar,
-                narrow=not args.no_narrow, max_feedback=levels[-1])
+                narrow=not args.no_narrow, max_feedback=levels[-1],
+                mixed=args.mixed and not args.retrieve and k > 0)
         for k in shots
     ]
     return settings, levels

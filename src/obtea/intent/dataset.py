@@ -28,8 +28,8 @@ class DatasetError(ObteaError):
 class Example:
     """One instruction with its goal formula (text), from a named file.
 
-    ``id`` is ``<difficulty>-<n>`` with ``n`` counted from 1 in file order, so a result line
-    names the item unambiguously.
+    ``id`` is ``<difficulty>-<n>`` with ``n`` counted from 1 in file order (``demo-easy-1`` for
+    the shipped demonstrations), so a result line names the item unambiguously.
     """
 
     id: str
@@ -38,8 +38,8 @@ class Example:
     goal: str
 
 
-def parse_examples(text: str, difficulty: str, source: str = "<text>") -> list[Example]:
-    """Read the blocks of one instruction/goal file.
+def parse_examples(text: str, difficulty: str, source: str = "<text>", prefix: str = "") -> list[Example]:
+    """Read the blocks of one instruction/goal file; ids are ``<prefix><difficulty>-<n>``.
 
     Surrounding quotes of an instruction (the easy and medium files quote them) are removed;
     the words stay as written.
@@ -50,12 +50,12 @@ def parse_examples(text: str, difficulty: str, source: str = "<text>") -> list[E
         if raw.strip():
             block.append((number, raw.strip()))
         elif block:
-            examples.append(_example(block, difficulty, len(examples) + 1, source))
+            examples.append(_example(block, difficulty, f"{prefix}{difficulty}-{len(examples) + 1}", source))
             block = []
     return examples
 
 
-def _example(block: list[tuple[int, str]], difficulty: str, index: int, source: str) -> Example:
+def _example(block: list[tuple[int, str]], difficulty: str, id: str, source: str) -> Example:
     first_line, first = block[0]
     if len(block) != 2 or not first.startswith("Instruction:") or not block[1][1].startswith("Goal:"):
         raise DatasetError(
@@ -65,7 +65,7 @@ def _example(block: list[tuple[int, str]], difficulty: str, index: int, source: 
     goal = block[1][1][len("Goal:"):].strip()
     if not instruction or not goal:
         raise DatasetError(f"{source}:{first_line}: empty instruction or goal")
-    return Example(f"{difficulty}-{index}", difficulty, instruction, goal)
+    return Example(id, difficulty, instruction, goal)
 
 
 def _unquote(text: str) -> str:
@@ -119,7 +119,7 @@ def demonstration_pool(domain: str) -> list[Example]:
         name = f"demonstrations_{difficulty}.txt"
         text = _package_file(domain, name)
         if text is not None:
-            pool.extend(parse_examples(text, difficulty, f"{domain}/{name}"))
+            pool.extend(parse_examples(text, difficulty, f"{domain}/{name}", prefix="demo-"))
     return pool
 
 

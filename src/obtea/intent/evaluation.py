@@ -45,17 +45,20 @@ class Setting:
     grammar: bool = True
     narrow: bool = True
     max_feedback: int = 5
+    mixed: bool = False  # fixed demonstrations alternate difficulties (as on the command line)
 
     @property
     def key(self) -> str:
         """A stable text key, used to match results when resuming."""
-        return (f"shots={self.shots},retrieve={int(self.retrieve)},grammar={int(self.grammar)},"
-                f"narrow={int(self.narrow)},feedback={self.max_feedback}")
+        key = (f"shots={self.shots},retrieve={int(self.retrieve)},grammar={int(self.grammar)},"
+               f"narrow={int(self.narrow)},feedback={self.max_feedback}")
+        return key + (",mixed=1" if self.mixed else "")
 
     @property
     def label(self) -> str:
         """How a table names the setting: ``5-shot retrieved, grammar, narrowed``."""
-        parts = [f"{self.shots}-shot" + (" retrieved" if self.retrieve and self.shots else "")]
+        kind = " retrieved" if self.retrieve else " mixed" if self.mixed else ""
+        parts = [f"{self.shots}-shot" + (kind if self.shots else "")]
         if self.grammar:
             parts.append("grammar" + (", narrowed" if self.narrow else ", all objects"))
         else:
@@ -129,7 +132,7 @@ def evaluate_item(
     result = interpret(
         item.instruction, domain, backend, shots=setting.shots, retrieve=setting.retrieve,
         grammar=setting.grammar, narrow_objects=setting.narrow, max_feedback=setting.max_feedback,
-        pool=pool, difficulty=None if setting.retrieve else item.difficulty,
+        pool=pool, difficulty=None if setting.retrieve or setting.mixed else item.difficulty,
     )
     seconds = time.perf_counter() - started
     goal = result.goal
