@@ -43,11 +43,12 @@ def compaction_plot(summary: Sequence[dict[str, Any]], path: str | Path, title: 
         if points:
             axis.plot([d for d, _ in points], [t for _, t in points], marker="o", markersize=3,
                       label=difficulty, linestyle="--" if difficulty == "all" else "-")
+    axis.set_yscale("log")  # easy goals tick two orders of magnitude less than hard ones
     axis.set_xlabel("maximum compaction depth")
     axis.set_ylabel("condition node ticks (literals per visit)")
     axis.set_xticks(range(0, 20, 2))
     axis.set_title(title)
-    axis.grid(alpha=0.3)
+    axis.grid(alpha=0.3, which="both")
     axis.legend()
     _save(figure, path)
     plt.close(figure)
