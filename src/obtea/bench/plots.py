@@ -72,5 +72,6 @@ def scaling_plot(summary: Sequence[dict[str, Any]], path: str | Path, title: str
         axis.grid(alpha=0.3, which="both")
         axis.legend()
     figure.suptitle(title)
+    figure.subplots_adjust(wspace=0.35)
     _save(figure, path)
     plt.close(figure)
