@@ -252,7 +252,8 @@ def _problem(draws: _Draws, seed: int, index: int) -> RandomProblem:
     rng, case = draws.rng, draws.case
     start = draws.random_state()
     state = set(list(start))  # the reference deep-copies the start state, which rebuilds it so
-    states = [state]
+    seen = {frozenset(state)}  # the states visited so far (membership only: order is not drawn)
+    goal = state
     task_object = rng.randint(0, case.objects - 1)
     state_figure = 0
     schemas: list[Schema] = []
@@ -261,26 +262,29 @@ def _problem(draws: _Draws, seed: int, index: int) -> RandomProblem:
         schemas.append(Schema(len(schemas) + 1, frozenset(pre), frozenset(add),
                               frozenset(delete), cost, tuple(valid)))
 
+    def visit(visited: set, valid: set) -> bool:
+        """Count a state the generator reaches; True when it is new."""
+        nonlocal state_figure
+        key = frozenset(visited)
+        if key in seen:
+            return False
+        seen.add(key)
+        state_figure += len(valid)
+        return True
+
     for _ in range(MAIN_PATH_LENGTH):
         pre, add, delete, valid = draws.schema(state, task_object)
         add_schema(pre, add, delete, valid, rng.randint(0, 100))
         state = (state | add) - delete
-        if state not in states:
-            states.append(state)
-            state_figure += len(valid)
-    goal = states[-1]
+        if visit(state, valid):
+            goal = state  # the goal is the last new state of the main path
 
     for _ in range(case.extra_action_predicates):
         state = draws.random_state()
         pre, add, delete, valid = draws.schema(state, None)
         add_schema(pre, add, delete, valid, rng.randint(0, 100))
-        if state not in states:
-            states.append(state)
-            state_figure += len(valid)
-        state = (state | add) - delete
-        if state not in states:
-            states.append(state)
-            state_figure += len(valid)
+        visit(state, valid)
+        visit((state | add) - delete, valid)
 
     copies: list[Copy] = []
     if case.max_copies:
