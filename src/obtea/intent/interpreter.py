@@ -32,7 +32,7 @@ from .retrieval import TfidfRetriever
 
 log = logging.getLogger(__name__)
 
-DEFAULT_SHOTS = 5
+DEFAULT_SHOTS = 1  # measured: with the embedded model 1 fixed demonstration beats 5 (which it copies)
 DEFAULT_MAX_FEEDBACK = 5
 
 
