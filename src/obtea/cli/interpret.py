@@ -31,7 +31,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
             "Exit code 1 when no valid goal came out.\n\n"
             "examples:\n"
             '  obtea interpret "Could you bring me a coffee at table one?"\n'
-            '  obtea interpret "Turn on the AC" --shots 1 --no-grammar --json\n'
+            '  obtea interpret "Turn on the AC" --retrieve --shots 5 --json\n'
             '  obtea interpret "Bring water to table 2" --backend openai --base-url http://localhost:8080/v1'
         ),
     )
