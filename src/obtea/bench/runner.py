@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import json
 import logging
+import multiprocessing
 import os
 from collections.abc import Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
@@ -143,9 +144,17 @@ def run_jobs(
     return [row for key in order for row in rows_by_key.get(key, [])]
 
 
+def _pool_context():
+    """Forked workers where the platform has them: they inherit the parent's string-hash seed,
+    so anything ordered by a set of strings comes out in the same order in every worker."""
+    if "fork" in multiprocessing.get_all_start_methods():
+        return multiprocessing.get_context("fork")
+    return None
+
+
 def _run_pool(jobs: Iterator[Job], workers: int, finish) -> None:
     """Keep ``2 * workers`` jobs in flight; finish them as they complete."""
-    with ProcessPoolExecutor(max_workers=workers) as pool:
+    with ProcessPoolExecutor(max_workers=workers, mp_context=_pool_context()) as pool:
         in_flight: dict[Future, Job] = {}
         try:
             for job in jobs:
