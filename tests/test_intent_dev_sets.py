@@ -4,29 +4,27 @@ matches the goal's structure, and no dev instruction borrows the test sentences'
 from __future__ import annotations
 
 import re
-from pathlib import Path
-
 import pytest
 
-from obtea.domain import ground, load_domain, validate_goal
+from obtea.cli.bench_intent import evaluation_set
+from obtea.domain import ground, validate_goal
 from obtea.domain.cafe import load_cafe_domain
 from obtea.intent.dataset import (
     DIFFICULTIES, DatasetError, cafe_dev_instructions, cafe_instructions, parse_examples, read_instruction_folder,
 )
 from obtea.logic import atoms, parse_goal
 
-KITCHEN = Path(__file__).resolve().parent.parent / "examples" / "pddl" / "kitchen"
 CAFE = load_cafe_domain()
 TAGS = {"indirect", "synonym", "polite", "negation", "either-or", "neither-nor", "shared-argument",
         "three-part", "number-word"}
 
 
 def kitchen_domain():
-    return load_domain(KITCHEN / "domain.pddl", KITCHEN / "p01.pddl")
+    return evaluation_set("pddl-dev")[0]
 
 
 def kitchen_items():
-    return read_instruction_folder(KITCHEN / "instructions", prefix="kitchen-")
+    return evaluation_set("pddl-dev")[1]
 
 
 def sets():

@@ -159,3 +159,35 @@ def test_mixed_fixed_demonstrations_ignore_the_item_difficulty():
     per_difficulty, mixed = (messages[0]["content"] for messages, _ in backend.calls)
     assert "Instruction: Please bring a sandwich or some bread to table three" in per_difficulty
     assert "Instruction: Could you bring a banana over to the reading nook?" in mixed
+
+
+def test_rows_report_median_and_mean_seconds_per_difficulty():
+    timed = [
+        ItemResult(**{**result(0, id=f"easy-{i}").__dict__, "seconds": s}) for i, s in enumerate([0.5, 1.0, 4.5])
+    ] + [ItemResult(**{**result(0, difficulty="hard", id="hard-1").__dict__, "seconds": 2.0})]
+    easy, hard, overall = summarize(timed, [SETTING])
+    assert (easy["seconds-median"], easy["seconds-mean"]) == (1.0, 2.0)
+    assert (hard["seconds-median"], overall["seconds-median"], overall["seconds-mean"]) == (2.0, 1.5, 2.0)
+    table = markdown_table([easy])
+    assert table.splitlines()[0].endswith("| s/item median | s/item mean |")
+    assert table.splitlines()[2].endswith("| 1.00 | 2.00 |")
+
+
+def test_results_record_their_demonstrations_and_old_lines_still_load():
+    line = result(0).to_json()
+    assert line["demonstrations"] == []
+    del line["demonstrations"]
+    assert ItemResult.from_json(line).demonstrations == ()
+    backend = ScriptedBackend(["Exists_Coffee"])
+    (scored,) = evaluate(items()[:1], CAFE, backend, [Setting(1, grammar=False)])
+    assert scored.demonstrations == ("demo-easy-1",)
+
+
+def test_a_recorded_result_for_other_words_is_redone(tmp_path):
+    path = tmp_path / "r.jsonl"
+    setting = Setting(0, grammar=False)
+    evaluate(items()[:1], CAFE, ScriptedBackend(["Active_AC"]), [setting], results_file=ResultsFile(path))
+    edited = [Example("easy-1", "easy", "Please brew some coffee.", "Exists_Coffee")]
+    backend = ScriptedBackend(["Exists_Coffee"])
+    (redone,) = evaluate(edited, CAFE, backend, [setting], results_file=ResultsFile(path))
+    assert redone.equivalent and redone.instruction == "Please brew some coffee." and not backend.answers

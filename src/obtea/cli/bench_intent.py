@@ -1,41 +1,60 @@
-"""``obtea bench intent``: goal-interpretation accuracy on the 100 café instructions.
+"""``obtea bench intent``: goal-interpretation accuracy on an instruction set.
 
 Registered by ``obtea bench`` (:mod:`obtea.cli.bench`) through :func:`register`. Prints the
-paper's table (GA after 0/1/5 feedback rounds, IA as logical equivalence, and the
-reference's lenient literal-inclusion IA) per difficulty, or ``{"rows": [...]}`` with
-``--json``.
+paper's table (GA after 0/1/5 feedback rounds, IA as logical equivalence, the reference's
+lenient literal-inclusion IA, seconds per item) per difficulty, or ``{"rows": [...]}`` with
+``--json``. ``--set`` chooses the items: ``test`` (the paper's 100 café instructions),
+``dev`` (the café development set), ``pddl-dev`` (the kitchen example's instructions) or a
+folder of instruction files for ``--domain``.
 """
 
 from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
 
 from tqdm import tqdm
 
+from ..domain import Domain, load_domain
 from ..domain.cafe import load_cafe_domain
 from ..errors import ObteaError
 from ..fileio import atomic_write_text
-from ..intent.dataset import DIFFICULTIES, cafe_instructions
+from ..intent.dataset import (
+    DIFFICULTIES, Example, cafe_dev_instructions, cafe_instructions, read_instruction_folder,
+)
 from ..intent.evaluation import DEFAULT_LEVELS, ResultsFile, Setting, evaluate, markdown_table, summarize
 from .common import add_command, print_json
-from .interpret import add_backend_arguments, add_prompt_arguments, backend_from_args
+from .interpret import add_backend_arguments, add_domain_arguments, add_prompt_arguments, backend_from_args
+
+SETS = ("test", "dev", "pddl-dev")
+#: The kitchen example of a source checkout (the pddl-dev set); not part of an installed package.
+KITCHEN = Path(__file__).resolve().parents[3] / "examples" / "pddl" / "kitchen"
 
 
 def register(benches: argparse._SubParsersAction) -> None:
     parser = add_command(
         benches, "intent", handle,
-        help="goal-interpretation accuracy (GA, IA) on the 100 café instructions",
+        help="goal-interpretation accuracy (GA, IA, latency) on the café test or development set",
         description=(
-            "Interpret the 100 café instructions and score the goals: GA-fF = grammatical within f\n"
+            "Interpret an instruction set and score the goals: GA-fF = grammatical within f\n"
             "feedback rounds; IA = logically equivalent to the ground truth after the last round;\n"
-            "the lenient IA is the reference's literal inclusion. Rows per difficulty and overall.\n\n"
+            "the lenient IA is the reference's literal inclusion; seconds per item, median and mean.\n"
+            "Rows per difficulty and overall. Demonstrations are chosen leave-one-goal-out: never\n"
+            "one whose goal is equivalent to the item's.\n\n"
             "examples:\n"
             "  obtea bench intent --shots 0,1,5 --jsonl intent.jsonl --transcript intent-transcript.jsonl\n"
+            "  obtea bench intent --set dev --shots 5 --retrieve\n"
             "  obtea bench intent --backend replay --transcript intent-transcript.jsonl --shots 5\n"
             "  obtea bench intent --shots 5 --retrieve --no-grammar --difficulty hard --limit 10"
         ),
     )
+    parser.add_argument("--set", default="test", metavar="NAME|DIR", dest="item_set",
+                        help="test: the paper's 100 café instructions (default); dev: the café "
+                             "development set (72); pddl-dev: the kitchen example's 20 (from a "
+                             "source checkout); or a folder of {easy,medium,hard}_instr_goal.txt "
+                             "for --domain")
+    add_domain_arguments(parser)
     add_backend_arguments(parser)
     add_prompt_arguments(parser, single=False)
     parser.add_argument("--shots", default="0,1,5", metavar="LIST",
@@ -79,6 +98,27 @@ def _difficulties(text: str) -> tuple[str, ...]:
     return chosen
 
 
+def evaluation_set(name: str, domain_spec: str = "cafe", problem: str | None = None) -> tuple[Domain, list[Example]]:
+    """The domain and items of ``--set``: a named set (which brings its domain), or a folder of
+    instruction files over ``domain_spec``."""
+    if name in SETS and (domain_spec != "cafe" or problem is not None):
+        raise ObteaError(f"--set {name} brings its own domain; --domain and --problem are for a folder set")
+    if name in ("test", "dev"):
+        return load_cafe_domain(), cafe_instructions() if name == "test" else cafe_dev_instructions()
+    if name == "pddl-dev":
+        if not KITCHEN.is_dir():
+            raise ObteaError(
+                "--set pddl-dev needs the source checkout's examples/pddl/kitchen; give its instructions "
+                "folder with --set DIR --domain domain.pddl --problem p01.pddl instead"
+            )
+        domain = load_domain(KITCHEN / "domain.pddl", KITCHEN / "p01.pddl")
+        return domain, read_instruction_folder(KITCHEN / "instructions", prefix="kitchen-")
+    folder = Path(name)
+    if not folder.is_dir():
+        raise ObteaError(f"--set takes {', '.join(SETS)} or a folder of instruction files, not {name!r}")
+    return load_domain(domain_spec, problem), read_instruction_folder(folder, prefix="custom-")
+
+
 def settings_from_args(args: argparse.Namespace) -> tuple[list[Setting], list[int]]:
     """The settings to run (one per shot count) and the feedback levels to report."""
     shots = _int_list(args.shots, "--shots")
@@ -98,13 +138,14 @@ def handle(args: argparse.Namespace) -> int:
         raise ObteaError("--runs must be at least 1")
     if args.limit is not None and args.limit < 1:
         raise ObteaError("--limit must be at least 1")
-    everything = cafe_instructions()
+    domain, everything = evaluation_set(args.item_set, args.domain, args.problem)
     chosen = _difficulties(args.difficulty)
     items = []
     for difficulty in chosen:
         group = [item for item in everything if item.difficulty == difficulty]
         items.extend(group[: args.limit] if args.limit else group)
-    domain = load_cafe_domain()
+    if not items:
+        raise ObteaError(f"--set {args.item_set} has no {'/'.join(chosen)} items")
     backend = backend_from_args(args)
     results_file = ResultsFile(args.jsonl) if args.jsonl else None
     with tqdm(total=len(settings) * args.runs * len(items), file=sys.stderr, unit="item",

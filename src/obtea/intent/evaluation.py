@@ -10,14 +10,22 @@ keeps the index ``t`` of the first grammatical answer (REFERENCE §5.5):
   occurs somewhere in the answer's DNF, whatever the ``&``/``|`` structure and extra literals.
 
 A table row is the mean over items of one difficulty (and over all items), averaged over
-runs (the mean of the per-run means). Results are one JSON object per item and run, written as
-they are produced, so an interrupted evaluation resumes where it stopped.
+runs (the mean of the per-run means), with the median and mean seconds per item. Results are
+one JSON object per item and run, written as they are produced, so an interrupted evaluation
+resumes where it stopped.
+
+**Leave-one-goal-out.** No item is ever interpreted with a demonstration whose goal is
+logically equivalent to the item's own goal (:func:`leave_goal_out`), whether the
+demonstrations are retrieved or fixed: a sentence asking for the same thing in other words
+would hand the model the answer. The demonstrations each result actually used are recorded, and
+:func:`evaluate_item` refuses a result that breaks the rule (:class:`ProtocolError`).
 """
 
 from __future__ import annotations
 
 import json
 import logging
+import statistics
 import time
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import asdict, dataclass
@@ -28,7 +36,7 @@ from ..errors import ObteaError
 from ..fileio import atomic_write_text
 from ..logic import Formula, dnf, equivalent, parse_goal, to_text
 from .backends import Backend
-from .dataset import DIFFICULTIES, Example, demonstration_pool
+from .dataset import DIFFICULTIES, Example, demonstration_pool, retrieval_pool
 from .interpreter import interpret
 
 log = logging.getLogger(__name__)
@@ -46,19 +54,22 @@ class Setting:
     narrow: bool = True
     max_feedback: int = 5
     mixed: bool = False  # fixed demonstrations alternate difficulties (as on the command line)
+    pipeline: str | None = None  # the interpreter's pipeline; None: its default
 
     @property
     def key(self) -> str:
         """A stable text key, used to match results when resuming."""
         key = (f"shots={self.shots},retrieve={int(self.retrieve)},grammar={int(self.grammar)},"
                f"narrow={int(self.narrow)},feedback={self.max_feedback}")
-        return key + (",mixed=1" if self.mixed else "")
+        key += ",mixed=1" if self.mixed else ""
+        return key + (f",pipeline={self.pipeline}" if self.pipeline else "")
 
     @property
     def label(self) -> str:
         """How a table names the setting: ``5-shot retrieved, grammar, narrowed``."""
         kind = " retrieved" if self.retrieve else " mixed" if self.mixed else ""
-        parts = [f"{self.shots}-shot" + (kind if self.shots else "")]
+        parts = [self.pipeline] if self.pipeline else []
+        parts.append(f"{self.shots}-shot" + (kind if self.shots else ""))
         if self.grammar:
             parts.append("grammar" + (", narrowed" if self.narrow else ", all objects"))
         else:
@@ -84,6 +95,7 @@ class ItemResult:
     literal_inclusion: bool
     backend: str = ""
     seconds: float = 0.0
+    demonstrations: tuple[str, ...] = ()
 
     def grammatical_at(self, feedback: int) -> bool:
         """GA-fF of this item: a grammatical answer within ``feedback`` feedback rounds."""
@@ -97,6 +109,7 @@ class ItemResult:
         data = asdict(self)
         data["answers"] = list(self.answers)
         data["errors"] = [list(e) for e in self.errors]
+        data["demonstrations"] = list(self.demonstrations)
         return data
 
     @classmethod
@@ -108,6 +121,7 @@ class ItemResult:
             goal=data["goal"], equivalent=bool(data["equivalent"]),
             literal_inclusion=bool(data["literal_inclusion"]), backend=data.get("backend", ""),
             seconds=float(data.get("seconds", 0.0)),
+            demonstrations=tuple(data.get("demonstrations", ())),
         )
 
 
@@ -118,6 +132,55 @@ def literal_inclusion(truth: Formula, answer: Formula) -> bool:
     return truth_literals <= answer_literals
 
 
+class ProtocolError(ObteaError):
+    """An evaluation broke leave-one-goal-out: a demonstration shares the item's goal."""
+
+
+class GoalOracle:
+    """Parses goal texts once and answers "are these two goals equivalent?" with a cache."""
+
+    def __init__(self, domain: Domain):
+        self._predicates = domain.predicate_names()
+        self._parsed: dict[str, Formula] = {}
+        self._equivalent: dict[tuple[str, str], bool] = {}
+
+    def formula(self, goal: str) -> Formula:
+        if goal not in self._parsed:
+            self._parsed[goal] = parse_goal(goal, self._predicates)
+        return self._parsed[goal]
+
+    def same_goal(self, left: str, right: str) -> bool:
+        key = (left, right) if left <= right else (right, left)
+        if key not in self._equivalent:
+            self._equivalent[key] = equivalent(self.formula(left), self.formula(right))
+        return self._equivalent[key]
+
+
+def _same_text(left: str, right: str) -> bool:
+    return " ".join(left.lower().split()) == " ".join(right.lower().split())
+
+
+def leave_goal_out(item: Example, candidates: Iterable[Example], oracle: GoalOracle) -> list[Example]:
+    """The candidates an item may see as demonstrations: never the item itself (same id or same
+    words) and never one whose goal is logically equivalent to the item's goal."""
+    return [
+        other for other in candidates
+        if other.id != item.id and not _same_text(other.instruction, item.instruction)
+        and not oracle.same_goal(other.goal, item.goal)
+    ]
+
+
+def check_protocol(item: Example, used: Sequence[Example], oracle: GoalOracle) -> None:
+    """Raise :class:`ProtocolError` when a demonstration used for ``item`` shares its goal."""
+    for other in used:
+        if other.id == item.id or _same_text(other.instruction, item.instruction) \
+                or oracle.same_goal(other.goal, item.goal):
+            raise ProtocolError(
+                f"leave-one-goal-out broken: item {item.id} ({item.goal}) was shown demonstration "
+                f"{other.id} ({other.goal})"
+            )
+
+
 def evaluate_item(
     item: Example,
     domain: Domain,
@@ -125,16 +188,25 @@ def evaluate_item(
     setting: Setting,
     pool: Sequence[Example],
     run: int = 0,
+    oracle: GoalOracle | None = None,
 ) -> ItemResult:
-    """Interpret one item and score it against its ground truth."""
-    truth = parse_goal(item.goal, domain.predicate_names())
+    """Interpret one item and score it against its ground truth.
+
+    ``pool`` is passed to the interpreter as the demonstrations it may use (see
+    :func:`demonstrations_for`); the demonstrations it did use are checked against the item's
+    goal and recorded.
+    """
+    oracle = oracle or GoalOracle(domain)
+    truth = oracle.formula(item.goal)
+    options = {"pipeline": setting.pipeline} if setting.pipeline else {}
     started = time.perf_counter()
     result = interpret(
         item.instruction, domain, backend, shots=setting.shots, retrieve=setting.retrieve,
         grammar=setting.grammar, narrow_objects=setting.narrow, max_feedback=setting.max_feedback,
-        pool=pool, difficulty=None if setting.retrieve or setting.mixed else item.difficulty,
+        pool=pool, difficulty=None if setting.retrieve or setting.mixed else item.difficulty, **options,
     )
     seconds = time.perf_counter() - started
+    check_protocol(item, result.demonstrations, oracle)
     goal = result.goal
     return ItemResult(
         setting=setting.key, run=run, id=item.id, difficulty=item.difficulty,
@@ -147,18 +219,25 @@ def evaluate_item(
         literal_inclusion=goal is not None and literal_inclusion(truth, goal),
         backend=getattr(backend, "name", type(backend).__name__),
         seconds=round(seconds, 3),
+        demonstrations=tuple(example.id for example in result.demonstrations),
     )
 
 
-def demonstrations_for(item: Example, items: Sequence[Example], domain: Domain, setting: Setting) -> list[Example]:
-    """The pool an item draws its demonstrations from.
+def demonstrations_for(
+    item: Example, items: Sequence[Example], domain: Domain, setting: Setting, oracle: GoalOracle | None = None,
+) -> list[Example]:
+    """The pool an item draws its demonstrations from, leave-one-goal-out.
 
-    Retrieval uses the *other* evaluation items (leave-one-out: never the item itself); fixed
-    demonstrations come from the pool shipped for the domain.
+    Retrieval draws from what the interpreter retrieves from outside an evaluation (the
+    domain's shipped demonstrations and instruction items) and the evaluation items; fixed
+    demonstrations come from the domain's shipped pool. Either way every example with the
+    item's goal (or its words) is removed (:func:`leave_goal_out`).
     """
     if setting.retrieve:
-        return [other for other in items if other.id != item.id]
-    return demonstration_pool(domain.name)
+        candidates = list({example.id: example for example in [*retrieval_pool(domain.name), *items]}.values())
+    else:
+        candidates = demonstration_pool(domain.name)
+    return leave_goal_out(item, candidates, oracle or GoalOracle(domain))
 
 
 class ResultsFile:
@@ -224,6 +303,7 @@ def evaluate(
     after each item (a progress bar).
     """
     pool_items = list(items if pool_items is None else pool_items)
+    oracle = GoalOracle(domain)
     done: dict[tuple[str, int, str], ItemResult] = {}
     if results_file is not None:
         results_file.check_backend(getattr(backend, "name", ""))
@@ -233,9 +313,12 @@ def evaluate(
         for run in range(runs):
             for item in items:
                 previous = done.get((setting.key, run, item.id))
+                if previous is not None and previous.instruction != item.instruction:
+                    log.warning("%s: the recorded result is for another instruction; redoing it", item.id)
+                    previous = None
                 if previous is None:
-                    pool = demonstrations_for(item, pool_items, domain, setting)
-                    previous = evaluate_item(item, domain, backend, setting, pool, run)
+                    pool = demonstrations_for(item, pool_items, domain, setting, oracle)
+                    previous = evaluate_item(item, domain, backend, setting, pool, run, oracle)
                     if results_file is not None:
                         results_file.append(previous)
                 collected.append(previous)
@@ -248,13 +331,23 @@ def _percent(values: list[bool]) -> float:
     return 100.0 * sum(values) / len(values) if values else 0.0
 
 
+def latency(results: Sequence[ItemResult]) -> dict[str, float]:
+    """Median and mean seconds per interpreted item (every feedback round included)."""
+    seconds = [r.seconds for r in results]
+    if not seconds:
+        return {"seconds-median": 0.0, "seconds-mean": 0.0}
+    return {"seconds-median": round(statistics.median(seconds), 3),
+            "seconds-mean": round(statistics.fmean(seconds), 3)}
+
+
 def summarize(
     results: Iterable[ItemResult],
     settings: Sequence[Setting],
     levels: Sequence[int] = DEFAULT_LEVELS,
 ) -> list[dict]:
     """Table rows: for each setting and difficulty (then ``all``), GA-fF and IA-fF for every
-    level f, and the lenient IA at the highest level, in percent."""
+    level f and the lenient IA at the highest level, in percent, and the median and mean
+    seconds per item."""
     results = list(results)
     top = max(levels)
     rows = []
@@ -282,19 +375,22 @@ def summarize(
             for level in levels:
                 row[f"IA-{level}F"] = mean_over_runs(lambda r, f=level: r.correct_at(f))
             row[f"IA-lenient-{top}F"] = mean_over_runs(lambda r: r.correct_at(top, lenient=True))
+            row.update(latency(chosen))
             rows.append(row)
     return rows
 
 
 def markdown_table(rows: Sequence[dict], levels: Sequence[int] = DEFAULT_LEVELS) -> str:
-    """The rows as the paper's table: GA after each feedback level, strict IA, lenient IA."""
+    """The rows as the paper's table: GA after each feedback level, strict IA, lenient IA, and
+    the seconds per item (median, mean)."""
     top = max(levels)
     headers = ["setting", "difficulty", "items", *(f"GA-{f}F" for f in levels),
-               f"IA-{top}F (equivalent)", f"IA-{top}F (literal inclusion)"]
+               f"IA-{top}F (equivalent)", f"IA-{top}F (literal inclusion)", "s/item median", "s/item mean"]
     lines = ["| " + " | ".join(headers) + " |", "|" + "|".join("---" for _ in headers) + "|"]
     for row in rows:
         cells = [row["label"], row["difficulty"], str(row["items"])]
         cells += [f"{row[f'GA-{f}F']:.1f}" for f in levels]
         cells += [f"{row[f'IA-{top}F']:.1f}", f"{row[f'IA-lenient-{top}F']:.1f}"]
+        cells += [f"{row['seconds-median']:.2f}", f"{row['seconds-mean']:.2f}"]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
