@@ -1,6 +1,6 @@
 """Shared pieces of the export tests: a hand-made café-like tree, random trees, and a
 BehaviorTree.CPP driver (via ``behaviortreepy``) that ticks an exported flat XML over a
-simulated world."""
+simulated world, and a checker of the TreeNodesModel rules."""
 
 from __future__ import annotations
 
@@ -96,24 +96,26 @@ class BtcppRun:
     steps: int = 0
 
 
-def run_flat_btcpp(xml_text: str, task: Task, reactive: bool, step_limit: int = 500) -> BtcppRun:
+def run_flat_btcpp(xml_text: str, task: Task, halt: bool, step_limit: int = 500) -> BtcppRun:
     """Load a flat BehaviorTree.CPP export with behaviortreepy and tick it over a simulated world.
 
     Every condition ID is a Python callback checking its atom (found through the leaf's
     ``name``); every action ID a stateful action that executes the ground action when its
-    preconditions hold (RUNNING) and fails otherwise. Without reactive controls the driver
-    halts the tree after each RUNNING tick, so each tick starts at the root, as in obtea.
+    preconditions hold (RUNNING) and fails otherwise: obtea's one-action-per-tick reference.
+    With ``halt`` (the plain form) the driver halts the tree after each RUNNING tick, so each
+    tick starts at the root; the contract form is ticked without halting.
     """
     import behaviortreepy as bt
 
     actions = {a.name: a for a in task.actions}
     root = ET.fromstring(xml_text)
-    model = {el.get("ID"): el.tag for el in root.find("TreeNodesModel")}
+    model = {el.get("ID"): el.tag for el in root.find("TreeNodesModel") if el.tag != "SubTree"}
     ground: dict[str, str] = {}
-    for element in root.find("BehaviorTree").iter():
-        node_id = element.get("ID") or (element.tag if element.tag in model else None)
-        if node_id is not None and node_id in model:
-            assert ground.setdefault(node_id, element.get("name")) == element.get("name")
+    for tree_element in root.findall("BehaviorTree"):
+        for element in tree_element.iter():
+            node_id = element.get("ID") if element.tag in ("Condition", "Action") else element.tag
+            if node_id in model:
+                assert ground.setdefault(node_id, element.get("name")) == element.get("name")
 
     run = BtcppRun("RUNNING")
     world = {"state": task.init}
@@ -152,35 +154,36 @@ def run_flat_btcpp(xml_text: str, task: Task, reactive: bool, step_limit: int = 
         if status != bt.NodeStatus.RUNNING:
             run.status = "SUCCESS" if status == bt.NodeStatus.SUCCESS else "FAILURE"
             break
-        if not reactive:
+        if halt:
             tree.halt_tree()
     return run
 
-
-# --- structural check of BehaviorTree.CPP XML -----------------------------------------------
 
 FORBIDDEN = set(" \t\n\r<>&\"'/\\:*?|.")
 RESERVED = {"name", "ID", "_autoremap", "_skipIf", "_failureIf", "_successIf", "_while",
             "_onSuccess", "_onFailure", "_onHalted", "_post"}
 CONTROLS = {"Fallback", "Sequence", "ReactiveFallback", "ReactiveSequence"}
 BUILTIN_LEAVES = {"AlwaysSuccess", "AlwaysFailure"}
+DECORATORS = {"Inverter", "ForceFailure", "KeepRunningUntilFailure"}
 
 
 def btcpp_problems(xml_text: str) -> list[str]:
     """What BehaviorTree.CPP or Groot2 would object to in an exported XML (empty when fine).
 
-    Checks the root element, one main tree with one child, known control tags, that every
-    leaf's ID is declared in the TreeNodesModel under the same kind with exactly the ports the
-    leaf uses, and BehaviorTree.CPP's rules for IDs and port names.
+    Checks the root element; one ``MainTree`` and every other ``<BehaviorTree>`` each with one
+    child, every ``<SubTree>`` referring to a tree that exists and is declared as a SubTree in
+    the ``TreeNodesModel`` (and every declared or written tree used); known control tags and
+    one child per decorator; that every leaf's ID is declared under the same kind with exactly
+    the ports the leaf uses; and BehaviorTree.CPP's rules for IDs and port names.
     """
     problems: list[str] = []
     root = ET.fromstring(xml_text)
     if root.tag != "root" or root.get("BTCPP_format") != "4" or root.get("main_tree_to_execute") != "MainTree":
         problems.append(f"bad root element {root.tag} {root.attrib}")
-    trees = root.findall("BehaviorTree")
+    trees = {t.get("ID"): t for t in root.findall("BehaviorTree")}
     models = root.findall("TreeNodesModel")
-    if len(trees) != 1 or trees[0].get("ID") != "MainTree" or len(trees[0]) != 1:
-        return problems + ["expected one BehaviorTree ID=MainTree with one child"]
+    if "MainTree" not in trees or len(trees) != len(root.findall("BehaviorTree")):
+        return problems + ["expected a BehaviorTree ID=MainTree and distinct tree IDs"]
     if len(models) != 1:
         return problems + ["expected exactly one TreeNodesModel"]
     declared: dict[str, tuple[str, set[str]]] = {}
@@ -192,28 +195,46 @@ def btcpp_problems(xml_text: str) -> list[str]:
             problems.append(f"model {element.get('ID')} declared twice")
         declared[element.get("ID")] = (element.tag, ports)
     used: set[str] = set()
-    for element in trees[0].iter():
-        tag = element.tag
-        if tag == "BehaviorTree" or tag in CONTROLS or tag in BUILTIN_LEAVES:
-            continue
-        if tag == "Inverter":
-            if len(element) != 1:
-                problems.append("Inverter must have one child")
-            continue
-        node_id = element.get("ID") if tag in ("Condition", "Action") else tag
-        kind = tag if tag in ("Condition", "Action") else (declared.get(tag, ("?",))[0])
-        if node_id not in declared:
-            problems.append(f"leaf {node_id!r} is not declared in TreeNodesModel")
-            continue
-        used.add(node_id)
-        model_kind, ports = declared[node_id]
-        if model_kind != kind:
-            problems.append(f"leaf {node_id!r} is a {kind} but declared as {model_kind}")
-        attributes = set(element.attrib) - {"ID", "name"}
-        if attributes != ports:
-            problems.append(f"leaf {node_id!r} uses ports {sorted(attributes)}, declared {sorted(ports)}")
-        if len(element):
-            problems.append(f"leaf {node_id!r} has children")
+    referenced: set[str] = set()
+    for tree_id, tree in trees.items():
+        if len(tree) != 1:
+            problems.append(f"BehaviorTree {tree_id} must have one child")
+        for element in tree.iter():
+            if element is tree or element.tag in CONTROLS or element.tag in BUILTIN_LEAVES:
+                continue
+            if element.tag in DECORATORS:
+                if len(element) != 1:
+                    problems.append(f"{element.tag} must have one child")
+                continue
+            if element.tag == "SubTree":
+                sub = element.get("ID")
+                referenced.add(sub)
+                used.add(sub)
+                if sub not in trees:
+                    problems.append(f"SubTree {sub!r} has no BehaviorTree")
+                if declared.get(sub, ("?",))[0] != "SubTree":
+                    problems.append(f"SubTree {sub!r} is not declared as a SubTree in TreeNodesModel")
+                if set(element.attrib) - {"ID", "name"} or len(element):
+                    problems.append(f"SubTree {sub!r} has ports or children")
+                continue
+            tag = element.tag
+            node_id = element.get("ID") if tag in ("Condition", "Action") else tag
+            kind = tag if tag in ("Condition", "Action") else (declared.get(tag, ("?",))[0])
+            if node_id not in declared:
+                problems.append(f"leaf {node_id!r} is not declared in TreeNodesModel")
+                continue
+            used.add(node_id)
+            model_kind, ports = declared[node_id]
+            if model_kind != kind:
+                problems.append(f"leaf {node_id!r} is a {kind} but declared as {model_kind}")
+            attributes = set(element.attrib) - {"ID", "name"}
+            if attributes != ports:
+                problems.append(f"leaf {node_id!r} uses ports {sorted(attributes)}, declared {sorted(ports)}")
+            if len(element):
+                problems.append(f"leaf {node_id!r} has children")
+    for tree_id in trees:
+        if tree_id != "MainTree" and tree_id not in referenced:
+            problems.append(f"BehaviorTree {tree_id!r} is never used")
     for node_id, (_kind, ports) in declared.items():
         if FORBIDDEN & set(node_id):
             problems.append(f"ID {node_id!r} has a forbidden character")

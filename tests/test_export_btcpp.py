@@ -18,13 +18,18 @@ from obtea.strips import Action, AtomTable, Task
 
 
 def leaves(xml_text: str) -> list[ET.Element]:
-    tree = ET.fromstring(xml_text).find("BehaviorTree")
-    return [e for e in tree.iter() if e.tag in ("Condition", "Action")]
+    """The leaves of the plain form, in every tree of the file."""
+    return [e for t in ET.fromstring(xml_text).findall("BehaviorTree") for e in t.iter() if e.tag in ("Condition", "Action")]
+
+
+def plain(tree, task, domain=None, **options) -> str:
+    """The plain form inlined into MainTree: the leaf naming without the contract's wrapping."""
+    return to_btcpp_xml(tree, task, domain, plain=True, subtrees=False, **options)
 
 
 def test_ports_form_declares_every_node_type_with_its_ports():
     task = coffee_task()
-    xml_text = to_btcpp_xml(coffee_tree(task), task)
+    xml_text = plain(coffee_tree(task), task)
     assert btcpp_problems(xml_text) == []
     on = next(e for e in leaves(xml_text) if e.get("name") == "On(Coffee,Table1)")
     assert on.attrib == {"ID": "On", "arg0": "Coffee", "arg1": "Table1", "name": "On(Coffee,Table1)"}
@@ -37,7 +42,7 @@ def test_ports_form_declares_every_node_type_with_its_ports():
 def test_conjunctions_become_sequences_and_negations_inverters():
     task = coffee_task()
     cond = Condition([task.parse_literal("HandEmpty"), task.parse_literal("~Exists(Coffee)")])
-    root = ET.fromstring(to_btcpp_xml(Fallback([cond]), task)).find("BehaviorTree")[0]
+    root = ET.fromstring(plain(Fallback([cond]), task)).find("BehaviorTree")[0]
     conjunction = root[0]
     assert conjunction.tag == "Sequence" and conjunction.get("name") == "HandEmpty & ~Exists(Coffee)"
     assert [child.tag for child in conjunction] == ["Condition", "Inverter"]
@@ -55,7 +60,7 @@ def test_port_names_come_from_the_domain():
         },
         actions=[ActionSchema("PutDown", (Parameter("obj"), Parameter("name")))],
     )
-    xml_text = to_btcpp_xml(coffee_tree(task), task, domain)
+    xml_text = plain(coffee_tree(task), task, domain)
     assert btcpp_problems(xml_text) == []
     by_name = {e.get("name"): e.attrib for e in leaves(xml_text)}
     assert by_name["On(Coffee,Table1)"] == {"ID": "On", "obj": "Coffee", "place": "Table1", "name": "On(Coffee,Table1)"}
@@ -90,7 +95,7 @@ def awkward_tree(task: Task):
 @pytest.mark.parametrize("flat", [False, True])
 def test_awkward_names_are_made_valid_and_distinct(flat):
     task = awkward_task()
-    xml_text = to_btcpp_xml(awkward_tree(task), task, flat=flat)
+    xml_text = plain(awkward_tree(task), task, flat=flat)
     assert btcpp_problems(xml_text) == []
     ids = {e.get("name"): e.get("ID") for e in leaves(xml_text)}
     assert ids["Sequence(a)"] != "Sequence" and ids["Sequence"] != "Sequence"  # built-in IDs
@@ -112,18 +117,45 @@ def test_awkward_names_are_made_valid_and_distinct(flat):
         assert len(on_ids) == 2, "On/2 and On/1 need different node types"
 
 
-def test_reactive_form_uses_reactive_controls_and_compact_leaves():
+def test_contract_form_guards_the_goal_and_keeps_actions_running():
     task = coffee_task()
-    xml_text = to_btcpp_xml(coffee_tree(task), task, reactive=True)
+    xml_text = to_btcpp_xml(coffee_tree(task), task, subtrees=False)
     assert btcpp_problems(xml_text) == []
-    tags = {e.tag for e in ET.fromstring(xml_text).find("BehaviorTree").iter()}
-    assert {"ReactiveFallback", "ReactiveSequence"} <= tags
-    assert not {"Fallback", "Condition", "Action"} & tags
+    main = ET.fromstring(xml_text).find("BehaviorTree")
+    guard = main[0]
+    assert guard.tag == "ReactiveFallback" and [c.tag for c in guard] == ["ReactiveFallback", "ForceFailure"]
+    assert [c.get("name") for c in guard[0]] == ["On(Coffee,Table1)", "On(Tea,Table1)"]  # the goal's DNF
+    tags = [e.tag for e in main.iter()]
+    assert {"ReactiveFallback", "ReactiveSequence"} <= set(tags)
+    assert not {"Fallback", "Condition", "Action"} & set(tags)
+    actions = [e for e in main.iter() if e.get("name") in {a.name for a in task.actions}]
+    parents = {child: parent for parent in main.iter() for child in parent}
+    assert actions and all(parents[a].tag == "KeepRunningUntilFailure" for a in actions)
+
+
+def test_one_subtree_per_dnf_alternative():
+    from obtea.logic import parse_goal
+    from obtea.planning import plan
+
+    task = coffee_task()
+    result = plan(task, parse_goal("On(Coffee,Table1) | On(Tea,Table1)"))
+    task.goal = parse_goal("On(Coffee,Table1) | On(Tea,Table1)")
+    for plain_form in (False, True):
+        xml_text = to_btcpp_xml(result.tree, task, plain=plain_form)
+        assert btcpp_problems(xml_text) == []
+        root = ET.fromstring(xml_text)
+        trees = [t.get("ID") for t in root.findall("BehaviorTree")]
+        assert trees == ["MainTree", *([] if plain_form else ["Goal"]), "Alternative1", "Alternative2"]
+        references = {e.get("ID"): e.get("name") for e in root.find("BehaviorTree").iter("SubTree")}
+        assert references["Alternative1"] in {"On(Coffee,Table1)", "On(Tea,Table1)"}
+        assert {references["Alternative1"], references["Alternative2"]} == {"On(Coffee,Table1)", "On(Tea,Table1)"}
+        model = {e.get("ID") for e in root.find("TreeNodesModel") if e.tag == "SubTree"}
+        assert model == set(trees) - {"MainTree"}
 
 
 def test_empty_composites_and_conditions_become_builtin_leaves():
     task = coffee_task()
-    xml_text = to_btcpp_xml(Sequence([Fallback([]), Sequence([]), Condition([])]), task)
+    xml_text = plain(Sequence([Fallback([]), Sequence([]), Condition([])]), task)
     tags = [e.tag for e in ET.fromstring(xml_text).find("BehaviorTree")[0]]
     assert tags == ["AlwaysFailure", "AlwaysSuccess", "AlwaysSuccess"]
 
@@ -133,42 +165,49 @@ def test_empty_composites_and_conditions_become_builtin_leaves():
 pytest.importorskip("behaviortreepy")
 
 
-@pytest.mark.parametrize("reactive", [False, True])
-def test_btcpp_runs_the_coffee_tree_like_obtea(reactive):
+@pytest.mark.parametrize("plain_form", [False, True])
+def test_btcpp_runs_the_coffee_tree_like_obtea(plain_form):
     task = coffee_task()
     tree = coffee_tree(task)
     expected = execute(tree, task.init)
     assert expected.reached
-    run = run_flat_btcpp(to_btcpp_xml(tree, task, flat=True, reactive=reactive), task, reactive)
+    run = run_flat_btcpp(to_btcpp_xml(tree, task, flat=True, plain=plain_form), task, halt=plain_form)
     assert run.status == "SUCCESS"
     assert run.actions == expected.metrics.actions
     assert run.cost == expected.metrics.cost
-    assert run.condition_leaf_ticks == expected.metrics.literal_checks
     assert run.steps == expected.metrics.steps
+    if plain_form:  # the contract's goal guard checks the goal once more per tick
+        assert run.condition_leaf_ticks == expected.metrics.literal_checks
 
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(data=st.data(), reactive=st.booleans())
-def test_btcpp_agrees_with_obtea_on_random_trees(data, reactive):
+@given(data=st.data(), plain_form=st.booleans())
+def test_btcpp_agrees_with_obtea_on_random_trees(data, plain_form):
+    """Without a goal there is no guard: both forms tick exactly as obtea's runtime."""
     task = data.draw(random_tasks())
     tree = data.draw(random_trees(task))
     expected = execute(tree, task.init, step_limit=30)
-    run = run_flat_btcpp(to_btcpp_xml(tree, task, flat=True, reactive=reactive), task, reactive, step_limit=30)
+    xml_text = to_btcpp_xml(tree, task, flat=True, plain=plain_form)
+    run = run_flat_btcpp(xml_text, task, halt=plain_form, step_limit=30)
     assert run.actions == expected.metrics.actions
     assert run.condition_leaf_ticks == expected.metrics.literal_checks
     assert run.status == expected.status.name
 
 
-@pytest.mark.parametrize("reactive", [False, True])
-def test_btcpp_runs_planned_trees_like_obtea(reactive):
+@pytest.mark.parametrize("plain_form", [False, True])
+def test_btcpp_runs_planned_trees_like_obtea(plain_form):
     cases = 0
     for task, tree, state in planned_trees(range(25)):
-        expected = execute(tree, state, step_limit=50)
         start = Task(task.atoms, task.actions, state, task.goal)
-        xml_text = to_btcpp_xml(tree, start, flat=True, reactive=reactive)
-        run = run_flat_btcpp(xml_text, start, reactive, step_limit=50)
+        if not plain_form:  # the goal guard, in obtea's terms: the goal, else the tree but never its SUCCESS
+            goal = [Condition(term) for term in start.goal_terms()]
+            tree = Fallback([*goal, Sequence([tree, Fallback([])])])
+        expected = execute(tree, state, step_limit=50)
+        xml_text = to_btcpp_xml(tree, start, flat=True, plain=plain_form)
+        run = run_flat_btcpp(xml_text, start, halt=plain_form, step_limit=50)
         assert (run.status, run.actions, run.cost) == (expected.status.name, expected.metrics.actions, expected.metrics.cost)
-        assert run.condition_leaf_ticks == expected.metrics.literal_checks
+        if plain_form:
+            assert run.condition_leaf_ticks == expected.metrics.literal_checks
         assert btcpp_problems(to_btcpp_xml(tree, task)) == []
         cases += 1
     assert cases >= 40
@@ -176,7 +215,7 @@ def test_btcpp_runs_planned_trees_like_obtea(reactive):
 
 def test_the_structural_check_catches_undeclared_ids_and_port_mismatches():
     task = coffee_task()
-    good = to_btcpp_xml(coffee_tree(task), task)
+    good = plain(coffee_tree(task), task)
     root = ET.fromstring(good)
     model = root.find("TreeNodesModel")
     model.remove(next(e for e in model if e.get("ID") == "MakeCoffee"))

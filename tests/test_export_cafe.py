@@ -34,11 +34,12 @@ def test_cafe_trees_run_the_same_in_btcpp_and_py_trees(goal, domain):
 
     xml_text = to_btcpp_xml(result.tree, task, domain)
     assert btcpp_problems(xml_text) == []
-    for reactive in (False, True):
-        flat = to_btcpp_xml(result.tree, task, domain, flat=True, reactive=reactive)
-        got = run_flat_btcpp(flat, task, reactive)
+    for plain in (False, True):
+        flat = to_btcpp_xml(result.tree, task, domain, flat=True, plain=plain)
+        got = run_flat_btcpp(flat, task, halt=plain)
         assert (got.status, got.actions, got.cost) == ("SUCCESS", result.plan, result.cost)
-        assert got.condition_leaf_ticks == expected.metrics.literal_checks
+        if plain:  # the contract's goal guard checks the goal once more per tick
+            assert got.condition_leaf_ticks == expected.metrics.literal_checks
 
     tree, world = build_tree(result.tree, task)
     assert run(tree, world).metrics == expected.metrics  # actions, cost, condition ticks, checks
@@ -57,13 +58,13 @@ def test_paper_protocol_copy_indices(domain):
     """Ground actions named ``MoveTo(Bar)0`` keep the index in ``name``, not in the node type."""
     task = cafe_task(costs="paper", multiple_num=2, seed=3, goal="On(Coffee,Table1)")
     result = plan(task)
-    xml_text = to_btcpp_xml(result.tree, task, domain)
+    xml_text = to_btcpp_xml(result.tree, task, domain, plain=True, subtrees=False)
     assert btcpp_problems(xml_text) == []
     actions = list(ET.fromstring(xml_text).find("BehaviorTree").iter("Action"))
     assert actions and all(e.get("name")[-1].isdigit() for e in actions)
     assert all("(" not in e.get("ID") and e.get("ID")[-1] != ")" for e in actions)
     flat = to_btcpp_xml(result.tree, task, domain, flat=True)
-    assert run_flat_btcpp(flat, task, reactive=False).actions == result.plan
+    assert run_flat_btcpp(flat, task, halt=False).actions == result.plan
 
 
 def test_labels_give_port_names_only_where_the_family_agrees():
@@ -79,10 +80,28 @@ def test_labels_give_port_names_only_where_the_family_agrees():
     )
     names = ["Turn(AC,On)", "PutDown(Anything,Anywhere)0", "MoveTo(Bar)"]
     task = Task(AtomTable(["A"]), [Action(n, [], [0], []) for n in names], frozenset())
-    xml_text = to_btcpp_xml(Sequence([ActionNode(a) for a in task.actions]), task, labelled)
+    xml_text = to_btcpp_xml(Sequence([ActionNode(a) for a in task.actions]), task, labelled, plain=True)
     leaves = [e.attrib for e in ET.fromstring(xml_text).find("BehaviorTree").iter("Action")]
     assert leaves == [
         {"ID": "Turn", "arg0": "AC", "arg1": "On", "name": "Turn(AC,On)"},
         {"ID": "PutDown", "o": "Anything", "p": "Anywhere", "name": "PutDown(Anything,Anywhere)0"},
         {"ID": "MoveTo", "x": "Bar", "name": "MoveTo(Bar)"},
     ]
+
+
+def test_cafe_hard_goals_export_one_subtree_per_alternative(domain):
+    """Every hard goal of the dataset: one SubTree per reachable DNF term, valid TreeNodesModel."""
+    hard = [g for g in cafe_goal_texts()[-30:] if "|" in g]
+    assert len(hard) >= 5
+    for goal in hard:
+        task = cafe_task(goal=goal)
+        result = plan(task)
+        reachable = sorted((s for s in result.subgoals if s.cost is not None), key=lambda s: s.cost)
+        xml_text = to_btcpp_xml(result.tree, task, domain)
+        assert btcpp_problems(xml_text) == []
+        root = ET.fromstring(xml_text)
+        references = [e for e in root.find("BehaviorTree").iter("SubTree") if e.get("ID").startswith("Alternative")]
+        if reachable[0].cost == 0:  # the goal holds initially: the tree is that condition
+            continue
+        assert len(references) == len(reachable), goal
+        assert [e.get("name") for e in references] == [" & ".join(task.condition_text(s.term)) for s in reachable]

@@ -75,7 +75,9 @@ def test_cli_plans_and_writes_btcpp_xml(tmp_path, capsys):
     assert capsys.readouterr().out.startswith(f"wrote {out} (btcpp, ")
     xml_text = out.read_text(encoding="utf-8")
     assert btcpp_problems(xml_text) == []
-    names = {e.get("name") for e in ET.fromstring(xml_text).iter("Action")}
+    root = ET.fromstring(xml_text)
+    action_ids = {e.get("ID") for e in root.find("TreeNodesModel").iter("Action")}
+    names = {e.get("name") for t in root.findall("BehaviorTree") for e in t.iter() if e.tag in action_ids}
     task = coffee_task()
     assert set(plan(task, parse_goal("On(Coffee,Table1)")).plan) <= names
 
@@ -107,8 +109,14 @@ def test_cli_converts_a_saved_tree(tmp_path, capsys):
     assert got.metrics.actions == execute(coffee_tree(task), task.init).metrics.actions
 
 
-def test_cli_reactive_flag(tmp_path):
+def test_cli_plain_and_flat_flags(tmp_path):
     out = tmp_path / "tree.xml"
-    obtea_export("--problem", COFFEE, "--format", "btcpp-flat", "--reactive", "--out", str(out))
-    tags = {e.tag for e in ET.parse(out).getroot().find("BehaviorTree").iter()}
-    assert "ReactiveFallback" in tags and "Fallback" not in tags
+    obtea_export("--problem", COFFEE, "--format", "btcpp-flat", "--out", str(out))
+    root = ET.parse(out).getroot()
+    tags = {e.tag for t in root.findall("BehaviorTree") for e in t.iter()}
+    assert {"ReactiveFallback", "KeepRunningUntilFailure", "SubTree"} <= tags and "Fallback" not in tags
+    obtea_export("--problem", COFFEE, "--format", "btcpp-flat", "--plain", "--flat", "--out", str(out))
+    root = ET.parse(out).getroot()
+    assert len(root.findall("BehaviorTree")) == 1
+    tags = {e.tag for e in root.find("BehaviorTree").iter()}
+    assert "Fallback" in tags and not {"ReactiveFallback", "KeepRunningUntilFailure", "SubTree"} & tags

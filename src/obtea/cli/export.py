@@ -36,9 +36,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="export this saved tree (.json or .txt, over the same task) instead of planning")
     parser.add_argument("--format", choices=list(FORMATS), help="output format (default: from the extension of --out)")
     parser.add_argument("--out", metavar="PATH", required=True, help="output file, or - for standard output")
-    parser.add_argument("--reactive", action="store_true",
-                        help="BehaviorTree.CPP: write ReactiveFallback/ReactiveSequence, which re-check "
-                             "conditions while an action is RUNNING")
+    parser.add_argument("--plain", action="store_true",
+                        help="BehaviorTree.CPP: obtea's one-action-per-tick form (plain Fallback/Sequence, "
+                             "no goal guard) for a driver that halts the tree after every RUNNING tick")
+    parser.add_argument("--flat", action="store_true",
+                        help="BehaviorTree.CPP: one inlined MainTree, without a SubTree per DNF alternative")
 
 
 def handle(args: argparse.Namespace) -> int:
@@ -51,9 +53,9 @@ def handle(args: argparse.Namespace) -> int:
     tree = read_tree(args.tree, task) if args.tree else run_planner(task, args).tree
     domain = getattr(args, "domain_model", None)
     if args.out == "-":
-        data = export_tree(tree, task, name, domain, reactive=args.reactive)
+        data = export_tree(tree, task, name, domain, plain=args.plain, subtrees=not args.flat)
         sys.stdout.write(data if isinstance(data, str) else data.decode("utf-8"))
         return 0
-    write_tree(tree, task, args.out, name, domain, reactive=args.reactive)
+    write_tree(tree, task, args.out, name, domain, plain=args.plain, subtrees=not args.flat)
     print(f"wrote {args.out} ({name}, {tree_size(tree).nodes} nodes)")
     return 0

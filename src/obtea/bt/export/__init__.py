@@ -38,7 +38,8 @@ class ExportOptions:
     """What some formats need besides the tree and the task."""
 
     domain: Domain | None = None
-    reactive: bool = False
+    plain: bool = False
+    subtrees: bool = True
 
 
 @dataclass(frozen=True)
@@ -66,9 +67,10 @@ FORMATS: dict[str, Format] = {
     f.name: f
     for f in (
         Format("btcpp", (".xml",), False, "BehaviorTree.CPP v4 XML with ports (Groot2)",
-               lambda tree, task, o: to_btcpp_xml(tree, task, o.domain, reactive=o.reactive)),
+               lambda tree, task, o: to_btcpp_xml(tree, task, o.domain, plain=o.plain, subtrees=o.subtrees)),
         Format("btcpp-flat", (), False, "BehaviorTree.CPP v4 XML, one node type per ground name",
-               lambda tree, task, o: to_btcpp_xml(tree, task, o.domain, flat=True, reactive=o.reactive)),
+               lambda tree, task, o: to_btcpp_xml(tree, task, o.domain, flat=True, plain=o.plain,
+                                                  subtrees=o.subtrees)),
         Format("pytrees", (".py",), False, "runnable Python script with a live py_trees tree", _pytrees),
         Format("dot", (".dot", ".gv"), False, "Graphviz DOT", lambda tree, task, _o: to_dot(tree, task)),
         Format("svg", (".svg",), False, "SVG picture (Graphviz dot)",
@@ -107,10 +109,19 @@ def format_for_path(path: str | Path) -> str:
 
 
 def export_tree(
-    tree: Node, task: Task, format: str, domain: Domain | None = None, *, reactive: bool = False
+    tree: Node,
+    task: Task,
+    format: str,
+    domain: Domain | None = None,
+    *,
+    plain: bool = False,
+    subtrees: bool = True,
 ) -> str | bytes:
-    """The tree in ``format``: text for text formats, bytes for ``png``."""
-    return get_format(format).write(tree, task, ExportOptions(domain, reactive))
+    """The tree in ``format``: text for text formats, bytes for ``png``.
+
+    ``plain`` and ``subtrees`` shape the BehaviorTree.CPP forms (see :func:`to_btcpp_xml`).
+    """
+    return get_format(format).write(tree, task, ExportOptions(domain, plain, subtrees))
 
 
 def write_tree(
@@ -120,15 +131,17 @@ def write_tree(
     format: str | None = None,
     domain: Domain | None = None,
     *,
-    reactive: bool = False,
+    plain: bool = False,
+    subtrees: bool = True,
 ) -> str:
     """Write the tree to ``path`` atomically; the format follows the extension unless given.
 
-    ``domain`` names the ports of the BehaviorTree.CPP forms; ``reactive`` writes their
-    Fallback/Sequence as ReactiveFallback/ReactiveSequence. Returns the format's name.
+    ``domain`` names the ports of the BehaviorTree.CPP forms; ``plain`` writes them with
+    obtea's one-action-per-tick semantics instead of the execution contract, and
+    ``subtrees=False`` without one sub-tree per DNF alternative. Returns the format's name.
     """
     name = format or format_for_path(path)
-    data = export_tree(tree, task, name, domain, reactive=reactive)
+    data = export_tree(tree, task, name, domain, plain=plain, subtrees=subtrees)
     atomic_write_bytes(path, data if isinstance(data, bytes) else data.encode("utf-8"))
     return name
 

@@ -1,29 +1,41 @@
 """BehaviorTree.CPP v4 XML, the format Groot2 opens and a C++ robot program loads.
 
-Two forms:
+Leaf naming, two forms:
 
 * **ports** (the default): one node type per predicate and per action schema, whose
-  arguments are input ports —
-  ``<Condition ID="On" obj="Coffee" place="Table1" name="On(Coffee,Table1)"/>`` — with port
-  names taken from the domain's parameter names (``arg0, arg1, ...`` without a domain);
+  arguments are input ports — ``<On obj="Coffee" place="Table1" name="On(Coffee,Table1)"/>``
+  — with port names taken from the domain's parameter names (``arg0, arg1, ...`` without a
+  domain);
 * **flat**: one node type per ground atom and per ground action, without ports —
-  ``<Condition ID="On_Coffee_Table1" name="On(Coffee,Table1)"/>`` — for quick loading with
-  simple callbacks (the Python binding ``behaviortreepy`` registers exactly such nodes).
+  ``<On_Coffee_Table1 name="On(Coffee,Table1)"/>`` — for quick loading with simple callbacks.
 
-Either way a ``<TreeNodesModel>`` declares every custom node type with its ports, which is
-how Groot2 and BehaviorTree.CPP's XML checker learn them. A conjunction condition becomes a
-``Sequence`` of one-literal conditions, a negative literal an ``Inverter`` around the
-positive condition, so each literal is one leaf and the leaves ticked equal obtea's
-``literal_checks``.
+Either way a ``<TreeNodesModel>`` declares every custom node type with its ports and every
+sub-tree, which is how Groot2 and BehaviorTree.CPP's XML checker learn them. A conjunction
+condition becomes a ``Sequence`` of one-literal conditions, a negative literal an
+``Inverter`` around the positive condition, so each literal is one leaf.
 
-Control nodes: obtea's memory-less Fallback and Sequence are written as ``Fallback`` and
-``Sequence``; ticked from the root on every tick (a driver halts the tree between ticks, as
-obtea's runtime does) they behave exactly like obtea's. With ``reactive=True`` they are
-written as ``ReactiveFallback`` / ``ReactiveSequence``, which re-check every condition on
-each tick by themselves while an action keeps RUNNING — what a robot whose actions take
-several ticks needs. BehaviorTree.CPP 4 rejects explicit ``<Condition ID=...>`` tags directly
-under a ``ReactiveSequence`` ("Unknown node type: Condition"), so the reactive form writes
-leaves in the equivalent compact form ``<On obj="Coffee" .../>``.
+Ticking, two forms:
+
+* **contract** (the default; docs/EXPORTS.md "Execution contract"): ticked in an ordinary
+  ``tickOnce()`` / ``tickWhileRunning()`` loop, the tree returns SUCCESS only when the goal
+  holds, RUNNING while it makes progress and FAILURE when no branch applies. The root is a
+  *goal guard* ``ReactiveFallback(SubTree Goal, ForceFailure(plan))``; obtea's memory-less
+  Fallback / Sequence are ``ReactiveFallback`` / ``ReactiveSequence``, which re-check the
+  conditions on every tick and halt a running action whose branch no longer applies; and
+  every action sits in a ``KeepRunningUntilFailure``, so a finished action (SUCCESS) makes
+  the tree re-decide from the root on the next tick — obtea's "an action ends the tick" —
+  while an action still RUNNING is ticked on, not restarted. BehaviorTree.CPP 4 rejects
+  explicit ``<Condition ID=...>`` / ``<Action ID=...>`` tags directly under a
+  ``ReactiveSequence`` ("Unknown node type: Condition"), so this form writes leaves in the
+  compact form ``<On obj="Coffee" .../>``.
+* **plain**: ``Fallback`` / ``Sequence`` and explicit ``<Condition ID=...>`` /
+  ``<Action ID=...>`` leaves with no guard: obtea's one-action-per-tick reference semantics
+  (DESIGN §6) for a driver that halts the tree after every RUNNING tick.
+
+Structure: a planned tree's DNF alternatives (the sub-goal trees under the root fallback)
+each become a ``<BehaviorTree>`` referenced by ``<SubTree ID="Alternative1" .../>``, and the
+goal guard's condition is the ``Goal`` sub-tree, so Groot2 opens the main tree with the
+alternatives folded. ``subtrees=False`` inlines everything into ``MainTree``.
 """
 
 from __future__ import annotations
@@ -154,21 +166,90 @@ def _port_names(parameters: list[str | None], arity: int) -> tuple[str, ...]:
     return tuple(names)
 
 
+#: The sub-tree holding the goal guard's condition.
+GOAL_TREE = "Goal"
+#: Prefix of the sub-trees of the DNF alternatives: ``Alternative1``, ``Alternative2``, ...
+ALTERNATIVE_TREE = "Alternative"
+
+
 def to_btcpp_xml(
-    tree: Node, task: Task, domain: Domain | None = None, *, flat: bool = False, reactive: bool = False
+    tree: Node,
+    task: Task,
+    domain: Domain | None = None,
+    *,
+    flat: bool = False,
+    plain: bool = False,
+    subtrees: bool = True,
 ) -> str:
-    """The BehaviorTree.CPP v4 XML of ``tree`` (see the module docstring for the forms)."""
+    """The BehaviorTree.CPP v4 XML of ``tree`` (see the module docstring for the forms).
+
+    ``flat`` names node types after ground names (no ports); ``plain`` writes obtea's
+    reference semantics instead of the execution contract; ``subtrees=False`` writes one
+    inlined ``MainTree``. The contract's goal guard needs ``task.goal``; without a goal the
+    plan is written unguarded.
+    """
     types = _NodeTypes(domain, flat)
+    writer = _Writer(task, types, reactive=not plain)
     root = ET.Element("root", {"BTCPP_format": "4", "main_tree_to_execute": MAIN_TREE})
     main = ET.SubElement(root, "BehaviorTree", {"ID": MAIN_TREE})
-    _Writer(task, types, reactive).write(tree, main)
+    declared_trees: list[str] = []
+
+    def subtree(parent: ET.Element, node_id: str, name: str) -> ET.Element:
+        """A ``<SubTree>`` reference under ``parent`` and the ``<BehaviorTree>`` it opens."""
+        node_id = unique(node_id, types.taken)
+        ET.SubElement(parent, "SubTree", {"ID": node_id, "name": name})
+        declared_trees.append(node_id)
+        return ET.SubElement(root, "BehaviorTree", {"ID": node_id})
+
+    parent = main
+    if not plain and task.goal is not None:
+        terms = task.goal_terms()
+        guard = ET.SubElement(main, "ReactiveFallback", {"name": "goal guard"})
+        goal = Fallback([Condition(term) for term in terms])
+        goal_name = " | ".join(" & ".join(task.condition_text(term)) for term in terms) or "true"
+        writer.write(goal, subtree(guard, GOAL_TREE, goal_name) if subtrees else guard)
+        parent = ET.SubElement(guard, "ForceFailure", {"name": "no success without the goal"})
+    alternatives = _alternatives(tree) if subtrees else None
+    if alternatives is None:
+        writer.write(tree, parent)
+    else:
+        if len(alternatives) > 1:
+            parent = ET.SubElement(parent, "ReactiveFallback" if writer.reactive else "Fallback",
+                                   {"name": "alternatives"})
+        for number, (term, node) in enumerate(alternatives, 1):
+            name = " & ".join(task.condition_text(term.literals)) or "true"
+            writer.write(node, subtree(parent, f"{ALTERNATIVE_TREE}{number}", name))
     model = ET.SubElement(root, "TreeNodesModel")
     for node_type in types.all():
         declared = ET.SubElement(model, node_type.kind, {"ID": node_type.id})
         for port in node_type.ports:
             ET.SubElement(declared, "input_port", {"name": port, "type": "std::string"})
+    for node_id in declared_trees:
+        ET.SubElement(model, "SubTree", {"ID": node_id})
     ET.indent(root)
     return ET.tostring(root, encoding="unicode", xml_declaration=True) + "\n"
+
+
+def _alternatives(tree: Node) -> list[tuple[Condition, Node]] | None:
+    """A planned tree's DNF alternatives: (sub-goal condition, sub-goal tree), in tick order.
+
+    The planner puts one sub-goal tree per reachable DNF term under the root fallback (a lone
+    term is the root itself); a sub-goal tree is ``Fallback(Condition(term), ...)``, or the
+    bare condition when the term holds initially. ``None`` for trees of another shape.
+    """
+    def lead(node: Node) -> Condition | None:
+        if isinstance(node, Condition):
+            return node
+        if isinstance(node, Fallback) and node.children and isinstance(node.children[0], Condition):
+            return node.children[0]
+        return None
+
+    if isinstance(tree, Fallback) and len(tree.children) > 1:
+        leads = [lead(child) for child in tree.children]
+        if all(leads) and not isinstance(tree.children[0], Condition):
+            return list(zip(leads, tree.children))  # type: ignore[arg-type]
+    single = lead(tree)
+    return None if single is None or isinstance(tree, Condition) else [(single, tree)]
 
 
 class _Writer:
@@ -183,6 +264,8 @@ class _Writer:
         if isinstance(node, Condition):
             self._condition(node.literals, parent)
         elif isinstance(node, ActionNode):
+            if self.reactive:  # the contract: a finished action makes the tree re-decide
+                parent = ET.SubElement(parent, "KeepRunningUntilFailure")
             self._leaf("Action", node.action.name, parent)
         elif isinstance(node, Inverter):
             self.write(node.child, ET.SubElement(parent, "Inverter"))
