@@ -205,7 +205,7 @@ def to_btcpp_xml(
     if not plain and task.goal is not None:
         terms = task.goal_terms()
         guard = ET.SubElement(main, "ReactiveFallback", {"name": "goal guard"})
-        goal = Fallback([Condition(term) for term in terms])
+        goal = Fallback([Condition(term) for term in terms]) if len(terms) > 1 else Condition(terms[0])
         goal_name = " | ".join(" & ".join(task.condition_text(term)) for term in terms) or "true"
         writer.write(goal, subtree(guard, GOAL_TREE, goal_name) if subtrees else guard)
         parent = ET.SubElement(guard, "ForceFailure", {"name": "no success without the goal"})
