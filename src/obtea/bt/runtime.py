@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from enum import Enum
+from typing import Protocol
 
 from ..strips import Action, State
 from .nodes import ActionNode, Condition, Fallback, Inverter, Node, Sequence
@@ -95,7 +96,59 @@ def tick(node: Node, state: State, metrics: Metrics) -> tuple[Status, Action | N
         if status is Status.FAILURE:
             return Status.SUCCESS, None
         return status, action
+    if isinstance(node, Probe):  # last: trees without probes never get here
+        node.observer.enter(node)
+        status, action = tick(node.node, state, metrics)
+        node.observer.leave(node, status, action)
+        return status, action
     raise TypeError(f"not a behavior-tree node: {node!r}")
+
+
+class Observer(Protocol):
+    """Told about every visit of a probed node: ``enter`` before it is ticked, ``leave`` after.
+
+    ``leave`` receives the node's status and, when RUNNING, the action to execute.
+    """
+
+    def enter(self, probe: Probe) -> None: ...
+
+    def leave(self, probe: Probe, status: Status, action: Action | None) -> None: ...
+
+
+@dataclass(eq=False, slots=True)
+class Probe(Node):
+    """Stands in for ``node`` at ``path`` (child indices from the root, ``"0"``, ``"0.2.1"``)
+    and reports its visits to ``observer``; made by :func:`probed`."""
+
+    node: Node
+    path: str
+    observer: Observer
+
+    def children_of(self) -> list[Node]:
+        return [self.node]
+
+
+def probed(root: Node, observer: Observer) -> Probe:
+    """A copy of the tree with every node wrapped in a :class:`Probe` reporting to ``observer``.
+
+    Ticking the copy gives the same statuses, actions and metrics as ticking ``root`` (probes
+    are not conditions), and tells ``observer`` each node's status by its position, so a node
+    object that appears at two places is told apart. The runtime itself has no hook: ticking
+    an unprobed tree costs exactly what it did.
+    """
+
+    def wrap(node: Node, path: str) -> Probe:
+        if isinstance(node, Fallback):
+            inner: Node = Fallback([wrap(c, f"{path}.{i}") for i, c in enumerate(node.children)])
+        elif isinstance(node, Sequence):
+            inner = Sequence([wrap(c, f"{path}.{i}") for i, c in enumerate(node.children)])
+        elif isinstance(node, Inverter):
+            inner = Inverter(wrap(node.child, f"{path}.0"))
+        else:
+            inner = node
+        return Probe(inner, path, observer)
+
+    return wrap(root, "0")
 
 
 def execute(root: Node, state: State, step_limit: int = 500) -> Execution:
