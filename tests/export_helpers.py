@@ -96,7 +96,9 @@ class BtcppRun:
     steps: int = 0
 
 
-def run_flat_btcpp(xml_text: str, task: Task, halt: bool, step_limit: int = 500) -> BtcppRun:
+def run_flat_btcpp(
+    xml_text: str, task: Task, halt: bool, step_limit: int = 500, log_path: str | None = None
+) -> BtcppRun:
     """Load a flat BehaviorTree.CPP export with behaviortreepy and tick it over a simulated world.
 
     Every condition ID is a Python callback checking its atom (found through the leaf's
@@ -104,6 +106,7 @@ def run_flat_btcpp(xml_text: str, task: Task, halt: bool, step_limit: int = 500)
     preconditions hold (RUNNING) and fails otherwise: obtea's one-action-per-tick reference.
     With ``halt`` (the plain form) the driver halts the tree after each RUNNING tick, so each
     tick starts at the root; the contract form is ticked without halting.
+    ``log_path`` (``.btlog``) attaches BehaviorTree.CPP's own FileLogger2 to the run.
     """
     import behaviortreepy as bt
 
@@ -148,6 +151,7 @@ def run_flat_btcpp(xml_text: str, task: Task, halt: bool, step_limit: int = 500)
             tick = action(ground[node_id])
             factory.register_simple_stateful_action(node_id, tick, tick, lambda _node: None)
     tree = factory.create_tree_from_text(xml_text)
+    logger = bt.FileLogger(tree, log_path) if log_path else None
     while run.steps < step_limit:
         run.steps += 1
         status = tree.tick_once()
@@ -156,6 +160,9 @@ def run_flat_btcpp(xml_text: str, task: Task, halt: bool, step_limit: int = 500)
             break
         if halt:
             tree.halt_tree()
+    if logger is not None:
+        logger.flush()
+        del logger  # the file is complete once the logger's writer thread has stopped
     return run
 
 

@@ -6,7 +6,7 @@ import argparse
 import json
 import sys
 
-from ..bt import execute, from_json
+from ..bt import Execution, execute, from_json
 from ..errors import ObteaError
 from .common import add_command, add_problem_arguments, load_task, print_json
 from .plan import add_planner_arguments, run_planner
@@ -21,9 +21,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         description=(
             "Tick the planned behavior tree (or a saved one, --tree) against a simulated world\n"
             "from the initial state and report cost, condition ticks, literal checks and steps.\n"
-            "Exit code 3 when the tree does not reach the goal.\n\n"
-            "example:\n"
-            "  obtea run --problem examples/coffee.json --json"
+            "Exit code 3 when the tree does not reach the goal.\n"
+            "--log FILE.btlog writes BehaviorTree.CPP's FileLogger2 log of the run (Groot2 replays it);\n"
+            "--log FILE.jsonl writes JSON lines: every node status, action and state change per tick.\n\n"
+            "examples:\n"
+            "  obtea run --problem examples/coffee.json --json\n"
+            "  obtea run --problem examples/coffee.json --log run.btlog"
         ),
     )
     add_problem_arguments(parser)
@@ -31,6 +34,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--tree", metavar="FILE", help="run this behavior tree (JSON, DESIGN §5) instead of planning")
     parser.add_argument("--step-limit", type=int, default=500, metavar="N", help="stop after N ticks (default 500)")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.add_argument("--log", metavar="FILE", action="append", default=[],
+                        help="write the execution log: FILE.btlog (BehaviorTree.CPP, Groot2) or FILE.jsonl "
+                             "(JSON lines); may be given twice")
 
 
 def handle(args: argparse.Namespace) -> int:
@@ -39,7 +45,10 @@ def handle(args: argparse.Namespace) -> int:
         tree = from_json(_read_json(args.tree), task)
     else:
         tree = run_planner(task, args).tree
-    run = execute(tree, task.init, args.step_limit)
+    if args.log:
+        run = _run_logged(tree, task, args)
+    else:
+        run = execute(tree, task.init, args.step_limit)
     report = {"status": run.status.value, "reached": run.reached, **run.metrics.as_dict()}
     if args.json:
         print_json(report)
@@ -48,6 +57,19 @@ def handle(args: argparse.Namespace) -> int:
             shown = ", ".join(value) if isinstance(value, list) else value
             sys.stdout.write(f"{key}: {shown}\n")
     return 0 if run.reached else 3
+
+
+def _run_logged(tree, task, args: argparse.Namespace) -> Execution:
+    """Execute while recording every tick, and write each ``--log`` file."""
+    from ..bt.runlog import LOG_EXTENSIONS, record_run, write_log
+
+    for path in args.log:
+        if not path.lower().endswith(LOG_EXTENSIONS):
+            raise ObteaError(f"{path}: a log file ends in .btlog (BehaviorTree.CPP, Groot2) or .jsonl (JSON lines)")
+    trace = record_run(tree, task, step_limit=args.step_limit)
+    for path in args.log:
+        write_log(path, trace, domain=getattr(args, "domain_model", None), step_limit=args.step_limit)
+    return trace.execution
 
 
 def _read_json(path: str):
