@@ -84,8 +84,7 @@ def test_btlog_reads_back_and_replays_the_run(tmp_path: Path) -> None:
     assert log.start_usec == 1_700_000_000_000_000
     nodes = log.nodes()
     assert sorted(nodes) == list(range(1, len(nodes) + 1))  # BehaviorTree.CPP numbers nodes 1..N
-    # 26 nodes: obtea's 22, plus a Sequence and an Inverter for the condition HandEmpty & ~Exists(Coffee)
-    assert len(nodes) == 26
+    assert nodes[1].tag == "ReactiveFallback" and nodes[1].get("name") == "goal guard"  # the contract form
     root_uid = 1
     root_changes = [t.status for t in log.transitions if t.uid == root_uid]
     assert root_changes == [BtStatus.RUNNING, BtStatus.IDLE] * 5 + [BtStatus.RUNNING, BtStatus.SUCCESS, BtStatus.IDLE]
@@ -166,18 +165,21 @@ def _subtree_variant(xml_text: str) -> str:
     return ET.tostring(root, encoding="unicode")
 
 
-@pytest.mark.parametrize("structured", [False, True], ids=["plain", "subtrees"])
-def test_btlog_equals_behaviortree_cpp_filelogger2(tmp_path: Path, structured: bool) -> None:
+@pytest.mark.parametrize("form", ["plain", "retry-subtrees", "contract"])
+def test_btlog_equals_behaviortree_cpp_filelogger2(tmp_path: Path, form: str) -> None:
+    """BehaviorTree.CPP, halted after every RUNNING tick as obtea's runtime is, logs exactly
+    the transitions and the XML obtea writes — for the plain form, for named and unnamed
+    sub-trees under a retry, and for the execution contract's guard and decorators."""
     pytest.importorskip("behaviortreepy")
     from export_helpers import run_flat_btcpp
 
     task = coffee_task()
     tree = coffee_tree(task)
-    xml_text = to_btcpp_xml(tree, task, flat=True)
-    if structured:
-        xml_text = _subtree_variant(xml_text)
+    xml_text = to_btcpp_xml(tree, task, flat=True, plain=form != "contract")
+    if form == "retry-subtrees":
+        xml_text = _subtree_variant(to_btcpp_xml(tree, task, flat=True, plain=True, subtrees=False))
     real_path = tmp_path / "real.btlog"
-    real_run = run_flat_btcpp(xml_text, task, reactive=False, log_path=str(real_path))
+    real_run = run_flat_btcpp(xml_text, task, halt=True, log_path=str(real_path))
     real = read_btlog(real_path)
     ours = btlog_from_trace(record_run(tree, task), xml_text, 0)
     assert real_run.actions == execute(tree, task.init).metrics.actions
@@ -187,6 +189,6 @@ def test_btlog_equals_behaviortree_cpp_filelogger2(tmp_path: Path, structured: b
         return [(el.tag, el.attrib) for tree in ET.fromstring(xml).findall("BehaviorTree") for el in tree.iter()]
 
     assert shape(ours.xml) == shape(real.xml)
-    if structured:
+    if form == "retry-subtrees":
         assert [el.get("_fullpath") for el in ET.fromstring(real.xml).findall("BehaviorTree")] == \
             ["", "Deliver::3", "Deliver::3/holding"]

@@ -11,7 +11,8 @@ exporter writes, so the uids are the ones BehaviorTree.CPP itself would give.
 
 :class:`TickSimulator` then ticks that XML the way BehaviorTree.CPP does — a control node
 turns RUNNING when entered and, when it finishes, resets its children to IDLE before taking
-its own status; the root is reset after a finished tick, and the whole tree is halted after
+its own status, and a reactive one whose child is RUNNING resets the other children at once;
+the root is reset after a finished tick, and the whole tree is halted after
 a RUNNING one (obtea's runtime starts every tick from an idle tree, DESIGN §6) — and records
 every status change, which is what ``FileLogger2`` writes.
 """
@@ -164,8 +165,10 @@ class TickSimulator:
             self.status[node.uid] = status
             self.changes.append((node.uid, status))
 
-    def _reset_children(self, node: BtNode) -> None:
+    def _reset_children(self, node: BtNode, but: BtNode | None = None) -> None:
         for child in node.children:
+            if child is but:
+                continue
             if self.status.get(child.uid, BtStatus.IDLE) is BtStatus.RUNNING:
                 self._halt(child)
             self._set(child, BtStatus.IDLE)
@@ -195,6 +198,8 @@ class TickSimulator:
         for child in node.children:
             status = self._tick(child)
             if status is BtStatus.RUNNING:
+                if node.type_id.startswith("Reactive"):  # the other children are reset at once
+                    self._reset_children(node, but=child)
                 return status
             if status is not go_on:
                 self._reset_children(node)
