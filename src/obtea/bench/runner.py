@@ -16,6 +16,7 @@ import json
 import logging
 import multiprocessing
 import os
+import signal
 from collections.abc import Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from pathlib import Path
@@ -154,7 +155,7 @@ def _pool_context():
 
 def _run_pool(jobs: Iterator[Job], workers: int, finish) -> None:
     """Keep ``2 * workers`` jobs in flight; finish them as they complete."""
-    with ProcessPoolExecutor(max_workers=workers, mp_context=_pool_context()) as pool:
+    with ProcessPoolExecutor(max_workers=workers, mp_context=_pool_context(), initializer=_worker_started) as pool:
         in_flight: dict[Future, Job] = {}
         try:
             for job in jobs:
@@ -168,6 +169,12 @@ def _run_pool(jobs: Iterator[Job], workers: int, finish) -> None:
                 future.cancel()
             pool.shutdown(wait=False, cancel_futures=True)
             raise
+
+
+def _worker_started() -> None:
+    """Workers die at once on SIGTERM (a forked worker inherits the command's own handler,
+    which is for cleaning up the files the command writes)."""
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
 
 
 def _collect(in_flight: dict[Future, Job], finish, how) -> None:

@@ -9,9 +9,12 @@ from __future__ import annotations
 
 from typing import Any
 
-from ..errors import ObteaError
+from ..errors import ObteaError, abbreviate
 from ..strips import Task
 from .nodes import ActionNode, Condition, Fallback, Inverter, Node, Sequence
+
+#: Deepest tree that is read back (planned trees are a few levels deep; ticking recurses).
+MAX_TREE_DEPTH = 200
 
 
 def to_json(node: Node, task: Task) -> dict[str, Any]:
@@ -27,35 +30,51 @@ def to_json(node: Node, task: Task) -> dict[str, Any]:
 
 
 def from_json(data: Any, task: Task) -> Node:
-    """Rebuild a tree from its JSON object; names must exist in ``task``."""
+    """Rebuild a tree from its JSON object; names must exist in ``task``.
+
+    Every field is checked (a node is an object with a known ``type``, ``literals`` a list
+    of strings, ``children`` a list), and trees deeper than :data:`MAX_TREE_DEPTH` are
+    refused: ticking and printing walk the tree recursively.
+    """
     actions = {action.name: action for action in task.actions}
 
-    def build(item: Any, path: str) -> Node:
+    def fail(path: str, message: str) -> ObteaError:
+        return ObteaError(f"behavior tree JSON at {abbreviate(path)}: {message}")
+
+    def build(item: Any, path: str, depth: int) -> Node:
+        if depth > MAX_TREE_DEPTH:
+            raise fail(path, f"the tree is more than {MAX_TREE_DEPTH} levels deep")
         if not isinstance(item, dict) or "type" not in item:
-            raise ObteaError(f"behavior tree JSON at {path}: expected an object with a 'type'")
+            raise fail(path, "expected an object with a 'type'")
         kind = item["type"]
         if kind == "condition":
+            texts = item.get("literals", [])
+            if not isinstance(texts, list) or not all(isinstance(text, str) for text in texts):
+                raise fail(path, "'literals' must be a list of strings such as [\"HandEmpty\", \"~Holding(Coffee)\"]")
             literals = []
-            for text in item.get("literals", []):
+            for text in texts:
                 name = text[1:] if text.startswith("~") else text
                 atom = task.atoms.id(name)
                 if atom is None:
-                    raise ObteaError(f"behavior tree JSON at {path}: unknown atom {name!r}")
+                    raise fail(path, f"unknown atom {abbreviate(name)!r}")
                 literals.append((atom << 1) | int(text.startswith("~")))
             return Condition(literals)
         if kind == "action":
             name = item.get("name")
-            if name not in actions:
-                raise ObteaError(f"behavior tree JSON at {path}: unknown action {name!r}")
+            if not isinstance(name, str) or name not in actions:
+                raise fail(path, f"unknown action {abbreviate(repr(name))}")
             return ActionNode(actions[name])
         if kind == "inverter":
-            return Inverter(build(item.get("child"), f"{path}.child"))
+            return Inverter(build(item.get("child"), f"{path}.child", depth + 1))
         if kind in ("fallback", "sequence"):
-            children = [build(child, f"{path}.children[{i}]") for i, child in enumerate(item.get("children", []))]
-            return Fallback(children) if kind == "fallback" else Sequence(children)
-        raise ObteaError(f"behavior tree JSON at {path}: unknown node type {kind!r}")
+            children = item.get("children", [])
+            if not isinstance(children, list):
+                raise fail(path, "'children' must be a list of nodes")
+            built = [build(child, f"{path}.children[{i}]", depth + 1) for i, child in enumerate(children)]
+            return Fallback(built) if kind == "fallback" else Sequence(built)
+        raise fail(path, f"unknown node type {abbreviate(repr(kind))}")
 
-    return build(data, "$")
+    return build(data, "$", 1)
 
 
 def to_text(node: Node, task: Task, indent: str = "  ") -> str:

@@ -8,7 +8,12 @@ import sys
 from typing import Any, Callable
 
 from ..errors import ObteaError
+from ..planning.limits import SearchLimits
 from ..strips import Task, read_problem
+
+#: Interactive defaults of the search limits (docs/ERRORS.md).
+DEFAULT_TIME_LIMIT = 60.0
+DEFAULT_MAX_CONDITIONS = 1_000_000
 
 _COMMON = argparse.ArgumentParser(add_help=False)
 _COMMON.add_argument("-v", "--verbose", action="count", default=argparse.SUPPRESS,
@@ -73,7 +78,10 @@ def load_task(args: argparse.Namespace) -> Task:
                              "a .pddl domain with --problem P.pddl, or a .toml/.json domain)")
         if getattr(args, "costs", "human") != "human":
             raise ObteaError("--costs paper needs --domain (a problem file has its own costs)")
-        return read_problem(args.problem, goal=args.goal)
+        task = read_problem(args.problem, goal=args.goal)
+        if task.goal is None:
+            raise ObteaError(f"{args.problem}: the problem has no 'goal'; give --goal FORMULA")
+        return task
     from ..domain import ground, load_domain
     from ..domain.costs import paper_cost_action_lists
 
@@ -88,3 +96,44 @@ def load_task(args: argparse.Namespace) -> Task:
         task = Task(task.atoms, actions, task.init, task.goal, task.mutex_groups, name=task.name)
     args.domain_model = domain
     return task
+
+
+def add_limit_arguments(parser: argparse.ArgumentParser, *, time_limit: float | None = DEFAULT_TIME_LIMIT) -> None:
+    """``--time-limit``, ``--max-conditions`` and ``--memory-limit`` (per problem in benchmarks)."""
+    group = parser.add_argument_group("limits (docs/ERRORS.md; exit code 4 when one is reached)")
+    shown = "none" if time_limit is None else f"{time_limit:g}"
+    group.add_argument("--time-limit", type=float, default=time_limit, metavar="SECONDS",
+                       help=f"stop planning a goal after SECONDS (default {shown}; 0 = no limit)")
+    group.add_argument("--max-conditions", type=int, default=DEFAULT_MAX_CONDITIONS, metavar="N",
+                       help="stop a sub-goal's search once it stores N conditions, about 1 KB each "
+                            f"(default {DEFAULT_MAX_CONDITIONS:,}; 0 = no limit)")
+    group.add_argument("--memory-limit", type=float, metavar="MB",
+                       help="address-space limit of the process in MB (default none)")
+
+
+def apply_limits(args: argparse.Namespace) -> SearchLimits:
+    """Check the limit options, set the memory limit of the process and return the search
+    limits (benchmarks make them the default of their workers with ``limits_as_default``)."""
+    seconds, conditions, memory = args.time_limit, args.max_conditions, args.memory_limit
+    if seconds is not None and not seconds >= 0:
+        raise ObteaError(f"--time-limit must be 0 or more seconds, not {seconds:g}")
+    if conditions < 0:
+        raise ObteaError(f"--max-conditions must be 0 or more, not {conditions}")
+    if memory is not None:
+        _limit_memory(memory)
+    return SearchLimits(seconds or None, conditions or None)
+
+
+def _limit_memory(megabytes: float) -> None:
+    import resource
+
+    if not megabytes > 0:
+        raise ObteaError(f"--memory-limit must be more than 0 MB, not {megabytes:g}")
+    limit = int(megabytes * 2**20)
+    _, hard = resource.getrlimit(resource.RLIMIT_AS)
+    if hard != resource.RLIM_INFINITY and limit > hard:
+        raise ObteaError(f"--memory-limit {megabytes:g} MB is above this system's limit of {hard // 2**20} MB")
+    try:
+        resource.setrlimit(resource.RLIMIT_AS, (limit, hard))
+    except (ValueError, OSError) as err:
+        raise ObteaError(f"--memory-limit {megabytes:g} MB cannot be set ({err})") from None

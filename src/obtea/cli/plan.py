@@ -10,7 +10,7 @@ from ..bt import to_text
 from ..bt.export import write_tree
 from ..errors import ObteaError, UnreachableGoalError
 from ..planning import ALGORITHMS, PlanResult, plan
-from .common import add_command, add_problem_arguments, load_task, print_json
+from .common import add_command, add_limit_arguments, add_problem_arguments, apply_limits, load_task, print_json
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -44,6 +44,7 @@ def add_planner_arguments(parser: argparse.ArgumentParser) -> None:
                              "one-term goal, 500 otherwise, as in the paper)")
     parser.add_argument("--no-mutex", action="store_true",
                         help="do not prune conditions with the task's mutex groups")
+    add_limit_arguments(parser)
 
 
 def run_planner(task, args: argparse.Namespace) -> PlanResult:
@@ -55,6 +56,7 @@ def run_planner(task, args: argparse.Namespace) -> PlanResult:
         algorithm=args.algorithm,
         compaction_depth=args.compaction_depth,
         use_mutexes=not args.no_mutex,
+        limits=apply_limits(args),
     )
 
 

@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 
 from ..bt import Execution, execute, from_json
 from ..errors import ObteaError
+from ..fileio import parse_json, read_text_file
 from .common import add_command, add_problem_arguments, load_task, print_json
 from .plan import add_planner_arguments, run_planner
 
@@ -40,6 +40,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def handle(args: argparse.Namespace) -> int:
+    if args.step_limit < 1:
+        raise ObteaError(f"--step-limit must be at least 1, not {args.step_limit}")
     task = load_task(args)
     if args.tree:
         tree = from_json(_read_json(args.tree), task)
@@ -73,11 +75,6 @@ def _run_logged(tree, task, args: argparse.Namespace) -> Execution:
 
 
 def _read_json(path: str):
-    try:
-        with open(path, encoding="utf-8") as handle:
-            data = json.load(handle)
-        return data.get("bt", data) if isinstance(data, dict) else data
-    except OSError as err:
-        raise ObteaError(f"{path}: cannot read the tree ({err.strerror})") from None
-    except json.JSONDecodeError as err:
-        raise ObteaError(f"{path}:{err.lineno}:{err.colno}: invalid JSON: {err.msg}") from None
+    """The tree of a tree file or of a ``plan --json`` output (its ``bt``)."""
+    data = parse_json(read_text_file(path, "the tree"), path)
+    return data.get("bt", data) if isinstance(data, dict) else data

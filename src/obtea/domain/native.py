@@ -31,12 +31,12 @@ objects. docs/DOMAINS.md documents every key with a worked example.
 
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 from typing import Any
 
 from ..errors import DomainError, GoalSyntaxError
+from ..fileio import parse_json, read_text_file
 from ..logic import parse_goal
 from ..suggest import closest_names
 from .locate import SourceLocator
@@ -69,19 +69,16 @@ _PREDICATE_KEYS = ("parameters", "description", "goal_types")
 def read_native(path: str | Path) -> Domain:
     """Read a native domain file (``.toml`` or ``.json``)."""
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as err:
-        raise DomainError(f"{path}: cannot read the domain file ({err.strerror})") from None
+    text = read_text_file(path, "the domain file", DomainError)
     return parse_native(text, source=str(path), syntax="json" if path.suffix == ".json" else "toml")
 
 
 def parse_native(text: str, source: str = "<domain>", syntax: str = "toml") -> Domain:
     """Parse native domain text (``syntax`` is ``toml`` or ``json``)."""
     try:
-        data = json.loads(text) if syntax == "json" else tomllib.loads(text)
-    except json.JSONDecodeError as err:
-        raise DomainError(f"{source}:{err.lineno}:{err.colno}: invalid JSON: {err.msg}") from None
+        data = parse_json(text, source, DomainError) if syntax == "json" else tomllib.loads(text)
+    except RecursionError:
+        raise DomainError(f"{source}: the TOML is nested too deeply to read") from None
     except tomllib.TOMLDecodeError as err:
         raise DomainError(f"{source}: invalid TOML: {err}") from None
     locator = SourceLocator(source, text)

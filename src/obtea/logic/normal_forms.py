@@ -4,11 +4,20 @@ A DNF is a tuple of *terms*; a term is a frozenset of :class:`Literal` (a conjun
 Terms that contain both ``p`` and ``~p`` are dropped (they can never hold) and so are terms
 absorbed by a smaller term (``A | A & B`` is ``A``). Terms keep the order in which the
 formula produces them, left to right, so the output is deterministic.
+
+The number of terms can grow exponentially (``(a1 | b1) & ... & (an | bn)`` has ``2**n``), so
+:func:`dnf` computes the size the expansion would reach before expanding and refuses a goal
+above ``max_terms`` (:data:`MAX_DNF_TERMS` by default) with that number.
 """
 
 from __future__ import annotations
 
+from ..errors import LimitExceededError
+from ..subset_index import SubsetIndex
 from .formula import And, Atom, Formula, Literal, Not, Or, conjunction, disjunction, literal_formula
+
+#: Most terms a goal's DNF may have (docs/ERRORS.md).
+MAX_DNF_TERMS = 10_000
 
 Term = frozenset[Literal]
 DNF = tuple[Term, ...]
@@ -29,14 +38,38 @@ def _nnf(formula: Formula, positive: bool) -> Formula:
     return conjunction(parts) if keeps_connective else disjunction(parts)
 
 
-def dnf(formula: Formula) -> DNF:
+def dnf(formula: Formula, max_terms: int | None = MAX_DNF_TERMS) -> DNF:
     """The DNF of ``formula`` as terms (frozensets of literals), absorbed and consistent.
 
     An unsatisfiable formula gives ``()``; a formula that is always true is not expressible
     over literals and cannot come out of a goal written with atoms only unless a term is
-    empty, which the planner treats as "already holds".
+    empty, which the planner treats as "already holds". Raises :class:`LimitExceededError`
+    when the expansion would produce more than ``max_terms`` terms (``None``: no limit).
     """
-    return absorb(_dnf(nnf(formula)))
+    normal = nnf(formula)
+    if max_terms is not None:
+        size = dnf_size(normal)
+        if size > max_terms:
+            shown = f"{size:,}" if size < 10**15 else f"about 10^{len(str(size)) - 1}"
+            raise LimitExceededError(
+                f"the goal's DNF would have {shown} terms, more than the limit of {max_terms:,}; "
+                "write the goal with fewer disjunctions inside conjunctions"
+            )
+    return absorb(_dnf(normal))
+
+
+def dnf_size(formula: Formula) -> int:
+    """How many terms expanding the NNF ``formula`` produces before contradictory and
+    absorbed terms are removed: 1 per literal, sums over ``|``, products over ``&``."""
+    if isinstance(formula, (Atom, Not)):
+        return 1
+    sizes = [dnf_size(part) for part in formula.operands]
+    if isinstance(formula, Or):
+        return sum(sizes)
+    product = 1
+    for size in sizes:
+        product *= size
+    return product
 
 
 def _dnf(formula: Formula) -> list[Term]:
@@ -49,9 +82,23 @@ def _dnf(formula: Formula) -> list[Term]:
         for part in formula.operands:
             terms.extend(_dnf(part))
         return terms
-    product: list[Term] = [frozenset()]
+    # A conjunction: its literal parts form one term at once; only the other parts multiply.
+    base: set[Literal] = set()
+    compound: list[Formula] = []
     for part in formula.operands:
-        product = [left | right for left in product for right in _dnf(part) if consistent(left | right)]
+        if isinstance(part, Atom):
+            base.add(Literal(part, True))
+        elif isinstance(part, Not):
+            base.add(Literal(part.operand, False))
+        else:
+            compound.append(part)
+    start = frozenset(base)
+    if not consistent(start):
+        return []
+    product: list[Term] = [start]
+    for part in compound:
+        factor = _dnf(part)
+        product = [term for left in product for right in factor if consistent(term := left | right)]
     return product
 
 
@@ -61,15 +108,21 @@ def consistent(term: Term) -> bool:
 
 
 def absorb(terms: list[Term] | tuple[Term, ...]) -> DNF:
-    """Remove inconsistent, repeated and absorbed terms, keeping first-seen order."""
-    kept: list[Term] = []
-    for term in terms:
-        if not consistent(term) or term in kept:
-            continue
-        if any(other < term for other in terms if consistent(other)):
-            continue
-        kept.append(term)
-    return tuple(kept)
+    """Remove inconsistent, repeated and absorbed terms, keeping first-seen order.
+
+    Terms are visited smallest first; a term is absorbed when a kept term is a subset of it,
+    which a set-trie answers without comparing every pair.
+    """
+    unique = dict.fromkeys(term for term in terms if consistent(term))
+    numbers: dict[Literal, int] = {}
+    index = SubsetIndex()
+    kept: set[Term] = set()
+    for term in sorted(unique, key=len):  # stable: equal sizes keep their order
+        encoded = [numbers.setdefault(lit, len(numbers)) for lit in term]
+        if not index.has_subset_of(encoded):
+            index.add(encoded)
+            kept.add(term)
+    return tuple(term for term in unique if term in kept)
 
 
 def dnf_formula(terms: DNF) -> Formula | None:

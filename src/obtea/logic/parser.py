@@ -13,10 +13,13 @@ from __future__ import annotations
 from collections.abc import Iterable
 from functools import lru_cache
 
-from lark import Lark, Token, Transformer, UnexpectedCharacters, UnexpectedEOF, UnexpectedToken
+from lark import Lark, Token, Transformer, Tree, UnexpectedCharacters, UnexpectedEOF, UnexpectedToken
 
-from ..errors import GoalSyntaxError
+from ..errors import GoalSyntaxError, abbreviate
 from .formula import And, Atom, Formula, Not, Or
+
+#: Deepest nesting of connectives a goal may have (normal forms and printing recurse on it).
+MAX_GOAL_DEPTH = 100
 
 _GRAMMAR = r"""
 ?start: disj
@@ -130,8 +133,9 @@ def parse_goal(text: str, predicates: Iterable[str] | None = None) -> Formula:
         if err.token.type == "$END":
             column, found = len(text.rstrip()) + 1, "the goal ends too early"
         else:
-            column, found = err.column, f"unexpected {str(err.token)!r}"
+            column, found = err.column, f"unexpected {abbreviate(str(err.token))!r}"
         raise GoalSyntaxError(text, column, f"{found}; expected {' or '.join(expected)}", expected) from None
+    _check_depth(tree, text)
     builder = _Builder(text, None if predicates is None else tuple(predicates))
     try:
         return builder.transform(tree)
@@ -140,3 +144,25 @@ def parse_goal(text: str, predicates: Iterable[str] | None = None) -> Formula:
         if isinstance(cause, GoalSyntaxError):
             raise cause from None
         raise
+
+
+def _check_depth(tree: Tree | Token, text: str) -> None:
+    """Refuse a goal nested deeper than :data:`MAX_GOAL_DEPTH` (walked without recursion)."""
+    stack: list[tuple[Tree | Token, int]] = [(tree, 0)]
+    while stack:
+        node, depth = stack.pop()
+        if not isinstance(node, Tree) or node.data == "atom":
+            continue
+        if depth >= MAX_GOAL_DEPTH:
+            raise GoalSyntaxError(
+                text, _first_column(node),
+                f"the goal is nested more than {MAX_GOAL_DEPTH} levels deep; write it flatter",
+            )
+        stack.extend((child, depth + 1) for child in node.children)
+
+
+def _first_column(node: Tree) -> int:
+    """The column of the first token under ``node``."""
+    while isinstance(node, Tree):
+        node = next(child for child in node.children if child is not None)
+    return node.column

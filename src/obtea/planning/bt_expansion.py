@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 
 from ..bt import ActionNode, Condition as ConditionNode, Fallback, Node, Sequence, execute
 from ..strips import Action, Condition, Task, condition_holds
+from .limits import Budget
 from .mutex import MutexIndex
 from .search import SubgoalSearch, regressions
 from .subset_index import SubsetIndex
@@ -29,8 +30,10 @@ class _Leaf:
     branches: list[tuple["_Leaf", Action]] = field(default_factory=list)
 
 
-def plan_subgoal(task: Task, goal: Condition, mutex: MutexIndex | None = None) -> SubgoalSearch:
-    """Run BT Expansion for one sub-goal from ``task.init``."""
+def plan_subgoal(
+    task: Task, goal: Condition, mutex: MutexIndex | None = None, budget: Budget | None = None
+) -> SubgoalSearch:
+    """Run BT Expansion for one sub-goal from ``task.init``; ``budget`` is checked per leaf."""
     init = task.init
     root = _Leaf(goal)
     if condition_holds(goal, init):
@@ -41,6 +44,8 @@ def plan_subgoal(task: Task, goal: Condition, mutex: MutexIndex | None = None) -
     expanded = explored = 0
     while queue:
         leaf = queue.popleft()
+        if budget is not None:
+            budget.check(len(traversed) + len(queue))
         condition = leaf.condition
         if condition in traversed:
             continue

@@ -20,16 +20,24 @@ from __future__ import annotations
 
 import heapq
 import itertools
+import math
 
 from ..bt import ActionNode, Condition as ConditionNode, Fallback, Node, Sequence
+from ..errors import LimitExceededError
 from ..strips import Action, Condition, Task, condition_holds
+from .limits import Budget
 from .mutex import MutexIndex
 from .search import SubgoalSearch, regressions
 from .subset_index import SubsetIndex
 
 
-def plan_subgoal(task: Task, goal: Condition, mutex: MutexIndex | None = None) -> SubgoalSearch:
-    """Run OBTEA for one sub-goal from ``task.init``; all search state is local to the call."""
+def plan_subgoal(
+    task: Task, goal: Condition, mutex: MutexIndex | None = None, budget: Budget | None = None
+) -> SubgoalSearch:
+    """Run OBTEA for one sub-goal from ``task.init``; all search state is local to the call.
+
+    ``budget`` (see :mod:`.limits`) is checked once per popped condition.
+    """
     init = task.init
     if condition_holds(goal, init):
         return SubgoalSearch(goal, 0.0, ConditionNode(goal))
@@ -43,6 +51,8 @@ def plan_subgoal(task: Task, goal: Condition, mutex: MutexIndex | None = None) -
     explored = 0
     while frontier:
         cost, _, condition = heapq.heappop(frontier)
+        if budget is not None:
+            budget.check(len(best))
         if condition in expanded or cost > best[condition]:
             continue  # a stale heap entry
         if condition is not goal and index.has_subset_of(condition):
@@ -58,7 +68,12 @@ def plan_subgoal(task: Task, goal: Condition, mutex: MutexIndex | None = None) -
             if index.has_subset_of(regressed):
                 continue
             new_cost = cost + action.cost
-            if new_cost < best.get(regressed, float("inf")):
+            if new_cost == math.inf:
+                raise LimitExceededError(
+                    f"the cost of a plan overflows ({cost:g} + {action.cost:g} for {action.name}): "
+                    "the action costs are too large to add up; scale them down"
+                )
+            if new_cost < best.get(regressed, math.inf):
                 best[regressed] = new_cost
                 via[regressed] = action
                 heapq.heappush(frontier, (new_cost, next(counter), regressed))

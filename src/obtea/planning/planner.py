@@ -14,12 +14,13 @@ import time
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
-from ..bt import Condition as ConditionNode, Fallback, Node, execute, to_json
-from ..errors import UnreachableGoalError
+from ..bt import ActionNode, Condition as ConditionNode, Fallback, Node, execute, to_json, walk
+from ..errors import ObteaError, UnreachableGoalError, abbreviate
 from ..logic import Formula, dnf, term_text
 from ..strips import Task
 from . import bt_expansion, obtea
 from .compaction import compact
+from .limits import SearchLimits, default_limits
 from .mutex import MutexIndex
 from .search import SubgoalSearch
 
@@ -65,18 +66,25 @@ def plan(
     algorithm: str = "obtea",
     compaction_depth: int | None = None,
     use_mutexes: bool = True,
-    step_limit: int = 500,
+    step_limit: int | None = None,
+    limits: SearchLimits | None = None,
 ) -> PlanResult:
     """Plan ``goal`` (default: the task's goal) from ``task.init``.
 
     ``compaction_depth=None`` applies the paper's rule (3 for a one-term goal, 500 otherwise);
-    ``0`` disables compaction. Raises :class:`UnreachableGoalError` when no term is reachable.
+    ``0`` disables compaction. Raises :class:`UnreachableGoalError` when no term is reachable,
+    and :class:`~obtea.errors.LimitExceededError` when ``limits`` (default: the process-wide
+    :func:`~obtea.planning.limits.default_limits`) stop the search.
+
+    The tree is executed once from the initial state to check it; that run is allowed
+    ``step_limit`` ticks, by default one per action node of the tree and sub-goal (a correct
+    tree never needs more: each action leads to a condition planned before it).
     """
     if algorithm not in ALGORITHMS:
         raise ValueError(f"unknown algorithm {algorithm!r}; expected one of {', '.join(ALGORITHMS)}")
     formula = task.goal if goal is None else goal
     if formula is None:
-        raise ValueError("no goal to plan for")
+        raise ObteaError(f"{task.name}: there is no goal to plan for; give one (--goal FORMULA)")
     terms = dnf(formula)
     dnf_text = [term_text(term) for term in terms]
     if not terms:
@@ -89,16 +97,16 @@ def plan(
     search = obtea.plan_subgoal if algorithm == "obtea" else bt_expansion.plan_subgoal
 
     task.achievers()  # the action index is part of the task, built once, outside the timing
+    budget = (limits or default_limits()).start()
     started = time.perf_counter()
-    searches = [search(task, condition, mutex) for condition in conditions]
+    searches = []
+    for number, condition in enumerate(conditions, 1):
+        budget.where = f" for sub-goal {number} of {len(conditions)}" if len(conditions) > 1 else ""
+        searches.append(search(task, condition, mutex, budget))
     reachable = [s for s in searches if s.cost is not None]
-    for s, text in zip(searches, dnf_text):
-        if s.cost is None:
-            log.warning("sub-goal %s is unreachable from the initial state; dropped", " & ".join(text))
+    _warn_unreachable([text for s, text in zip(searches, dnf_text) if s.cost is None], len(searches))
     if not reachable:
-        raise UnreachableGoalError(
-            f"the goal is unreachable from the initial state (no term of {_dnf_string(dnf_text)} can be reached)"
-        )
+        raise UnreachableGoalError(f"the goal is unreachable from the initial state ({_none_reachable(dnf_text)})")
     if algorithm == "obtea":
         reachable.sort(key=lambda s: s.cost)
         compacted = [compact(s.term, s.pairs, depth) if s.pairs else s.tree for s in reachable]
@@ -108,13 +116,19 @@ def plan(
     uncompacted = _assemble([s.tree for s in reachable])
     seconds = time.perf_counter() - started
 
+    if step_limit is None:
+        step_limit = sum(isinstance(node, ActionNode) for node in walk(tree)) + len(reachable) + 1
     run = execute(tree, task.init, step_limit)
     if not run.reached:
         raise UnreachableGoalError(
             f"the planned tree did not reach the goal within {step_limit} ticks ({algorithm})"
         )
-    if algorithm == "obtea" and abs(run.metrics.cost - reachable[0].cost) > 1e-9:
-        log.error("executed cost %s differs from the planned optimum %s", run.metrics.cost, reachable[0].cost)
+    if algorithm == "obtea" and abs(run.metrics.cost - reachable[0].cost) > 1e-9 * max(1.0, abs(run.metrics.cost)):
+        raise ObteaError(
+            f"the tree's executed cost {run.metrics.cost:g} differs from the planned optimum "
+            f"{reachable[0].cost:g}: the task's mutex groups do not hold in every reachable state "
+            "(an action makes two atoms of a group true); fix them or plan with --no-mutex"
+        )
     stats = {
         "seconds": seconds,
         "expanded": sum(s.expanded for s in searches),
@@ -149,5 +163,21 @@ def _simplify(node: Node) -> Node:
     return node
 
 
-def _dnf_string(terms: list[list[str]]) -> str:
-    return " | ".join(" & ".join(term) for term in terms)
+def _warn_unreachable(terms: list[list[str]], total: int) -> None:
+    """One warning for the unreachable sub-goals, naming a few of them (none when every
+    sub-goal is unreachable: the error says so)."""
+    if not terms or len(terms) == total:
+        return
+    shown = "; ".join(abbreviate(" & ".join(term)) for term in terms[:3])
+    more = f" and {len(terms) - 3:,} more" if len(terms) > 3 else ""
+    log.warning("%d of %d sub-goals are unreachable from the initial state and dropped: %s%s",
+                len(terms), total, shown, more)
+
+
+def _none_reachable(terms: list[list[str]]) -> str:
+    text = " | ".join(" & ".join(term) for term in terms)
+    if len(terms) == 1 and len(text) > 200:
+        return f"its only term cannot be reached: {abbreviate(text, 120)}"
+    if len(text) <= 200:
+        return f"no term of {text} can be reached"
+    return f"none of its {len(terms):,} DNF terms can be reached, e.g. {abbreviate(' & '.join(terms[0]), 120)}"

@@ -18,8 +18,8 @@ import re
 from pathlib import Path
 from typing import Any
 
-from ..errors import GoalSyntaxError, ProblemFileError
-from ..fileio import atomic_write_text
+from ..errors import GoalSyntaxError, ProblemFileError, abbreviate
+from ..fileio import atomic_write_text, parse_json, read_text_file
 from ..logic import Atom, Formula, atoms, parse_goal, to_text
 from .task import Action, AtomTable, Task
 
@@ -33,16 +33,8 @@ _ACTION_FIELDS = {"name", "pre", "add", "del", "cost"}
 
 def read_problem(path: str | Path, goal: str | None = None) -> Task:
     """Load a problem file; ``goal`` (a formula) overrides or supplies the file's goal."""
-    path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as err:
-        raise ProblemFileError(f"{path}: cannot read the problem file ({err.strerror})") from None
-    try:
-        data = json.loads(text)
-    except json.JSONDecodeError as err:
-        raise ProblemFileError(f"{path}:{err.lineno}:{err.colno}: invalid JSON: {err.msg}") from None
-    return problem_from_json(data, source=str(path), goal=goal)
+    text = read_text_file(path, "the problem file", ProblemFileError)
+    return problem_from_json(parse_json(text, str(path), ProblemFileError), source=str(path), goal=goal)
 
 
 def problem_from_json(data: Any, source: str = "<problem>", goal: str | None = None) -> Task:
@@ -52,7 +44,7 @@ def problem_from_json(data: Any, source: str = "<problem>", goal: str | None = N
     unknown = set(data) - _TOP_FIELDS
     if unknown:
         raise ProblemFileError(
-            f"{source}: unknown field {sorted(unknown)[0]!r}; expected {', '.join(sorted(_TOP_FIELDS))}"
+            f"{source}: unknown field {abbreviate(sorted(unknown)[0])!r}; expected {', '.join(sorted(_TOP_FIELDS))}"
         )
     if not isinstance(data.get("actions"), list):
         raise ProblemFileError(f"{source}: 'actions' must be a list of action objects")
@@ -62,7 +54,7 @@ def problem_from_json(data: Any, source: str = "<problem>", goal: str | None = N
     for index, raw in enumerate(data["actions"]):
         action = _read_action(raw, index, table, source)
         if action.name in names:
-            raise ProblemFileError(f"{source}: action {action.name!r}: the name is used twice")
+            raise ProblemFileError(f"{source}: action {abbreviate(action.name)!r}: the name is used twice")
         names.add(action.name)
         actions.append(action)
     init = frozenset(table.intern(_atom_name(a, source, "init")) for a in _string_list(data, "init", source))
@@ -70,6 +62,13 @@ def problem_from_json(data: Any, source: str = "<problem>", goal: str | None = N
         frozenset(table.intern(_atom_name(a, source, "mutex_groups")) for a in group)
         for group in _groups(data.get("mutex_groups", []), source)
     )
+    for number, group in enumerate(mutexes, 1):
+        if len(group & init) > 1:
+            held = ", ".join(sorted(table.name(a) for a in group & init))
+            raise ProblemFileError(
+                f"{source}: field 'mutex_groups': group #{number} is violated by 'init' "
+                f"({abbreviate(held, 200)} all hold; at most one atom of a group may be true)"
+            )
     known_atoms = set(table.names())
     goal_text = goal if goal is not None else data.get("goal")
     formula: Formula | None = None
@@ -77,10 +76,23 @@ def problem_from_json(data: Any, source: str = "<problem>", goal: str | None = N
         if not isinstance(goal_text, str):
             raise ProblemFileError(f"{source}: 'goal' must be a string holding a formula")
         formula = parse_task_goal(goal_text, table, source)
-        for atom in atoms(formula):
-            if str(atom) not in known_atoms:
-                log.warning("%s: goal atom %s is mentioned by no action and not by init", source, atom)
+        unknown = [str(atom) for atom in atoms(formula) if str(atom) not in known_atoms]
+        if unknown:
+            _warn_unmentioned(source, unknown)
+            for name in unknown:  # known from now on: planning does not warn about them again
+                table.intern(name)
     return Task(table, actions, init, formula, mutexes, name=str(data.get("name", Path(source).stem)))
+
+
+def _warn_unmentioned(source: str, names: list[str]) -> None:
+    """One warning for the goal atoms no action and not init mention (a few of them named)."""
+    if len(names) == 1:
+        log.warning("%s: goal atom %s is mentioned by no action and not by init", source, abbreviate(names[0]))
+        return
+    shown = ", ".join(abbreviate(name) for name in names[:5])
+    more = f" and {len(names) - 5:,} more" if len(names) > 5 else ""
+    log.warning("%s: %d goal atoms are mentioned by no action and not by init: %s%s",
+                source, len(names), shown, more)
 
 
 def parse_task_goal(text: str, table: AtomTable, source: str = "<goal>") -> Formula:
@@ -99,11 +111,11 @@ def _read_action(raw: Any, index: int, table: AtomTable, source: str) -> Action:
     name = raw.get("name")
     if not isinstance(name, str) or not name.strip():
         raise ProblemFileError(f"{where}: 'name' must be a non-empty string")
-    where = f"{source}: action {name!r}"
+    where = f"{source}: action {abbreviate(name)!r}"
     unknown = set(raw) - _ACTION_FIELDS
     if unknown:
         raise ProblemFileError(
-            f"{where}: unknown field {sorted(unknown)[0]!r}; expected {', '.join(sorted(_ACTION_FIELDS))}"
+            f"{where}: unknown field {abbreviate(sorted(unknown)[0])!r}; expected {', '.join(sorted(_ACTION_FIELDS))}"
         )
     pre = []
     for text in _string_list(raw, "pre", where):
@@ -116,14 +128,14 @@ def _read_action(raw: Any, index: int, table: AtomTable, source: str) -> Action:
         for text in _string_list(raw, key, where):
             if text.strip().startswith("~"):
                 raise ProblemFileError(
-                    f"{where}: field {key!r}: {text!r} is negated; {key!r} holds atoms "
+                    f"{where}: field {key!r}: {abbreviate(text)!r} is negated; {key!r} holds atoms "
                     f"(put the atom in {'del' if key == 'add' else 'add'!r} instead)"
                 )
             ids.append(table.intern(_atom_name(text, where, key)))
         effects[key] = ids
     cost = raw.get("cost", 1)
     if isinstance(cost, bool) or not isinstance(cost, (int, float)) or not math.isfinite(cost):
-        raise ProblemFileError(f"{where}: field 'cost' must be a number, not {cost!r}")
+        raise ProblemFileError(f"{where}: field 'cost' must be a number, not {abbreviate(repr(cost))}")
     if cost < 0:
         raise ProblemFileError(f"{where}: field 'cost' is negative ({cost}); costs must be ≥ 0")
     return Action(name, pre, effects["add"], effects["del"], cost)
@@ -148,7 +160,7 @@ def _atom_name(text: str, where: str, key: str) -> str:
     text = text.strip()
     if not _ATOM.match(text):
         raise ProblemFileError(
-            f"{where}: field {key!r}: {text!r} is not an atom name (letters, digits, _ . -, "
+            f"{where}: field {key!r}: {abbreviate(text)!r} is not an atom name (letters, digits, _ . -, "
             "optionally followed by (arg,...))"
         )
     return str(Atom.from_text(text))

@@ -180,6 +180,14 @@ class Task:
         return self.conditions(dnf(formula))
 
     def conditions(self, terms: DNF) -> list[Condition]:
+        """The terms as conditions; atoms the task does not know are added, with one warning."""
+        unknown = sorted({str(lit.atom) for term in terms for lit in term if str(lit.atom) not in self.atoms})
+        if unknown:
+            shown = ", ".join(unknown[:5]) + (f" and {len(unknown) - 5:,} more" if len(unknown) > 5 else "")
+            log.warning("%d goal atom(s) are not mentioned by any action or the initial state: %s",
+                        len(unknown), shown)
+            for name in unknown:
+                self.atoms.intern(name)
         return [frozenset(self.literal(lit) for lit in term) for term in terms]
 
     def achievers(self) -> dict[int, list[int]]:

@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from ...errors import ObteaError
-from ...fileio import atomic_write_bytes
+from ...fileio import atomic_write_bytes, parse_json, read_text_file
 from ...strips import Task
 from ...suggest import closest_names
 from ..nodes import Node
@@ -152,17 +152,10 @@ def read_tree(path: str | Path, task: Task) -> Node:
     suffix = path.suffix.lower()
     if suffix not in (".json", ".txt"):
         raise ObteaError(f"{path}: trees are read back from .json or .txt files, not {suffix or 'files without extension'}")
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as err:
-        raise ObteaError(f"{path}: cannot read the tree ({err.strerror})") from None
+    text = read_text_file(path, "the tree")
     if suffix == ".txt":
         return read_text(text, task, source=str(path))
-    try:
-        data = json.loads(text)
-    except json.JSONDecodeError as err:
-        raise ObteaError(f"{path}:{err.lineno}:{err.colno}: invalid JSON: {err.msg}") from None
-    return from_json(data, task)
+    return from_json(parse_json(text, str(path)), task)
 
 __all__ = [
     "FORMATS", "ExportOptions", "Format", "TreeTextError", "export_tree", "format_for_path",

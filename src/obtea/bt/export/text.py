@@ -21,6 +21,7 @@ from ...errors import ObteaError, UnknownNameError
 from ...strips import Task
 from ...suggest import closest_names
 from ..nodes import ActionNode, Condition, Fallback, Inverter, Node, Sequence
+from ..serialize import MAX_TREE_DEPTH
 
 _COMPOSITES = ("fallback", "sequence", "inverter")
 _KEYWORDS = (*_COMPOSITES, "condition", "action")
@@ -86,6 +87,8 @@ def read_text(text: str, task: Task, source: str = "<tree text>") -> Node:
                 parent.child_indent = indent
             elif parent.child_indent != indent:
                 raise fail(number, f"indented by {indent} spaces, but its siblings by {parent.child_indent}")
+        if len(stack) >= MAX_TREE_DEPTH:
+            raise fail(number, f"the tree is more than {MAX_TREE_DEPTH} levels deep")
         current = _Open(keyword, indent, number)
         if keyword in _COMPOSITES:
             if rest.strip():

@@ -22,6 +22,7 @@ from typing import Any
 from lark.exceptions import LarkError, UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
 from ...errors import DomainError
+from ...fileio import read_text_file
 from ...logic import And as GoalAnd
 from ...logic import Atom, Formula
 from ...logic import Not as GoalNot
@@ -88,10 +89,7 @@ def parse_pddl(domain_text: str, problem_text: str | None = None,
 
 
 def _read(path: Path) -> str:
-    try:
-        return path.read_text(encoding="utf-8")
-    except OSError as err:
-        raise DomainError(f"{path}: cannot read the PDDL file ({err.strerror})") from None
+    return read_text_file(path, "the PDDL file", DomainError)
 
 
 def _problem_requirements(parsed_domain: Any, problem_text: str) -> set:

@@ -24,6 +24,7 @@ import os
 from pathlib import Path
 
 from ...errors import BackendError
+from ...fileio import read_text_file
 from .base import Backend, Message, check_messages, prompt_preview
 
 log = logging.getLogger(__name__)
@@ -51,12 +52,9 @@ def read_transcript(path: str | Path) -> dict[str, list[dict]]:
     *last* line (an interrupted write) is skipped.
     """
     source = Path(path)
-    try:
-        lines = source.read_text(encoding="utf-8").splitlines()
-    except FileNotFoundError:
-        raise BackendError(f"transcript {source} does not exist") from None
-    except OSError as err:
-        raise BackendError(f"cannot read transcript {source}: {err.strerror}") from None
+    if not source.exists():
+        raise BackendError(f"transcript {source} does not exist")
+    lines = read_text_file(source, "the transcript", BackendError).splitlines()
     records: dict[str, list[dict]] = {}
     for number, line in enumerate(lines, start=1):
         if not line.strip():

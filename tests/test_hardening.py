@@ -1,0 +1,381 @@
+"""Regression tests of the hardening issue: each bad input, fault or oversized request of the
+issue ends in a short one-line ``error:``, a documented exit code, no traceback, in bounded time
+and memory (docs/ERRORS.md)."""
+
+from __future__ import annotations
+
+import json
+import os
+import stat
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from obtea.cli.main import main
+from obtea.errors import LimitExceededError, ProblemFileError
+from obtea.fileio import atomic_write_text
+from obtea.logic import absorb, dnf, parse_goal
+from obtea.logic.formula import Atom, Literal
+from obtea.strips import read_problem
+
+ROOT = Path(__file__).resolve().parent.parent
+COFFEE = str(ROOT / "examples" / "coffee.json")
+MAX_ERROR_BYTES = 600  # "a few hundred bytes at most"
+
+
+def run_cli(capsys, *argv: str) -> tuple[int, str, str]:
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def error_line(err: str) -> str:
+    """The error of stderr (warnings before it allowed), checked to be short and clean."""
+    assert "Traceback" not in err
+    assert len(err.encode()) <= 2 * MAX_ERROR_BYTES, err[:300]
+    start = err.index("error: ")
+    message = err[start:]
+    assert len(message.encode()) <= MAX_ERROR_BYTES, message[:300]
+    return message
+
+
+def coffee_with(tmp_path: Path, **changes) -> str:
+    data = json.loads(Path(COFFEE).read_text())
+    data.update(changes)
+    path = tmp_path / "problem.json"
+    path.write_text(json.dumps(data))
+    return str(path)
+
+
+# 1. Deep nesting ------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("goal", ["~" * 500 + "HandEmpty", "(HandEmpty & " * 500 + "HandEmpty" + ")" * 500])
+def test_deeply_nested_goals_are_refused_with_a_column(capsys, goal: str) -> None:
+    code, out, err = run_cli(capsys, "plan", "--problem", COFFEE, "--goal", goal)
+    assert code == 1 and out == ""
+    message = error_line(err)
+    assert "nested more than 100 levels deep" in message and "column" in message
+
+
+def test_goals_nested_within_the_limit_still_plan(capsys) -> None:
+    code, out, _ = run_cli(capsys, "plan", "--problem", COFFEE, "--goal", "~" * 98 + "HandEmpty")
+    assert code == 0 and "goal (DNF): HandEmpty" in out
+
+
+def test_a_problem_file_nested_100k_deep_is_an_error(capsys, tmp_path) -> None:
+    path = tmp_path / "deep.json"
+    path.write_text("[" * 100_000 + "]" * 100_000)
+    code, _, err = run_cli(capsys, "plan", "--problem", str(path))
+    assert code == 1 and "nested too deeply" in error_line(err) and str(path) in err
+
+
+def _nested_tree(depth: int) -> str:
+    leaf = '{"type": "condition", "literals": ["HandEmpty"]}'
+    return '{"type": "fallback", "children": [' * depth + leaf + "]}" * depth
+
+
+@pytest.mark.parametrize("depth", [3000, 250])
+def test_a_tree_file_nested_deeply_is_an_error(capsys, tmp_path, depth: int) -> None:
+    path = tmp_path / "tree.json"
+    path.write_text(_nested_tree(depth))
+    code, _, err = run_cli(capsys, "run", "--problem", COFFEE, "--tree", str(path))
+    assert code == 1
+    message = error_line(err)
+    assert "nested too deeply" in message or "more than 200 levels deep" in message
+
+
+def test_a_text_tree_nested_deeply_is_an_error(tmp_path) -> None:
+    from obtea.bt.export import TreeTextError, read_text
+
+    task = read_problem(COFFEE)
+    text = "".join("  " * i + "fallback\n" for i in range(300)) + "  " * 300 + "condition HandEmpty\n"
+    with pytest.raises(TreeTextError, match="more than 200 levels deep"):
+        read_text(text, task)
+
+
+# 2. DNF size ----------------------------------------------------------------------------------
+
+def _factors(n: int) -> str:
+    return " & ".join(f"(P{i} | Q{i})" for i in range(n))
+
+
+@pytest.mark.parametrize("n, reached", [(20, "1,048,576"), (30, "1,073,741,824")])
+def test_a_dnf_over_the_limit_is_refused_with_the_size_it_would_reach(capsys, n: int, reached: str) -> None:
+    code, out, err = run_cli(capsys, "plan", "--problem", COFFEE, "--goal", _factors(n))
+    assert code == 4 and out == ""
+    message = error_line(err)
+    assert f"would have {reached} terms" in message and "limit of 10,000" in message
+
+
+def test_a_huge_dnf_size_is_named_by_its_order_of_magnitude() -> None:
+    with pytest.raises(LimitExceededError, match=r"about 10\^60 terms"):
+        dnf(parse_goal(_factors(200)))
+
+
+def test_twelve_factors_are_expanded_and_absorbed() -> None:
+    terms = dnf(parse_goal(_factors(12)))
+    assert len(terms) == 4096 and all(len(term) == 12 for term in terms)
+
+
+def test_a_flat_conjunction_of_5000_atoms_is_one_term() -> None:
+    terms = dnf(parse_goal(" & ".join(f"A{i}" for i in range(5000))))
+    assert len(terms) == 1 and len(terms[0]) == 5000
+
+
+def test_absorb_keeps_first_seen_order_and_drops_supersets_and_repeats() -> None:
+    a, b, c = (Literal(Atom(name)) for name in "abc")
+    not_a = a.negated()
+    terms = [frozenset({a, b}), frozenset({c}), frozenset({a}), frozenset({c, b}), frozenset({a}),
+             frozenset({a, not_a}), frozenset({b, not_a})]
+    assert absorb(terms) == (frozenset({c}), frozenset({a}), frozenset({b, not_a}))
+
+
+def test_absorb_agrees_with_the_pairwise_definition() -> None:
+    import random
+
+    rng = random.Random(5)
+    literals = [Literal(Atom(f"p{i}"), sign) for i in range(5) for sign in (True, False)]
+    for _ in range(200):
+        terms = [frozenset(rng.sample(literals, rng.randint(0, 4))) for _ in range(rng.randint(0, 12))]
+        consistent = [t for t in terms if not any(l.negated() in t for l in t)]
+        expected = []
+        for term in consistent:
+            if term not in expected and not any(other < term for other in consistent):
+                expected.append(term)
+        assert list(absorb(terms)) == expected
+
+
+# 3. Short errors ------------------------------------------------------------------------------
+
+def test_a_megabyte_goal_with_a_syntax_error_is_abbreviated(capsys) -> None:
+    goal = "HandEmpty & " * 90_000 + "& HandEmpty"
+    code, _, err = run_cli(capsys, "plan", "--problem", COFFEE, "--goal", goal)
+    assert code == 1
+    message = error_line(err)
+    assert f"column {len('HandEmpty & ' * 90_000) + 1}" in message and "…" in message
+
+
+def test_unknown_goal_atoms_give_one_warning(capsys, caplog) -> None:
+    goal = " & ".join(f"Unknown{i}" for i in range(5000))
+    code, _, err = run_cli(capsys, "plan", "--problem", COFFEE, "--goal", goal)
+    assert code == 2
+    assert len(caplog.records) == 1 and "5000 goal atoms" in caplog.text and "4,995 more" in caplog.text
+    assert len(caplog.text) < MAX_ERROR_BYTES
+    assert "its only term cannot be reached" in error_line(err)
+
+
+def test_an_unreachable_goal_with_many_terms_does_not_print_the_dnf(capsys) -> None:
+    code, _, err = run_cli(capsys, "plan", "--problem", COFFEE, "--goal", _factors(12))
+    assert code == 2
+    assert "none of its 4,096 DNF terms can be reached" in error_line(err)
+
+
+def test_a_goal_atom_nobody_mentions_is_warned_about_once(capsys, caplog) -> None:
+    code, _, err = run_cli(capsys, "plan", "--problem", COFFEE, "--goal", "On(Coffee,Bar)")
+    assert code == 2 and "On(Coffee,Bar)" in error_line(err)
+    assert len(caplog.records) == 1 and "On(Coffee,Bar) is mentioned by no action" in caplog.text
+
+
+# 4. Problem files that used to give tracebacks ------------------------------------------------
+
+def test_a_cost_with_5000_digits_is_an_error(capsys, tmp_path) -> None:
+    path = tmp_path / "p.json"
+    path.write_text('{"actions": [{"name": "A", "add": ["X"], "cost": ' + "9" * 5000 + '}], "init": [], "goal": "X"}')
+    code, _, err = run_cli(capsys, "plan", "--problem", str(path))
+    assert code == 1 and str(path) in error_line(err) and "digits" in err
+
+
+@pytest.mark.parametrize("encoding", ["utf-16", "latin-1"])
+def test_a_problem_file_that_is_not_utf8_names_the_file_and_line(capsys, tmp_path, encoding: str) -> None:
+    path = tmp_path / "p.json"
+    path.write_bytes('{\n "name": "café",\n "actions": [], "init": []}'.encode(encoding))
+    code, _, err = run_cli(capsys, "plan", "--problem", str(path), "--goal", "X")
+    assert code == 1
+    message = error_line(err)
+    assert "is not UTF-8 text" in message and str(path) in message
+    if encoding == "utf-16":
+        assert "UTF-16" in message
+    else:
+        assert f"{path}:2:" in message
+
+
+@pytest.mark.parametrize("which", ["domain", "problem"])
+def test_pddl_files_that_are_not_utf8_are_errors(capsys, tmp_path, which: str) -> None:
+    source = ROOT / "examples" / "pddl" / "blocksworld"
+    domain, problem = tmp_path / "domain.pddl", tmp_path / "p01.pddl"
+    domain.write_bytes((source / "domain.pddl").read_bytes())
+    problem.write_bytes((source / "p01.pddl").read_bytes())
+    target = domain if which == "domain" else problem
+    target.write_bytes(target.read_text().encode("utf-16"))
+    code, _, err = run_cli(capsys, "plan", "--domain", str(domain), "--problem", str(problem))
+    assert code == 1 and f"{target}:" in error_line(err) and "not UTF-8" in err
+
+
+def test_a_problem_without_a_goal_asks_for_one(capsys, tmp_path) -> None:
+    data = json.loads(Path(COFFEE).read_text())
+    del data["goal"]
+    path = tmp_path / "p.json"
+    path.write_text(json.dumps(data))
+    code, _, err = run_cli(capsys, "plan", "--problem", str(path))
+    assert code == 1 and "has no 'goal'; give --goal FORMULA" in error_line(err)
+
+
+# 8. and 9. Output files -----------------------------------------------------------------------
+
+def _plan_to(capsys, target: str) -> tuple[int, str]:
+    code, _, err = run_cli(capsys, "export", "--problem", COFFEE, "--format", "text", "--out", target)
+    return code, err
+
+
+def test_out_onto_a_directory_a_file_parent_and_a_long_name_are_errors(capsys, tmp_path) -> None:
+    (tmp_path / "dir.txt").mkdir()
+    (tmp_path / "file").write_text("x")
+    for target, reason in [
+        (tmp_path / "dir.txt", "it is a directory"),
+        (tmp_path / "file" / "tree.txt", "not a directory"),
+        (tmp_path / ("n" * 300 + ".txt"), "File name too long"),
+    ]:
+        code, err = _plan_to(capsys, str(target))
+        assert code == 1 and reason in error_line(err)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["dir.txt", "file"]
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root writes into read-only directories")
+def test_out_into_a_read_only_directory_is_an_error(capsys, tmp_path) -> None:
+    folder = tmp_path / "ro"
+    folder.mkdir()
+    folder.chmod(0o500)
+    try:
+        code, err = _plan_to(capsys, str(folder / "tree.txt"))
+        assert code == 1 and "Permission denied" in error_line(err)
+    finally:
+        folder.chmod(0o700)
+
+
+def test_out_on_a_full_filesystem_is_an_error(capsys) -> None:
+    if not os.path.exists("/dev/full"):
+        pytest.skip("no /dev/full")
+    code, err = _plan_to(capsys, "/dev/full")
+    assert code == 1 and "No space left on device" in error_line(err)
+
+
+def test_out_keeps_the_mode_and_the_hard_links_of_an_existing_file(capsys, tmp_path) -> None:
+    target = tmp_path / "tree.txt"
+    target.write_text("old")
+    target.chmod(0o600)
+    code, _ = _plan_to(capsys, str(target))
+    assert code == 0 and stat.S_IMODE(target.stat().st_mode) == 0o600
+    link = tmp_path / "link.txt"
+    os.link(target, link)
+    code, _ = _plan_to(capsys, str(target))
+    assert code == 0 and link.read_text() == target.read_text() != "old"
+    assert os.path.samefile(target, link)
+
+
+def test_out_writes_through_a_symbolic_link(capsys, tmp_path) -> None:
+    real = tmp_path / "real.txt"
+    real.write_text("old")
+    link = tmp_path / "link.txt"
+    link.symlink_to(real)
+    code, _ = _plan_to(capsys, str(link))
+    assert code == 0 and link.is_symlink() and real.read_text().startswith("fallback")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["link.txt", "real.txt"]
+
+
+def test_out_to_dev_stdout_writes_into_the_pipe() -> None:
+    out = subprocess.run(
+        [sys.executable, "-m", "obtea.cli.main", "export", "--problem", COFFEE, "--format", "text",
+         "--out", "/dev/stdout"],
+        capture_output=True, text=True, env={**os.environ, "PYTHONPATH": str(ROOT / "src")}, timeout=120,
+    )
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.startswith("fallback\n") and "condition On(Coffee,Table1)" in out.stdout
+
+
+def test_sigterm_during_a_write_leaves_no_temporary_file(tmp_path) -> None:
+    """A child process is stopped by SIGTERM in the middle of writing a large file."""
+    script = (
+        "import os, signal, sys\n"
+        "from obtea.cli.main import _terminate_on_sigterm\n"
+        "from obtea.fileio import atomic_write_bytes\n"
+        "_terminate_on_sigterm()\n"
+        "class Data(bytes):\n"
+        "    pass\n"
+        "import obtea.fileio as f\n"
+        "real_fdopen = os.fdopen\n"
+        "def slow_fdopen(fd, mode):\n"
+        "    handle = real_fdopen(fd, mode)\n"
+        "    os.kill(os.getpid(), signal.SIGTERM)\n"
+        "    return handle\n"
+        "os.fdopen = slow_fdopen\n"
+        "try:\n"
+        f"    atomic_write_bytes({str(tmp_path / 'tree.txt')!r}, b'x' * 1000)\n"
+        "except BaseException as err:\n"
+        "    print(type(err).__name__)\n"
+    )
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=60,
+                         env={**os.environ, "PYTHONPATH": str(ROOT / "src")})
+    assert out.stdout.strip() == "_Terminated", out.stderr
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_atomic_write_through_a_dangling_link_creates_the_target(tmp_path) -> None:
+    link = tmp_path / "link.txt"
+    link.symlink_to(tmp_path / "new.txt")
+    atomic_write_text(link, "hello")
+    assert link.is_symlink() and (tmp_path / "new.txt").read_text() == "hello"
+
+
+# 11. Execution limits and tree files ----------------------------------------------------------
+
+def test_negative_step_limit_is_refused(capsys) -> None:
+    code, _, err = run_cli(capsys, "run", "--problem", COFFEE, "--step-limit", "-1")
+    assert code == 1 and "--step-limit must be at least 1" in error_line(err)
+
+
+def test_a_string_instead_of_a_literal_list_is_named(capsys, tmp_path) -> None:
+    path = tmp_path / "tree.json"
+    path.write_text(json.dumps({"type": "condition", "literals": "HandEmpty"}))
+    code, _, err = run_cli(capsys, "run", "--problem", COFFEE, "--tree", str(path))
+    assert code == 1 and "'literals' must be a list of strings" in error_line(err)
+
+
+def _chain_problem(tmp_path: Path, length: int) -> str:
+    actions = [{"name": f"Step{i}", "pre": [f"At{i}"], "add": [f"At{i + 1}"], "del": [f"At{i}"], "cost": 1}
+               for i in range(length)]
+    path = tmp_path / "chain.json"
+    path.write_text(json.dumps({"actions": actions, "init": ["At0"], "goal": f"At{length}"}))
+    return str(path)
+
+
+def test_a_600_step_plan_runs_with_a_large_step_limit(capsys, tmp_path) -> None:
+    problem = _chain_problem(tmp_path, 600)
+    code, out, err = run_cli(capsys, "run", "--problem", problem, "--step-limit", "5000", "--json")
+    assert code == 0, err
+    report = json.loads(out)
+    assert report["reached"] and report["cost"] == 600 and report["steps"] == 601
+    code, out, _ = run_cli(capsys, "run", "--problem", problem, "--json")  # default 500 ticks
+    assert code == 3 and json.loads(out)["steps"] == 500
+
+
+# 5. Mutex groups and cost overflow ------------------------------------------------------------
+
+def test_an_initial_state_violating_a_mutex_group_is_refused(capsys, tmp_path) -> None:
+    data = json.loads(Path(COFFEE).read_text())
+    group = data["mutex_groups"][0]
+    problem = coffee_with(tmp_path, init=sorted(set(data["init"]) | set(group[:2])))
+    code, out, err = run_cli(capsys, "plan", "--problem", problem)
+    assert code == 1 and out == ""
+    assert "'mutex_groups': group #1 is violated by 'init'" in error_line(err)
+    with pytest.raises(ProblemFileError):
+        read_problem(problem)
+
+
+def test_costs_whose_sum_overflows_are_an_error_not_unreachable(capsys, tmp_path) -> None:
+    actions = [{"name": "A", "add": ["X"], "cost": 1e308}, {"name": "B", "pre": ["X"], "add": ["Y"], "cost": 1e308}]
+    path = tmp_path / "p.json"
+    path.write_text(json.dumps({"actions": actions, "init": [], "goal": "Y"}))
+    code, _, err = run_cli(capsys, "plan", "--problem", str(path))
+    assert code == 4 and "overflows" in error_line(err)
