@@ -46,6 +46,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from ...strips import Task
+from ..btcpp_xml import BUILTINS
 from ..nodes import ActionNode, Condition, Fallback, Inverter, Node, Sequence
 from .names import identifier, split_ground_name, unique
 
@@ -55,15 +56,7 @@ if TYPE_CHECKING:
 log = logging.getLogger(__name__)
 
 #: Node IDs BehaviorTree.CPP 4 registers itself; custom node types must not reuse them.
-BUILTIN_IDS = frozenset({
-    "AlwaysFailure", "AlwaysSuccess", "Delay", "Fallback", "ForceFailure", "ForceSuccess",
-    "IfThenElse", "Inverter", "KeepRunningUntilFailure", "LoopBool", "LoopDouble", "LoopInt",
-    "LoopString", "Parallel", "ParallelAll", "Precondition", "ReactiveFallback",
-    "ReactiveSequence", "Repeat", "RetryUntilSuccessful", "RunOnce", "Script",
-    "ScriptCondition", "Sequence", "SequenceWithMemory", "SetBlackboard", "Sleep", "SubTree",
-    "Switch2", "Switch3", "Switch4", "Switch5", "Switch6", "Timeout", "TryCatch",
-    "UnsetBlackboard", "WasEntryUpdated", "WhileDoElse", "SkipUnlessUpdated", "WaitValueUpdate",
-})
+BUILTIN_IDS = BUILTINS
 
 #: Element names of the XML format itself, which a compact leaf tag must not be either.
 XML_TAGS = frozenset({
@@ -89,7 +82,7 @@ class NodeType:
     ports: tuple[str, ...] = ()
 
 
-class _NodeTypes:
+class NodeTypes:
     """Assigns each predicate / action schema (or each ground name, when flat) a unique ID."""
 
     def __init__(self, domain: Domain | None, flat: bool):
@@ -188,7 +181,7 @@ def to_btcpp_xml(
     inlined ``MainTree``. The contract's goal guard needs ``task.goal``; without a goal the
     plan is written unguarded.
     """
-    types = _NodeTypes(domain, flat)
+    types = NodeTypes(domain, flat)
     writer = _Writer(task, types, reactive=not plain)
     root = ET.Element("root", {"BTCPP_format": "4", "main_tree_to_execute": MAIN_TREE})
     main = ET.SubElement(root, "BehaviorTree", {"ID": MAIN_TREE})
@@ -255,7 +248,7 @@ def _alternatives(tree: Node) -> list[tuple[Condition, Node]] | None:
 class _Writer:
     """Turns obtea nodes into XML elements under a parent element."""
 
-    def __init__(self, task: Task, types: _NodeTypes, reactive: bool):
+    def __init__(self, task: Task, types: NodeTypes, reactive: bool):
         self.task = task
         self.types = types
         self.reactive = reactive

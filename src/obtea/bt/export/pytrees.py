@@ -9,6 +9,12 @@ do not hold. A RUNNING child ends the tick of every memory-less composite above 
 py_trees tick is exactly one tick of obtea's runtime, and the leaves count the same metrics
 (:class:`~obtea.bt.Metrics`) as :func:`obtea.bt.execute`.
 
+:func:`build_contract_tree` builds the same tree under the execution contract of the
+BehaviorTree.CPP export (docs/EXPORTS.md): a goal guard ``Selector(goal, SuccessIsFailure(plan))``
+at the root and every action a :class:`RobotActionLeaf` inside ``SuccessIsRunning``, whose
+execution takes several ticks in a :class:`~obtea.bt.simulation.SimulatedWorld`, may fail,
+and is stopped (``terminate(INVALID)``) when a re-check pre-empts it.
+
 py_trees has no file format: :func:`to_pytrees_script` writes a small runnable Python
 script that rebuilds the tree with :class:`TreeBuilder` over the actions it uses, ticks it
 and prints what it did — a starting point for wiring the leaves to a real robot.
@@ -26,6 +32,7 @@ from ...strips import Action, State, Task, literal_holds, task_to_json
 from ...suggest import closest_names
 from ..nodes import ActionNode, Condition, Fallback, Inverter, Node, Sequence, tree_size, walk
 from ..runtime import Execution, Metrics, Status
+from ..simulation import ActionJob, SimulatedWorld, TickRun, tick_loop
 
 _STATUS = {
     py_trees.common.Status.SUCCESS: Status.SUCCESS,
@@ -81,6 +88,38 @@ class ActionLeaf(py_trees.behaviour.Behaviour):
         return py_trees.common.Status.RUNNING
 
 
+class RobotActionLeaf(py_trees.behaviour.Behaviour):
+    """An action that takes time: started, RUNNING while its job runs, SUCCESS or FAILURE at the end.
+
+    The job comes from a :class:`~obtea.bt.simulation.SimulatedWorld`; when a composite
+    above stops the leaf while it runs (``terminate(INVALID)``), the job is halted.
+    """
+
+    def __init__(self, world: SimulatedWorld, action: Action):
+        super().__init__(action.name)
+        self.world = world
+        self.action = action
+        self.job: ActionJob | None = None
+
+    def initialise(self) -> None:
+        self.job = None
+
+    def update(self) -> py_trees.common.Status:
+        if self.job is None:
+            self.job = self.world.job(self.action)
+            status = self.job.start()
+        else:
+            status = self.job.running()
+        return _PY_TREES[status]
+
+    def terminate(self, new_status: py_trees.common.Status) -> None:
+        if new_status == py_trees.common.Status.INVALID and self.job is not None:
+            self.job.halt()
+
+
+_PY_TREES = {status: py for py, status in _STATUS.items()}
+
+
 class TreeBuilder:
     """Makes py_trees behaviours bound to one :class:`World`, by hand or from an obtea tree."""
 
@@ -111,18 +150,25 @@ class TreeBuilder:
             raise UnknownNameError("action", name, closest_names(name, self._actions))
         return ActionLeaf(self.world, self._actions[name])
 
-    def build(self, node: Node) -> py_trees.behaviour.Behaviour:
-        """The py_trees behaviour of an obtea tree (its literal order kept)."""
+    def build(self, node: Node, robot: bool = False) -> py_trees.behaviour.Behaviour:
+        """The py_trees behaviour of an obtea tree (its literal order kept).
+
+        With ``robot`` actions are :class:`RobotActionLeaf` inside ``SuccessIsRunning`` (the
+        world must then be a :class:`~obtea.bt.simulation.SimulatedWorld`).
+        """
         if isinstance(node, Condition):
             return ConditionLeaf(self.world, node.literals)
         if isinstance(node, ActionNode):
+            if robot:
+                leaf = RobotActionLeaf(self.world, node.action)
+                return py_trees.decorators.SuccessIsRunning("SuccessIsRunning", leaf)
             return ActionLeaf(self.world, node.action)
         if isinstance(node, Inverter):
-            return self.inverter(self.build(node.child))
+            return self.inverter(self.build(node.child, robot))
         if isinstance(node, Fallback):
-            return self.fallback(*(self.build(child) for child in node.children))
+            return self.fallback(*(self.build(child, robot) for child in node.children))
         if isinstance(node, Sequence):
-            return self.sequence(*(self.build(child) for child in node.children))
+            return self.sequence(*(self.build(child, robot) for child in node.children))
         raise TypeError(f"not a behavior-tree node: {node!r}")
 
 
@@ -130,6 +176,29 @@ def build_tree(tree: Node, task: Task, state: State | None = None) -> tuple[py_t
     """A live py_trees tree of ``tree`` and the world (from ``state``, default ``task.init``) it acts on."""
     world = World(task, state)
     return py_trees.trees.BehaviourTree(TreeBuilder(world).build(tree)), world
+
+
+def build_contract_tree(tree: Node, world: SimulatedWorld) -> py_trees.trees.BehaviourTree:
+    """``tree`` under the execution contract, acting on ``world`` (guarded when the task has a goal)."""
+    builder = TreeBuilder(world)
+    plan = builder.build(tree, robot=True)
+    task = world.task
+    if task.goal is None:
+        return py_trees.trees.BehaviourTree(plan)
+    goal = builder.fallback(*(ConditionLeaf(world, sorted(term)) for term in task.goal_terms()))
+    guard = builder.fallback(goal, py_trees.decorators.SuccessIsFailure("no success without the goal", plan))
+    return py_trees.trees.BehaviourTree(guard)
+
+
+def tick_contract(
+    tree: py_trees.trees.BehaviourTree, world: SimulatedWorld, tick_limit: int = 500, between_ticks=None
+) -> TickRun:
+    """Tick a :func:`build_contract_tree` tree without ever stopping it (see :func:`~obtea.bt.simulation.tick_loop`)."""
+    def tick_once() -> Status:
+        tree.tick()
+        return _STATUS.get(tree.root.status, Status.FAILURE)
+
+    return tick_loop(tick_once, world, tick_limit, between_ticks)
 
 
 def run(tree: py_trees.trees.BehaviourTree, world: World, step_limit: int = 500) -> Execution:

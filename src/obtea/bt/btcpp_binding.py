@@ -1,0 +1,165 @@
+"""Ticking BehaviorTree.CPP XML in BehaviorTree.CPP itself, from Python (``behaviortreepy``).
+
+``behaviortreepy`` registers simple nodes without ports, and BehaviorTree.CPP refuses a leaf
+whose XML passes ports its registration does not declare ("a port with name [o] is found in
+the XML but not in the providedPorts()"). :func:`load_tree` therefore binds every custom
+leaf *element* to its own callbacks: it gives each leaf a private node type, drops the port
+attributes from the text it hands to BehaviorTree.CPP, and calls back with the leaf (node
+type and port values) it stands for. Control nodes, decorators, sub-trees and built-in
+leaves are BehaviorTree.CPP's own, so the tree ticks with BehaviorTree.CPP's semantics.
+
+:class:`NodeRegistry` is the ports form's Python registration, the counterpart of the C++
+header ``obtea export --format btcpp-nodes`` writes: one condition function and one action
+class per node type (predicate / action schema), called with the leaf's ports as keyword
+arguments.
+"""
+
+from __future__ import annotations
+
+import copy
+import xml.etree.ElementTree as ET
+from collections.abc import Callable
+from typing import Protocol
+
+from ..errors import ObteaError
+from .btcpp_xml import BtcppDocument, Leaf, read_btcpp
+from .runtime import Status
+
+
+class Job(Protocol):
+    """What an action leaf runs: ``start`` then ``running`` each tick until not RUNNING; ``halt``."""
+
+    def start(self) -> Status: ...
+
+    def running(self) -> Status: ...
+
+    def halt(self) -> None: ...
+
+
+#: For a leaf: the condition it checks (a function of no arguments), or None for an action.
+ConditionFor = Callable[[Leaf], Callable[[], bool] | None]
+#: For an action leaf: a factory of the job one execution of it runs.
+ActionFor = Callable[[Leaf], Callable[[], Job]]
+
+
+def load_tree(document: BtcppDocument | str, condition_for: ConditionFor, action_for: ActionFor):
+    """A ``behaviortreepy`` tree of the document, each custom leaf bound through the callbacks.
+
+    ``condition_for(leaf)`` returns the leaf's check when it is a condition (a leaf of kind
+    ``?`` is asked too), ``None`` when it is an action; ``action_for(leaf)`` then returns a
+    factory of :class:`Job`; one job runs per start of the node. BehaviorTree.CPP's own
+    refusal to build the tree is an :class:`ObteaError`.
+    """
+    import behaviortreepy as bt
+
+    if isinstance(document, str):
+        document = read_btcpp(document)
+    status = {Status.SUCCESS: bt.NodeStatus.SUCCESS, Status.FAILURE: bt.NodeStatus.FAILURE,
+              Status.RUNNING: bt.NodeStatus.RUNNING}
+    factory = bt.BehaviorTreeFactory()
+    root = copy.deepcopy(document.root)
+    for models in root.findall("TreeNodesModel"):
+        root.remove(models)
+    copies = {id(original): twin for original, twin in zip(document.root.iter(), root.iter())}
+    for number, leaf in enumerate(document.leaves):
+        element = copies[id(leaf.element)]
+        node_id = f"obtea_leaf_{number}"
+        element.tag = node_id
+        element.attrib.clear()
+        element.set("name", leaf.name or leaf.label)
+        check = condition_for(leaf)
+        if check is not None:
+            factory.register_simple_condition(
+                node_id, lambda _node, check=check: bt.NodeStatus.SUCCESS if check() else bt.NodeStatus.FAILURE)
+            continue
+        make_job = action_for(leaf)
+        jobs: list[Job] = []
+
+        def start(_node, make_job=make_job, jobs=jobs):
+            jobs[:] = [make_job()]
+            return status[jobs[0].start()]
+
+        def running(_node, jobs=jobs):
+            return status[jobs[0].running()]
+
+        def halted(_node, jobs=jobs):
+            if jobs:
+                jobs[0].halt()
+
+        factory.register_simple_stateful_action(node_id, start, running, halted)
+    text = ET.tostring(root, encoding="unicode")
+    try:
+        return factory.create_tree_from_text(text)
+    except RuntimeError as err:
+        raise ObteaError(f"BehaviorTree.CPP refuses the tree: {err}") from None
+
+
+class Action:
+    """Base class of a Python action node type of :class:`NodeRegistry`.
+
+    An instance is made per start with the leaf's ports as keyword arguments; ``on_start``
+    and ``on_running`` return a :class:`~obtea.bt.Status`, ``on_halted`` stops the motion.
+    """
+
+    def __init__(self, **ports: str):
+        self.ports = ports
+
+    def on_start(self) -> Status:
+        return self.on_running()
+
+    def on_running(self) -> Status:
+        raise NotImplementedError
+
+    def on_halted(self) -> None:
+        """Stop the action; the default does nothing."""
+
+
+class _ActionJob:
+    def __init__(self, action: Action):
+        self.action = action
+
+    def start(self) -> Status:
+        return self.action.on_start()
+
+    def running(self) -> Status:
+        return self.action.on_running()
+
+    def halt(self) -> None:
+        self.action.on_halted()
+
+
+class NodeRegistry:
+    """Python node types for the ports form: conditions are functions, actions classes.
+
+    >>> nodes = NodeRegistry()
+    >>> nodes.condition("On", lambda o, p: (o, p) in world.placed)      # doctest: +SKIP
+    >>> nodes.action("PickUp", PickUp)  # class PickUp(Action): on_start/on_running/on_halted
+    >>> tree = nodes.load(xml_text)  # a behaviortreepy tree; tree.tick_while_running()
+    """
+
+    def __init__(self) -> None:
+        self.conditions: dict[str, Callable[..., bool]] = {}
+        self.actions: dict[str, type[Action]] = {}
+
+    def condition(self, node_id: str, check: Callable[..., bool]) -> None:
+        self.conditions[node_id] = check
+
+    def action(self, node_id: str, action: type[Action]) -> None:
+        self.actions[node_id] = action
+
+    def load(self, xml_text: str, source: str = "<xml>"):
+        """The tree of ``xml_text``; a leaf of an unregistered node type is an :class:`ObteaError`."""
+        document = read_btcpp(xml_text, source)
+        missing = sorted({leaf.id for leaf in document.leaves} - set(self.conditions) - set(self.actions))
+        if missing:
+            raise ObteaError(f"{source}: no Python node type registered for {', '.join(missing)}")
+
+        def condition_for(leaf: Leaf) -> Callable[[], bool] | None:
+            check = self.conditions.get(leaf.id)
+            return None if check is None else (lambda: bool(check(**leaf.ports)))
+
+        def action_for(leaf: Leaf) -> Callable[[], Job]:
+            cls = self.actions[leaf.id]
+            return lambda: _ActionJob(cls(**leaf.ports))
+
+        return load_tree(document, condition_for, action_for)

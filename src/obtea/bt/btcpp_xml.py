@@ -1,0 +1,160 @@
+"""Reading BehaviorTree.CPP v4 XML written by anyone: its trees, sub-trees and custom leaves.
+
+A custom leaf is written either explicitly (``<Condition ID="On" o="Cup"/>``,
+``<Action ID="PickUp" .../>``) or compactly, with its node type as the tag
+(``<On o="Cup"/>``). Every element whose tag is not one of BehaviorTree.CPP's built-in nodes
+is such a leaf; its kind comes from the explicit tag, else from the ``<TreeNodesModel>``,
+else it is left for the caller to decide (``"?"``). :func:`read_btcpp` also reports what
+BehaviorTree.CPP would refuse (a missing main tree or sub-tree, a decorator without exactly
+one child, a custom control node), with the line of the element.
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
+from pathlib import Path
+from xml.parsers import expat
+
+from ..errors import ObteaError
+
+#: BehaviorTree.CPP 4's built-in nodes by kind (leaves here need no registration).
+BUILTIN_CONTROLS = frozenset({
+    "Sequence", "SequenceWithMemory", "ReactiveSequence", "Fallback", "ReactiveFallback",
+    "AsyncSequence", "AsyncFallback", "Parallel", "ParallelAll", "IfThenElse", "WhileDoElse",
+    "Switch2", "Switch3", "Switch4", "Switch5", "Switch6", "TryCatch",
+})
+BUILTIN_DECORATORS = frozenset({
+    "Inverter", "ForceSuccess", "ForceFailure", "KeepRunningUntilFailure", "Repeat",
+    "RetryUntilSuccessful", "Timeout", "Delay", "RunOnce", "Precondition", "LoopInt",
+    "LoopBool", "LoopDouble", "LoopString", "SkipUnlessUpdated", "WaitValueUpdate",
+})
+BUILTIN_LEAVES = frozenset({
+    "AlwaysSuccess", "AlwaysFailure", "Script", "ScriptCondition", "SetBlackboard",
+    "UnsetBlackboard", "Sleep", "WasEntryUpdated",
+})
+BUILTINS = BUILTIN_CONTROLS | BUILTIN_DECORATORS | BUILTIN_LEAVES | {"SubTree"}
+#: Attributes that are not ports.
+NOT_PORTS = frozenset({"ID", "name", "_description", "_uid", "_fullpath"})
+
+
+@dataclass
+class Leaf:
+    """One custom leaf element: its kind (``Condition``, ``Action`` or ``?``), node type,
+    port values (in the order written), ``name`` attribute, tree and line."""
+
+    element: ET.Element = field(repr=False)
+    kind: str
+    id: str
+    ports: dict[str, str]
+    name: str | None
+    tree: str
+    line: int
+
+    @property
+    def label(self) -> str:
+        """How reports show the leaf: ``On(o=Cup)`` and its line."""
+        ports = ",".join(f"{k}={v}" for k, v in self.ports.items())
+        return f"{self.id}({ports})" if ports else self.id
+
+
+@dataclass
+class BtcppDocument:
+    """A parsed BehaviorTree.CPP XML document."""
+
+    root: ET.Element
+    main: str
+    trees: dict[str, ET.Element]
+    leaves: list[Leaf]
+    problems: list[str]
+    lines: dict[int, int] = field(repr=False, default_factory=dict)
+
+    def line(self, element: ET.Element) -> int:
+        return self.lines.get(id(element), 0)
+
+
+def read_btcpp(text: str, source: str = "<xml>") -> BtcppDocument:
+    """Parse BehaviorTree.CPP v4 XML; malformed XML is an :class:`ObteaError` with its line."""
+    root, lines = _parse(text, source)
+    if root.tag != "root":
+        raise ObteaError(f"{source}:1: not a BehaviorTree.CPP file: the root element is <{root.tag}>, not <root>")
+    problems: list[str] = []
+    if root.get("BTCPP_format") not in (None, "4"):
+        problems.append(f"{source}:1: BTCPP_format={root.get('BTCPP_format')!r}; this reads version 4")
+    trees: dict[str, ET.Element] = {}
+    for tree in root.findall("BehaviorTree"):
+        tree_id = tree.get("ID") or ""
+        if tree_id in trees:
+            problems.append(f"{source}:{lines.get(id(tree), 0)}: BehaviorTree {tree_id!r} is defined twice")
+        trees[tree_id] = tree
+    if not trees:
+        raise ObteaError(f"{source}: no <BehaviorTree> in the file")
+    main = root.get("main_tree_to_execute") or next(iter(trees))
+    if main not in trees:
+        problems.append(f"{source}:1: main_tree_to_execute={main!r} names no BehaviorTree")
+    model: dict[str, str] = {}
+    for models in root.findall("TreeNodesModel"):
+        for element in models:
+            model[element.get("ID") or ""] = element.tag
+    document = BtcppDocument(root, main, trees, [], problems, lines)
+    for tree_id, tree in trees.items():
+        if len(tree) != 1:
+            problems.append(f"{source}:{document.line(tree)}: BehaviorTree {tree_id!r} must have exactly one child")
+        for element in tree.iter():
+            if element is not tree:
+                _visit(element, tree_id, model, document, source)
+    return document
+
+
+def read_btcpp_file(path: str | Path) -> BtcppDocument:
+    """:func:`read_btcpp` of a file; an unreadable file is an :class:`ObteaError` naming it."""
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except OSError as err:
+        raise ObteaError(f"{path}: cannot read the tree ({err.strerror})") from None
+    except UnicodeDecodeError as err:
+        raise ObteaError(f"{path}: not UTF-8 text ({err.reason})") from None
+    return read_btcpp(text, str(path))
+
+
+def _visit(element: ET.Element, tree_id: str, model: dict[str, str], document: BtcppDocument, source: str) -> None:
+    tag, line = element.tag, document.line(element)
+    where = f"{source}:{line}"
+    if tag in BUILTIN_DECORATORS and len(element) != 1:
+        document.problems.append(f"{where}: {tag} must have exactly one child")
+    elif tag == "SubTree":
+        if element.get("ID") not in document.trees:
+            document.problems.append(f"{where}: SubTree {element.get('ID')!r} names no BehaviorTree")
+    elif tag in ("Control", "Decorator"):
+        document.problems.append(f"{where}: custom {tag.lower()} node {element.get('ID')!r} is not supported")
+    elif tag not in BUILTINS:
+        explicit = tag in ("Condition", "Action")
+        node_id = element.get("ID", "") if explicit else tag
+        kind = tag if explicit else model.get(node_id, "?")
+        if kind not in ("Condition", "Action"):
+            kind = "?"
+        if len(element):
+            document.problems.append(f"{where}: leaf {node_id!r} has children")
+        ports = {k: v for k, v in element.attrib.items() if k not in NOT_PORTS and not k.startswith("_")}
+        document.leaves.append(Leaf(element, kind, node_id, ports, element.get("name"), tree_id, line))
+
+
+def _parse(text: str, source: str) -> tuple[ET.Element, dict[int, int]]:
+    """ElementTree elements with the line each starts on (ElementTree itself keeps none)."""
+    parser = expat.ParserCreate()
+    builder = ET.TreeBuilder()
+    lines: dict[int, int] = {}
+
+    def start(tag: str, attributes: dict[str, str]) -> None:
+        lines[id(builder.start(tag, attributes))] = parser.CurrentLineNumber
+
+    parser.StartElementHandler = start
+    parser.EndElementHandler = builder.end
+    parser.CharacterDataHandler = builder.data
+    parser.ordered_attributes = False
+    try:
+        parser.Parse(text, True)
+        root = builder.close()
+    except expat.ExpatError as err:
+        raise ObteaError(f"{source}:{err.lineno}:{err.offset + 1}: invalid XML: {expat.ErrorString(err.code)}") from None
+    return root, lines
