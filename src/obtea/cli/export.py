@@ -22,7 +22,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         description=(
             "Plan the goal (or read --tree) and write the behavior tree in another format.\n"
             "Without --format the format follows the extension of --out "
-            "(.xml .py .dot .svg .png .txt .json).\n\n"
+            "(.xml .hpp .py .dot .svg .png .txt .json).\n\n"
             f"formats:\n{formats}\n\n"
             "examples:\n"
             "  obtea export --problem examples/coffee.json --out tree.xml\n"

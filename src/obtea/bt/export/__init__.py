@@ -4,6 +4,7 @@
 |--------------|---------------|-------------------------------------------------------------|
 | `btcpp`      | `.xml`        | BehaviorTree.CPP v4 XML, one node type per predicate/schema with ports (Groot2) |
 | `btcpp-flat` |               | BehaviorTree.CPP v4 XML, one node type per ground literal/action, no ports |
+| `btcpp-nodes`| `.hpp`, `.h`  | C++ header declaring and registering the node types of the `btcpp` XML |
 | `pytrees`    | `.py`         | a runnable Python script building a live py_trees tree      |
 | `dot`        | `.dot`, `.gv` | Graphviz DOT text                                           |
 | `svg`, `png` | `.svg`, `.png`| pictures, drawn by Graphviz `dot` (must be installed)       |
@@ -59,6 +60,12 @@ def _pytrees(tree: Node, task: Task, _options: ExportOptions) -> str:
     return to_pytrees_script(tree, task)
 
 
+def _btcpp_nodes(tree: Node, task: Task, options: ExportOptions) -> str:
+    from .btcpp_nodes import to_btcpp_nodes_header
+
+    return to_btcpp_nodes_header(tree, task, options.domain)
+
+
 def _json(tree: Node, task: Task, _options: ExportOptions) -> str:
     return json.dumps(to_json(tree, task), indent=2, ensure_ascii=False) + "\n"
 
@@ -71,6 +78,8 @@ FORMATS: dict[str, Format] = {
         Format("btcpp-flat", (), False, "BehaviorTree.CPP v4 XML, one node type per ground name",
                lambda tree, task, o: to_btcpp_xml(tree, task, o.domain, flat=True, plain=o.plain,
                                                   subtrees=o.subtrees)),
+        Format("btcpp-nodes", (".hpp", ".h"), False, "C++ header registering the btcpp node types",
+               _btcpp_nodes),
         Format("pytrees", (".py",), False, "runnable Python script with a live py_trees tree", _pytrees),
         Format("dot", (".dot", ".gv"), False, "Graphviz DOT", lambda tree, task, _o: to_dot(tree, task)),
         Format("svg", (".svg",), False, "SVG picture (Graphviz dot)",
