@@ -8,7 +8,8 @@ planners, and the tree is ticked until the goal holds. Two cost settings:
 * ``human``: the fixed human-experience costs, one action list.
 
 Averages follow the paper: per action list the mean over the goals of a difficulty, then the
-mean over the lists.
+mean over the lists. ``domain="cafe-reference"`` with ``assembly="reference"`` is the paper's
+code exactly (its café, its term order), to compare with its numbers like for like.
 """
 
 from __future__ import annotations
@@ -21,7 +22,8 @@ from typing import Any
 from ..errors import ObteaError
 from ..intent.dataset import DIFFICULTIES, Example, cafe_instructions
 from ..logic import Formula, parse_goal
-from ..planning import ALGORITHMS
+from ..domain.cafe import CAFE_DOMAINS
+from ..planning import ALGORITHMS, ASSEMBLIES
 from ..strips import Task
 from .measure import measure
 from .report import format_seconds, group, markdown_table, mean_of_means
@@ -46,8 +48,14 @@ class CafeSetting:
     lists: int = 10
     seed: int = PAPER_SEED
     copies: int = PAPER_COPIES
+    domain: str = "cafe"
+    assembly: str = "cost"
 
     def __post_init__(self) -> None:
+        if self.domain not in CAFE_DOMAINS:
+            raise ObteaError(f"unknown café domain {self.domain!r}; expected {' or '.join(CAFE_DOMAINS)}")
+        if self.assembly not in ASSEMBLIES:
+            raise ObteaError(f"unknown assembly {self.assembly!r}; expected {' or '.join(ASSEMBLIES)}")
         if self.costs not in COST_SETTINGS:
             raise ObteaError(f"unknown cost setting {self.costs!r}; expected {' or '.join(COST_SETTINGS)}")
         if self.lists < 1:
@@ -60,16 +68,19 @@ class CafeSetting:
         return self.lists if self.costs == "paper" else 1
 
     def describe(self) -> str:
+        variant = "" if self.domain == "cafe" else f"{self.domain}, "
+        variant += "" if self.assembly == "cost" else f"{self.assembly} assembly, "
         if self.costs == "human":
-            return "human-experience costs, 1 action list"
+            return f"{variant}human-experience costs, 1 action list"
         lists = f"{self.lists} action list{'s' if self.lists != 1 else ''}"
         copies = f"1-{self.copies + 1} copies per action class" if self.copies else "no copies"
-        return f"paper costs (seed {self.seed}, {lists}, {copies})"
+        return f"{variant}paper costs (seed {self.seed}, {lists}, {copies})"
 
     def key(self) -> tuple:
+        variant = () if (self.domain, self.assembly) == ("cafe", "cost") else (self.domain, self.assembly)
         if self.costs == "human":
-            return ("human",)
-        return ("paper", self.seed, self.lists, self.copies)
+            return ("human", *variant)
+        return ("paper", self.seed, self.lists, self.copies, *variant)
 
 
 @lru_cache(maxsize=4)
@@ -78,8 +89,9 @@ def _tasks(setting: CafeSetting) -> tuple[Task, ...]:
     from ..domain.cafe import cafe_task, paper_cost_tasks
 
     if setting.costs == "human":
-        return (cafe_task(costs="human"),)
-    return tuple(paper_cost_tasks(seed=setting.seed, lists=setting.lists, multiple_num=setting.copies))
+        return (cafe_task(costs="human", domain_name=setting.domain),)
+    return tuple(paper_cost_tasks(seed=setting.seed, lists=setting.lists, multiple_num=setting.copies,
+                                  domain_name=setting.domain))
 
 
 @lru_cache(maxsize=1)
@@ -125,7 +137,8 @@ class CafeJob:
         goal = goal_formula(self.example)
         rows = []
         for algorithm in self.algorithms:
-            measured = measure(task, goal, algorithm, with_uncompacted=algorithm == "obtea")
+            measured = measure(task, goal, algorithm, with_uncompacted=algorithm == "obtea",
+                               assembly=self.setting.assembly)
             rows.append({"costs": self.setting.costs, "list": self.action_list,
                          "difficulty": self.example.difficulty, "goal_id": self.example.id,
                          "goal": self.example.goal, "algorithm": algorithm,

@@ -29,6 +29,7 @@ def measure(
     *,
     compaction_depth: int | None = None,
     with_uncompacted: bool = False,
+    assembly: str = "cost",
 ) -> dict[str, Any]:
     """The figures of planning ``goal`` with ``algorithm`` and running the tree from ``task.init``.
 
@@ -46,7 +47,7 @@ def measure(
     else:
         try:
             result = plan(task, goal, algorithm=algorithm, compaction_depth=compaction_depth,
-                          step_limit=STEP_LIMIT)
+                          step_limit=STEP_LIMIT, assembly=assembly)
         except UnreachableGoalError as err:
             log.warning("%s: %s", task.name, err)
             return {"reached": False, "cost": None, "condition_ticks": None, "literal_checks": None,

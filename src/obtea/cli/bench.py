@@ -17,6 +17,8 @@ from typing import Any, Callable
 from ..bench import cafe_bench, compaction_bench, plots, random_bench, scaling_bench
 from ..bench.random_problems import CASES
 from ..bench.runner import default_jobs, run_jobs
+from ..domain.cafe import CAFE_DOMAINS
+from ..planning import ASSEMBLIES
 from ..errors import ObteaError
 from ..intent.dataset import DIFFICULTIES
 from .common import add_command, print_json
@@ -75,6 +77,13 @@ def _add_cafe_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--copies", type=int, default=cafe_bench.PAPER_COPIES, metavar="N",
                         help="paper setting: up to N extra copies of each action class "
                              "(default 5; 0 = one copy of each action)")
+    parser.add_argument("--domain", choices=CAFE_DOMAINS, default="cafe",
+                        help="cafe: the café with the reference's bugs fixed (default); cafe-reference: "
+                             "the paper's code's café exactly (open-world literals, its quirks)")
+    parser.add_argument("--assembly", choices=ASSEMBLIES, default="cost",
+                        help="cost: sub-trees of a multi-term goal by ascending cost (default); "
+                             "reference: in the paper's code's order (sympy's DNF order, first "
+                             "reachable term runs)")
     parser.add_argument("--difficulty", choices=DIFFICULTIES, action="append",
                         help="only these difficulties (repeatable; default all)")
     parser.add_argument("--goals", type=int, metavar="N",
@@ -102,7 +111,8 @@ def _register_cafe(benches: argparse._SubParsersAction) -> None:
 
 
 def _cafe_setting(args: argparse.Namespace) -> cafe_bench.CafeSetting:
-    return cafe_bench.CafeSetting(costs=args.costs, lists=args.lists, seed=args.seed, copies=args.copies)
+    return cafe_bench.CafeSetting(costs=args.costs, lists=args.lists, seed=args.seed, copies=args.copies,
+                                  domain=args.domain, assembly=args.assembly)
 
 
 def _cafe_examples(args: argparse.Namespace):

@@ -93,7 +93,7 @@ def load_task(args: argparse.Namespace) -> Task:
         if args.copies < 0:
             raise ObteaError("--copies must be 0 or more")
         actions = paper_cost_action_lists(task, args.seed, 1, args.copies)[0]
-        task = Task(task.atoms, actions, task.init, task.goal, task.mutex_groups, name=task.name)
+        task = task.with_actions(actions)
     args.domain_model = domain
     return task
 

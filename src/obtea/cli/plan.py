@@ -9,7 +9,7 @@ import sys
 from ..bt import to_text
 from ..bt.export import write_tree
 from ..errors import ObteaError, UnreachableGoalError
-from ..planning import ALGORITHMS, PlanResult, plan
+from ..planning import ALGORITHMS, ASSEMBLIES, PlanResult, plan
 from .common import add_command, add_limit_arguments, add_problem_arguments, apply_limits, load_task, print_json
 
 
@@ -45,6 +45,9 @@ def add_planner_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--no-mutex", action="store_true",
                         help="do not prune conditions with the task's mutex groups")
     add_limit_arguments(parser)
+    parser.add_argument("--assembly", choices=ASSEMBLIES, default="cost",
+                        help="cost: sub-trees of a multi-term goal by ascending cost (default); "
+                             "reference: in the paper's code's order (first reachable term runs)")
 
 
 def run_planner(task, args: argparse.Namespace) -> PlanResult:
@@ -57,6 +60,7 @@ def run_planner(task, args: argparse.Namespace) -> PlanResult:
         compaction_depth=args.compaction_depth,
         use_mutexes=not args.no_mutex,
         limits=apply_limits(args),
+        assembly=args.assembly,
     )
 
 

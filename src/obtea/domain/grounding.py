@@ -58,7 +58,8 @@ def ground(
     ``goal`` may be formula text in either syntax (dataset names are split by the domain's
     predicates); it is validated against the domain (unknown names raise
     :class:`~obtea.errors.UnknownNameError` with suggestions). With ``mutexes`` the task's
-    mutex groups are inferred (:mod:`obtea.domain.mutex`) and the declared ones added.
+    mutex groups are inferred (:mod:`obtea.domain.mutex`, unless the domain says not to) and
+    the declared ones added.
     """
     return ground_with_report(domain, init=init, goal=goal, mutexes=mutexes)[0]
 
@@ -81,11 +82,12 @@ def ground_with_report(
     actions = grounder.ground_actions()
     if formula is not None:
         state |= grounder.intern_goal_atoms(formula)
-    task = Task(grounder.table, actions, frozenset(state), formula, (), name=domain.name)
+    task = Task(grounder.table, actions, frozenset(state), formula, (), name=domain.name,
+                negations=dict(domain.negations))
     if mutexes:
         from .mutex import declared_mutex_groups, infer_mutex_groups
 
-        inferred = infer_mutex_groups(task)
+        inferred = infer_mutex_groups(task) if domain.infer_mutexes else []
         declared = declared_mutex_groups(domain, task, inferred)
         task.mutex_groups = tuple(dict.fromkeys(declared + inferred))
     report = GroundingReport(

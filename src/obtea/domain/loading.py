@@ -8,12 +8,12 @@ from ..errors import DomainError
 from ..suggest import closest_names
 from .model import Domain
 
-BUILTIN_DOMAINS = ("cafe",)
+BUILTIN_DOMAINS = ("cafe", "cafe-reference")
 NATIVE_SUFFIXES = (".toml", ".json")
 
 
 def load_domain(spec: str | Path, problem: str | Path | None = None) -> Domain:
-    """``cafe``, ``FILE.pddl`` (with its ``problem`` file, needed for objects and init unless
+    """``cafe`` / ``cafe-reference``, ``FILE.pddl`` (with its ``problem`` file, needed for objects and init unless
     the domain declares constants) or a native ``FILE.toml`` / ``FILE.json``."""
     text = str(spec)
     path = Path(text)
@@ -22,7 +22,7 @@ def load_domain(spec: str | Path, problem: str | Path | None = None) -> Domain:
             raise DomainError(f"--problem is for PDDL domains; the built-in {text} domain has its own objects")
         from .cafe import load_cafe_domain
 
-        return load_cafe_domain()
+        return load_cafe_domain(text)
     if path.suffix.lower() == ".pddl":
         from .pddl import read_pddl
 

@@ -154,7 +154,10 @@ class Domain:
 
     ``synonyms`` maps lower-case phrases people use ("air conditioner") to object names
     (``AC``); ``init`` is the default initial state as atom strings ``P(a,b)``; ``goal`` a
-    default goal (a PDDL problem's); ``mutexes`` declared mutex groups.
+    default goal (a PDDL problem's); ``mutexes`` declared mutex groups, and with
+    ``infer_mutexes`` false the only ones (no inference). ``negations`` maps a predicate to
+    the predicate of its explicit negation (the paper's reference writes ``Not On(a,b)`` as an
+    atom of its own): a goal literal ``~On(a,b)`` then means ``NotOn(a,b)``.
     """
 
     name: str
@@ -168,6 +171,8 @@ class Domain:
     goal: Formula | None = None
     mutexes: list[MutexDeclaration] = field(default_factory=list)
     description: str = ""
+    negations: dict[str, str] = field(default_factory=dict)
+    infer_mutexes: bool = True
 
     def is_subtype(self, child: str, ancestor: str) -> bool:
         """True when ``child`` is ``ancestor`` or one of its descendants (``ancestor`` may be

@@ -26,7 +26,9 @@ cost = 3
 Literals are written like goals (``On(?o,?p)``, ``~Exists(?x)``), ``?x != ?y`` is a
 constraint; a ``[[actions.forall]]`` table (``vars``, ``when``, ``add``, ``del``) is a forall
 effect. ``label`` names the ground actions (``"Turn(?a,On)"``), ``[synonyms]`` maps phrases to
-objects. docs/DOMAINS.md documents every key with a worked example.
+objects. ``[negations]`` (``On = "NotOn"``) declares explicit-negation predicates (open world:
+a goal's ``~On(a,b)`` means ``NotOn(a,b)``) and ``infer_mutex = false`` keeps only the declared
+mutex groups. docs/DOMAINS.md documents every key with a worked example.
 """
 
 from __future__ import annotations
@@ -60,7 +62,7 @@ else:  # pragma: no cover - Python 3.10
     import tomli as tomllib
 
 _TOP_KEYS = ("name", "description", "types", "objects", "predicates", "actions", "init", "goal",
-             "mutex", "synonyms")
+             "mutex", "infer_mutex", "negations", "synonyms")
 _ACTION_KEYS = ("name", "label", "description", "parameters", "pre", "add", "del", "forall", "cost")
 _FORALL_KEYS = ("vars", "when", "add", "del")
 _PREDICATE_KEYS = ("parameters", "description", "goal_types")
@@ -145,6 +147,14 @@ class _Reader:
             templates = [self.parsed(parse_atom, t, "mutex group", self.at.line_of("mutex"))
                          for t in self.strings(group, "each mutex group", "mutex")]
             mutexes.append(MutexDeclaration(tuple(templates)))
+        negations = {}
+        for positive, negative in self.expect(data.get("negations", {}), dict, "[negations]", "negations").items():
+            self.expect(negative, str, f"the negation of {positive}", positive)
+            for pred in (positive, negative):
+                if pred not in predicates:
+                    self.fail(f"[negations]: {pred} is not a declared predicate", pred)
+            negations[positive] = negative
+        infer = self.expect(data.get("infer_mutex", True), bool, "'infer_mutex'", "infer_mutex")
         synonyms = {}
         for phrase, obj in self.expect(data.get("synonyms", {}), dict, "[synonyms]", "synonyms").items():
             synonyms[phrase.lower()] = self.expect(obj, str, f"synonym {phrase!r}", phrase)
@@ -159,6 +169,8 @@ class _Reader:
             source=self.at.source,
             mutexes=mutexes,
             description=self.expect(data.get("description", ""), str, "'description'", "description"),
+            negations=negations,
+            infer_mutexes=infer,
         )
         goal = data.get("goal")
         if goal is not None:

@@ -1,10 +1,13 @@
 """Planning a whole goal: one search per DNF term, then compaction and assembly.
 
 Each term of the goal's DNF is planned separately with fresh search state. The reachable
-sub-trees go under one root fallback: for OBTEA in ascending cost ``D(T_i)``, so the
-cheapest reachable sub-goal is the one that runs; for the BT Expansion baseline in DNF order
-(it knows no costs). Unreachable terms are dropped with a warning; when none is reachable
-the goal is unreachable.
+sub-trees go under one root fallback. With the default ``assembly="cost"``: for OBTEA in
+ascending cost ``D(T_i)``, so the cheapest reachable sub-goal is the one that runs; for the
+BT Expansion baseline in DNF order (it knows no costs). With ``assembly="reference"`` both
+keep the terms in the order the paper's code plans them (sympy's printing order of the DNF,
+:mod:`obtea.logic.sympy_order`; for OBTEA a term that holds initially first, as the code's
+OBTEA then returns at once), whose assembly never sorts: the first reachable term runs, not the cheapest. Unreachable terms are dropped with a warning; when none is reachable the
+goal is unreachable.
 """
 
 from __future__ import annotations
@@ -16,8 +19,9 @@ from typing import Any, Literal
 
 from ..bt import ActionNode, Condition as ConditionNode, Fallback, Node, execute, to_json, walk
 from ..errors import ObteaError, UnreachableGoalError, abbreviate
-from ..logic import Formula, dnf, term_text
-from ..strips import Task
+from ..logic import DNF, Formula, dnf, term_text
+from ..logic.sympy_order import sympy_term_order
+from ..strips import Task, condition_holds
 from . import bt_expansion, obtea
 from .compaction import compact
 from .limits import SearchLimits, default_limits
@@ -28,6 +32,8 @@ log = logging.getLogger(__name__)
 
 Algorithm = Literal["obtea", "bt-expansion"]
 ALGORITHMS: tuple[str, ...] = ("obtea", "bt-expansion")
+#: How sub-trees are ordered under the root: by cost, or as the paper's code does.
+ASSEMBLIES: tuple[str, ...] = ("cost", "reference")
 #: The paper's compaction depths: 3 for a one-term goal, 500 (unbounded) otherwise.
 SINGLE_TERM_DEPTH, MULTI_TERM_DEPTH = 3, 500
 
@@ -68,6 +74,7 @@ def plan(
     use_mutexes: bool = True,
     step_limit: int | None = None,
     limits: SearchLimits | None = None,
+    assembly: str = "cost",
 ) -> PlanResult:
     """Plan ``goal`` (default: the task's goal) from ``task.init``.
 
@@ -78,14 +85,19 @@ def plan(
 
     The tree is executed once from the initial state to check it; that run is allowed
     ``step_limit`` ticks, by default one per action node of the tree and sub-goal (a correct
-    tree never needs more: each action leads to a condition planned before it).
+    tree never needs more: each action leads to a condition planned before it). ``assembly``
+    is one of :data:`ASSEMBLIES` (module docstring).
     """
     if algorithm not in ALGORITHMS:
         raise ValueError(f"unknown algorithm {algorithm!r}; expected one of {', '.join(ALGORITHMS)}")
+    if assembly not in ASSEMBLIES:
+        raise ValueError(f"unknown assembly {assembly!r}; expected one of {', '.join(ASSEMBLIES)}")
     formula = task.goal if goal is None else goal
     if formula is None:
         raise ObteaError(f"{task.name}: there is no goal to plan for; give one (--goal FORMULA)")
     terms = dnf(formula)
+    if assembly == "reference":
+        terms = _reference_order(task, terms, algorithm)
     dnf_text = [term_text(term) for term in terms]
     if not terms:
         raise UnreachableGoalError("the goal is contradictory: every DNF term holds a literal and its negation")
@@ -108,7 +120,8 @@ def plan(
     if not reachable:
         raise UnreachableGoalError(f"the goal is unreachable from the initial state ({_none_reachable(dnf_text)})")
     if algorithm == "obtea":
-        reachable.sort(key=lambda s: s.cost)
+        if assembly == "cost":
+            reachable.sort(key=lambda s: s.cost)
         compacted = [compact(s.term, s.pairs, depth) if s.pairs else s.tree for s in reachable]
     else:
         compacted = [s.tree for s in reachable]
@@ -123,7 +136,7 @@ def plan(
         raise UnreachableGoalError(
             f"the planned tree did not reach the goal within {step_limit} ticks ({algorithm})"
         )
-    if algorithm == "obtea" and abs(run.metrics.cost - reachable[0].cost) > 1e-9 * max(1.0, abs(run.metrics.cost)):
+    if algorithm == "obtea" and assembly == "cost" and abs(run.metrics.cost - reachable[0].cost) > 1e-9 * max(1.0, abs(run.metrics.cost)):
         raise ObteaError(
             f"the tree's executed cost {run.metrics.cost:g} differs from the planned optimum "
             f"{reachable[0].cost:g}: the task's mutex groups do not hold in every reachable state "
@@ -147,6 +160,16 @@ def plan(
         compaction_depth=depth,
         stats=stats,
     )
+
+
+def _reference_order(task: Task, terms: DNF, algorithm: str) -> DNF:
+    """The paper's code's term order: sympy's, except that its OBTEA returns at once when some
+    term already holds (a goal that holds costs nothing), so for OBTEA those terms come first."""
+    ordered = sympy_term_order(terms)
+    if algorithm != "obtea":
+        return ordered
+    holds = [condition_holds(c, task.init) for c in task.conditions(ordered)]
+    return tuple(t for t, h in zip(ordered, holds) if h) + tuple(t for t, h in zip(ordered, holds) if not h)
 
 
 def _assemble(subtrees: list[Node]) -> Node:

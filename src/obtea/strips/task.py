@@ -14,7 +14,7 @@ from collections import defaultdict
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
-from ..logic import DNF, Formula, Literal, dnf
+from ..logic import DNF, Atom, Formula, Literal, dnf
 
 log = logging.getLogger(__name__)
 
@@ -154,6 +154,11 @@ class Task:
 
     ``mutex_groups`` are sets of atom ids of which at most one holds in any reachable state;
     the planner discards conditions that require two atoms of one group.
+
+    ``negations`` maps a predicate to the predicate of its *explicit* negation, for domains
+    written the way the paper's reference code writes them (``Not On(a,b)`` is an atom of its
+    own, so ``On`` and ``Not On`` may both hold or both be false): a goal literal ``~On(a,b)``
+    then means the atom ``NotOn(a,b)``.
     """
 
     atoms: AtomTable
@@ -162,10 +167,19 @@ class Task:
     goal: Formula | None = None
     mutex_groups: tuple[frozenset[int], ...] = ()
     name: str = "task"
+    negations: dict[str, str] = field(default_factory=dict)
     _achievers: dict[int, list[int]] | None = field(default=None, repr=False, compare=False)
+
+    def with_actions(self, actions: list[Action], name: str | None = None) -> "Task":
+        """The same task (own atom table) with other actions, e.g. other costs."""
+        return Task(AtomTable(self.atoms.names()), actions, self.init, self.goal, self.mutex_groups,
+                    name=name or self.name, negations=dict(self.negations))
 
     def literal(self, literal: Literal) -> int:
         """The signed literal of a logic literal, interning its atom when new."""
+        negation = None if literal.positive else self.negations.get(literal.atom.predicate)
+        if negation is not None:
+            literal = Literal(Atom(negation, literal.atom.args), True)
         atom = self.atoms.id(str(literal.atom))
         if atom is None:
             log.warning("goal atom %s is not mentioned by any action or the initial state", literal.atom)
