@@ -2,7 +2,7 @@
 
 For each café goal and action list OBTEA plans once; the sub-goal trees are then compacted
 again with every depth 0..max (0 = no compaction) and assembled as the planner assembles
-them (cheapest reachable sub-goal first), and each tree is ticked from the initial state.
+them (as the setting's assembly orders them), and each tree is ticked from the initial state.
 Compaction never changes which action fires, so cost and plan are the same at every depth;
 only the checking work changes.
 """
@@ -13,11 +13,10 @@ from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from ..bt import Fallback, Node, execute, tree_size
+from ..bt import Node, execute, tree_size
 from ..errors import UnreachableGoalError
 from ..intent.dataset import DIFFICULTIES, Example
 from ..planning import PlanResult, plan
-from ..planning.compaction import compact
 from .cafe_bench import CafeSetting, cafe_task_for, goal_formula
 from .measure import STEP_LIMIT
 from .report import group, markdown_table, mean_of_means
@@ -27,9 +26,7 @@ DEFAULT_MAX_DEPTH = 19
 
 def recompacted(result: PlanResult, depth: int) -> Node:
     """OBTEA's tree for ``result`` with compaction depth ``depth``, assembled as :func:`plan` does."""
-    reachable = sorted((s for s in result.subgoals if s.cost is not None), key=lambda s: s.cost)
-    trees = [compact(s.term, s.pairs, depth) if s.pairs else s.tree for s in reachable]
-    return trees[0] if len(trees) == 1 else Fallback(trees)
+    return result.recompacted(depth)
 
 
 @dataclass(frozen=True)
@@ -48,7 +45,8 @@ class CompactionJob:
     def run(self) -> list[dict[str, Any]]:
         task = cafe_task_for(self.setting, self.action_list)
         try:
-            result = plan(task, goal_formula(self.example), algorithm="obtea", compaction_depth=0)
+            result = plan(task, goal_formula(self.example), algorithm="obtea", compaction_depth=0,
+                          assembly=self.setting.assembly)
         except UnreachableGoalError:
             return [{"costs": self.setting.costs, "list": self.action_list, "difficulty": self.example.difficulty,
                      "goal_id": self.example.id, "depth": None, "reached": False}]

@@ -40,8 +40,8 @@ def add_planner_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--algorithm", choices=ALGORITHMS, default="obtea",
                         help="obtea (optimal, default) or bt-expansion (the cost-blind baseline)")
     parser.add_argument("--compaction-depth", type=int, metavar="N", default=None,
-                        help="maximum merges per compacted branch; 0 = none (default: 3 for a "
-                             "one-term goal, 500 otherwise, as in the paper)")
+                        help="maximum nesting of compacted checks; 0 = none (default 500: "
+                             "unbounded, deeper was never worse on the café)")
     parser.add_argument("--no-mutex", action="store_true",
                         help="do not prune conditions with the task's mutex groups")
     add_limit_arguments(parser)

@@ -1,91 +1,111 @@
-"""Compaction: merging adjacent sub-goal branches that share condition literals.
+"""Compaction: checking what branches share once instead of in every branch.
 
-OBTEA's sub-goal fallback is ``[goal, Seq(c1, a1), Seq(c2, a2), ...]``. Two adjacent branches
-whose conditions intersect in ``I`` become one branch that checks ``I`` once::
+OBTEA's sub-goal fallback is ``[goal, Seq(c1, a1), Seq(c2, a2), ...]`` and a tick runs down
+the list to the first branch whose condition holds. Compaction rewrites the list, left to
+right, greedily taking at each position the longest run of consecutive branches that share a
+*key*:
 
-    Seq(I, Fallback(Seq(c1 - I, a1), Seq(c2 - I, a2)))
+* a literal ``l`` all of them hold: ``Seq(l, Fallback(run without l))`` — when ``l`` is false
+  the whole run is skipped with one check;
+* an atom ``p`` each of them holds positively or negatively: the run splits, order kept, into
+  ``Seq(p, Fallback(...))`` and ``Seq(~p, Fallback(...))``; exactly one of ``p`` and ``~p``
+  holds, so the branches of the other part could never fire and their relative order is free;
+* a mutex group (at most one of its atoms holds in any reachable state) each of them requires
+  an atom of: the run splits by that atom (``Holding(Coffee)``, ``Holding(Nothing)``, ...),
+  each part ``Seq(atom, Fallback(...))``. The place of the robot or what it holds is then
+  tested once per value, not once per branch.
 
-and the merged branch goes on absorbing its next sibling while the intersection stays
-non-empty, up to ``depth`` merges (the paper's "maximum recursion depth"; 0 = no
-compaction). Two branches with the same action share it:
-``Seq(I, Fallback(c1 - I, c2 - I), a)``. A branch whose condition contains the condition of
-a plain branch right before it can never fire and is dropped.
-
-Every rewrite keeps the order of the alternatives, so from any state the compacted tree
-ticks to exactly the same status and action as the original; only the number of literal
-checks changes.
+The parts are compacted again inside, up to ``depth`` nested levels (0 = no compaction).
+Each rewrite keeps, from every state (every reachable state for mutex groups), the first
+branch that holds the same, so the compacted tree ticks to the same status and action as the
+uncompacted one; only the number of literal checks changes.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from collections.abc import Sequence
 
-from ..bt import ActionNode, Condition as ConditionNode, Fallback, Node, Sequence
+from ..bt import ActionNode, Condition as ConditionNode, Fallback, Node, Sequence as SequenceNode
 from ..strips import Action, Condition
+from .mutex import MutexIndex
+
+_Branch = tuple[Condition, Node]  # (condition still to check, what runs when it holds)
 
 
-@dataclass(eq=False)
-class _Branch:
-    """A fallback child ``Seq(condition, body)`` under construction."""
-
-    condition: Condition
-    depth: int = 0
-    action: Action | None = None  # set while the branch is a plain (condition, action) pair
-    shared_action: Action | None = None  # set when the body is Seq(Fallback(conds), action)
-    options: list[Node] = field(default_factory=list)  # the alternatives of the body fallback
-
-    def body(self) -> Node:
-        if self.action is not None:
-            return ActionNode(self.action)
-        if self.shared_action is not None:
-            return Sequence([Fallback(self.options), ActionNode(self.shared_action)])
-        return Fallback(self.options)
-
-    def node(self) -> Node:
-        return _guard(self.condition, self.body())
+def compact(
+    goal: Condition,
+    pairs: list[tuple[Condition, Action]],
+    depth: int,
+    mutex: MutexIndex | None = None,
+) -> Node:
+    """The compacted sub-goal fallback for OBTEA's expansion-ordered ``pairs``."""
+    branches: list[_Branch] = [(condition, ActionNode(action)) for condition, action in pairs]
+    return Fallback([ConditionNode(goal), *_factor(branches, depth, mutex)])
 
 
 def _guard(condition: Condition, body: Node) -> Node:
-    return Sequence([ConditionNode(condition), body]) if condition else body
+    return SequenceNode([ConditionNode(condition), body]) if condition else body
 
 
-def compact(goal: Condition, pairs: list[tuple[Condition, Action]], depth: int) -> Node:
-    """The compacted sub-goal fallback for OBTEA's expansion-ordered ``pairs``."""
-    branches: list[_Branch] = []
-    for condition, action in pairs:
-        top = branches[-1] if branches else None
-        if top is None or top.depth >= depth or not condition or not (top.condition & condition):
-            branches.append(_Branch(condition, action=action))
+def _part(key: Condition, branches: Sequence[_Branch], depth: int, mutex: MutexIndex | None) -> Node:
+    """``Seq(key, Fallback(branches without key))``, or the branch itself when alone."""
+    if len(branches) == 1:
+        condition, body = branches[0]
+        return _guard(condition | key, body)
+    inner = _factor([(c - key, body) for c, body in branches], depth - 1, mutex)
+    return _guard(key, inner[0] if len(inner) == 1 else Fallback(inner))
+
+
+def _runs(branches: Sequence[_Branch], mutex: MutexIndex | None) -> list[dict[tuple, int]]:
+    """For each position, the keys of its branch and how many consecutive branches from
+    there share each key (computed from the right, linear in the literals)."""
+    runs: list[dict[tuple, int]] = [{} for _ in branches]
+    following: dict[tuple, int] = {}
+    for i in range(len(branches) - 1, -1, -1):
+        condition = branches[i][0]
+        keys: set[tuple] = {("lit", lit) for lit in condition}
+        keys.update(("atom", lit >> 1) for lit in condition)
+        if mutex:
+            keys.update(("group", g) for lit in condition if not lit & 1 for g in mutex.groups_of(lit >> 1))
+        current = {key: following.get(key, 0) + 1 for key in keys}
+        runs[i] = current
+        following = current
+    return runs
+
+
+def _factor(branches: list[_Branch], depth: int, mutex: MutexIndex | None) -> list[Node]:
+    """The fallback children for ``branches`` (in order), compacted ``depth`` levels deep."""
+    if depth <= 0 or len(branches) < 2:
+        return [_guard(c, body) for c, body in branches]
+    runs = _runs(branches, mutex)
+    nodes: list[Node] = []
+    i = 0
+    while i < len(branches):
+        # The longest run; a shared literal before an atom split before a group split.
+        priority = {"lit": 0, "atom": 1, "group": 2}
+        key, length = min(runs[i].items(), key=lambda kv: (-kv[1], priority[kv[0][0]], kv[0][1]),
+                          default=(None, 1))
+        if key is None or length < 2:
+            nodes.append(_guard(*branches[i]))
+            i += 1
             continue
-        shared = top.condition & condition
-        rest_top, rest_new = top.condition - shared, condition - shared
-        if top.action is not None and not rest_top:
-            continue  # dominated: the plain branch before it fires whenever this one could
-        if top.action is not None:
-            if top.action is action:  # rest_top is non-empty here
-                options = [ConditionNode(rest_top)] + ([ConditionNode(rest_new)] if rest_new else [])
-                merged = _Branch(shared, top.depth + 1, shared_action=action, options=options)
-                if not rest_new:
-                    merged = _Branch(shared, top.depth + 1, action=action)
-            else:
-                merged = _Branch(
-                    shared,
-                    top.depth + 1,
-                    options=[_guard(rest_top, ActionNode(top.action)), _guard(rest_new, ActionNode(action))],
-                )
-        elif not rest_top and top.shared_action is action and rest_new:
-            top.options.append(ConditionNode(rest_new))
-            top.depth += 1
-            continue
-        elif not rest_top and top.shared_action is None:
-            top.options.append(_guard(rest_new, ActionNode(action)))
-            top.depth += 1
-            continue
+        run = branches[i:i + length]
+        kind, value = key
+        if kind == "lit":
+            nodes.append(_part(frozenset((value,)), run, depth, mutex))
         else:
-            merged = _Branch(
-                shared,
-                top.depth + 1,
-                options=[_guard(rest_top, top.body()), _guard(rest_new, ActionNode(action))],
-            )
-        branches[-1] = merged
-    return Fallback([ConditionNode(goal), *(branch.node() for branch in branches)])
+            parts: dict[int, list[_Branch]] = {}
+            for condition, body in run:
+                lit = _split_literal(condition, kind, value, mutex)
+                parts.setdefault(lit, []).append((condition, body))
+            nodes.extend(_part(frozenset((lit,)), part, depth, mutex) for lit, part in parts.items())
+        i += length
+    return nodes
+
+
+def _split_literal(condition: Condition, kind: str, value: int, mutex: MutexIndex | None) -> int:
+    """The literal of ``condition`` that decides its part of an atom or group split."""
+    if kind == "atom":
+        return value << 1 if (value << 1) in condition else (value << 1) | 1
+    assert mutex is not None
+    return next(lit for lit in sorted(condition) if not lit & 1 and value in mutex.groups_of(lit >> 1))

@@ -22,6 +22,10 @@ class MutexIndex:
     def __bool__(self) -> bool:
         return bool(self._groups_of)
 
+    def groups_of(self, atom: int) -> tuple[int, ...]:
+        """The indices of the groups ``atom`` belongs to."""
+        return self._groups_of.get(atom, ())
+
     def violated(self, condition: Condition) -> bool:
         """True when two positive literals of the condition belong to one group."""
         groups_of = self._groups_of

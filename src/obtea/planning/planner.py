@@ -34,8 +34,9 @@ Algorithm = Literal["obtea", "bt-expansion"]
 ALGORITHMS: tuple[str, ...] = ("obtea", "bt-expansion")
 #: How sub-trees are ordered under the root: by cost, or as the paper's code does.
 ASSEMBLIES: tuple[str, ...] = ("cost", "reference")
-#: The paper's compaction depths: 3 for a one-term goal, 500 (unbounded) otherwise.
-SINGLE_TERM_DEPTH, MULTI_TERM_DEPTH = 3, 500
+#: The default compaction depth: unbounded. The ablation (docs/BENCHMARKS.md, ``bench
+#: compaction``) found deeper never worse, so the paper's 3 for one-term goals is not kept.
+DEFAULT_COMPACTION_DEPTH = 500
 
 
 @dataclass
@@ -53,6 +54,14 @@ class PlanResult:
     seconds: float
     compaction_depth: int
     stats: dict[str, Any] = field(default_factory=dict)
+    mutex: MutexIndex | None = None
+
+    def recompacted(self, depth: int) -> Node:
+        """The tree this plan gives with compaction depth ``depth`` (same assembly)."""
+        reachable = [s for s in self.subgoals if s.cost is not None]
+        if self.stats.get("assembly", "cost") == "cost" and self.algorithm == "obtea":
+            reachable.sort(key=lambda s: s.cost)
+        return _assemble(_compacted(reachable, depth, self.mutex, self.algorithm))
 
     def to_json(self) -> dict[str, Any]:
         """The output object of DESIGN §5."""
@@ -78,9 +87,9 @@ def plan(
 ) -> PlanResult:
     """Plan ``goal`` (default: the task's goal) from ``task.init``.
 
-    ``compaction_depth=None`` applies the paper's rule (3 for a one-term goal, 500 otherwise);
-    ``0`` disables compaction. Raises :class:`UnreachableGoalError` when no term is reachable,
-    and :class:`~obtea.errors.LimitExceededError` when ``limits`` (default: the process-wide
+    ``compaction_depth=None`` is :data:`DEFAULT_COMPACTION_DEPTH`; ``0`` disables compaction.
+    Raises :class:`UnreachableGoalError` when no term is reachable, and
+    :class:`~obtea.errors.LimitExceededError` when ``limits`` (default: the process-wide
     :func:`~obtea.planning.limits.default_limits`) stop the search.
 
     The tree is executed once from the initial state to check it; that run is allowed
@@ -102,9 +111,7 @@ def plan(
     if not terms:
         raise UnreachableGoalError("the goal is contradictory: every DNF term holds a literal and its negation")
     conditions = task.conditions(terms)
-    depth = compaction_depth
-    if depth is None:
-        depth = SINGLE_TERM_DEPTH if len(conditions) == 1 else MULTI_TERM_DEPTH
+    depth = DEFAULT_COMPACTION_DEPTH if compaction_depth is None else compaction_depth
     mutex = MutexIndex(task.mutex_groups) if use_mutexes and task.mutex_groups else None
     search = obtea.plan_subgoal if algorithm == "obtea" else bt_expansion.plan_subgoal
 
@@ -119,13 +126,9 @@ def plan(
     _warn_unreachable([text for s, text in zip(searches, dnf_text) if s.cost is None], len(searches))
     if not reachable:
         raise UnreachableGoalError(f"the goal is unreachable from the initial state ({_none_reachable(dnf_text)})")
-    if algorithm == "obtea":
-        if assembly == "cost":
-            reachable.sort(key=lambda s: s.cost)
-        compacted = [compact(s.term, s.pairs, depth) if s.pairs else s.tree for s in reachable]
-    else:
-        compacted = [s.tree for s in reachable]
-    tree = _assemble(compacted)
+    if algorithm == "obtea" and assembly == "cost":
+        reachable.sort(key=lambda s: s.cost)
+    tree = _assemble(_compacted(reachable, depth, mutex, algorithm))
     uncompacted = _assemble([s.tree for s in reachable])
     seconds = time.perf_counter() - started
 
@@ -146,6 +149,7 @@ def plan(
         "seconds": seconds,
         "expanded": sum(s.expanded for s in searches),
         "explored": sum(s.explored for s in searches),
+        "assembly": assembly,
     }
     return PlanResult(
         task=task,
@@ -159,6 +163,7 @@ def plan(
         seconds=seconds,
         compaction_depth=depth,
         stats=stats,
+        mutex=mutex,
     )
 
 
@@ -170,6 +175,13 @@ def _reference_order(task: Task, terms: DNF, algorithm: str) -> DNF:
         return ordered
     holds = [condition_holds(c, task.init) for c in task.conditions(ordered)]
     return tuple(t for t, h in zip(ordered, holds) if h) + tuple(t for t, h in zip(ordered, holds) if not h)
+
+
+def _compacted(searches: list[SubgoalSearch], depth: int, mutex: MutexIndex | None, algorithm: str) -> list[Node]:
+    """Each sub-goal's tree, OBTEA's compacted (the baseline's stays as it grew)."""
+    if algorithm != "obtea":
+        return [s.tree for s in searches]
+    return [compact(s.term, s.pairs, depth, mutex) if s.pairs else s.tree for s in searches]
 
 
 def _assemble(subtrees: list[Node]) -> Node:
