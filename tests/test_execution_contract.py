@@ -10,9 +10,9 @@ import pytest
 
 from conftest import cafe_goal_texts
 from export_helpers import planned_trees
-from obtea.bt import ActionNode, Condition, Fallback, Node, Sequence, Status, execute, walk
+from obtea.bt import ActionNode, Fallback, Node, Sequence, Status, execute, walk
 from obtea.bt.btcpp_xml import read_btcpp
-from obtea.bt.export.btcpp import to_btcpp_xml
+from obtea.bt.export.btcpp import guarded_tree, to_btcpp_xml
 from obtea.bt.simulation import SimulatedWorld, TickRun
 from obtea.domain.cafe import cafe_task, load_cafe_domain
 from obtea.planning import plan
@@ -78,11 +78,6 @@ def without(tree: Node, name: str) -> Node:
     return tree
 
 
-def guarded(tree: Node, task: Task) -> Node:
-    """The goal guard in obtea's terms: the goal, else the tree but never its SUCCESS."""
-    return Fallback([*(Condition(term) for term in task.goal_terms()), Sequence([tree, Fallback([])])])
-
-
 @pytest.mark.parametrize("runner", RUNNERS)
 def test_a_failed_action_makes_the_tree_take_the_next_branch(runner):
     """The first action fails for good on its second tick; the tree then does what obtea's tree
@@ -94,7 +89,7 @@ def test_a_failed_action_makes_the_tree_take_the_next_branch(runner):
         if not result.plan:
             continue
         first = result.plan[0]
-        expected = execute(guarded(without(result.tree, first), task), task.init, step_limit=60)
+        expected = execute(guarded_tree(without(result.tree, first), task), task.init, step_limit=60)
         if expected.status is Status.RUNNING:
             continue  # a loop in obtea's tree too
         world = SimulatedWorld(task, duration=lambda a: 3, failures={first: 2})
@@ -150,7 +145,7 @@ def test_random_tasks_from_other_start_states(runner):
     statuses = set()
     for task, tree, state in planned_trees(range(12), starts=2):
         start = Task(task.atoms, task.actions, state, task.goal)
-        expected = execute(guarded(tree, start), state, step_limit=40)
+        expected = execute(guarded_tree(tree, start), state, step_limit=40)
         world = SimulatedWorld(start, duration=durations(len(statuses)))
         got = RUNNERS[runner](tree, start, world, tick_limit=300)
         if expected.status is Status.RUNNING:

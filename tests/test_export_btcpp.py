@@ -12,7 +12,7 @@ from export_helpers import (
     btcpp_problems, coffee_task, coffee_tree, planned_trees, random_tasks, random_trees, run_flat_btcpp,
 )
 from obtea.bt import ActionNode, Condition, Fallback, Inverter, Sequence, execute
-from obtea.bt.export.btcpp import to_btcpp_xml
+from obtea.bt.export.btcpp import guarded_tree, to_btcpp_xml
 from obtea.domain.model import ActionSchema, Domain, Parameter, Predicate
 from obtea.strips import Action, AtomTable, Task
 
@@ -199,9 +199,8 @@ def test_btcpp_runs_planned_trees_like_obtea(plain_form):
     cases = 0
     for task, tree, state in planned_trees(range(25)):
         start = Task(task.atoms, task.actions, state, task.goal)
-        if not plain_form:  # the goal guard, in obtea's terms: the goal, else the tree but never its SUCCESS
-            goal = [Condition(term) for term in start.goal_terms()]
-            tree = Fallback([*goal, Sequence([tree, Fallback([])])])
+        if not plain_form:  # the goal guard, in obtea's terms
+            tree = guarded_tree(tree, start)
         expected = execute(tree, state, step_limit=50)
         xml_text = to_btcpp_xml(tree, start, flat=True, plain=plain_form)
         run = run_flat_btcpp(xml_text, start, halt=plain_form, step_limit=50)

@@ -223,6 +223,18 @@ def to_btcpp_xml(
     return ET.tostring(root, encoding="unicode", xml_declaration=True) + "\n"
 
 
+def guarded_tree(tree: Node, task: Task) -> Node:
+    """What the contract form executes, in obtea's terms: the goal, else ``tree`` but never its SUCCESS.
+
+    ``Fallback(goal terms..., Sequence(tree, Fallback()))`` (an empty fallback fails, like
+    ``ForceFailure``); ticked by :func:`obtea.bt.execute` it takes the actions the exported
+    XML takes with one-tick actions. Without a goal it is ``tree`` itself.
+    """
+    if task.goal is None:
+        return tree
+    return Fallback([*(Condition(term) for term in task.goal_terms()), Sequence([tree, Fallback([])])])
+
+
 def _alternatives(tree: Node) -> list[tuple[Condition, Node]] | None:
     """A planned tree's DNF alternatives: (sub-goal condition, sub-goal tree), in tick order.
 

@@ -1,0 +1,80 @@
+"""``obtea check``: score a BehaviorTree.CPP tree written by anyone against a domain and goal."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from ..bt.btcpp_xml import read_btcpp_file
+from ..check import CheckReport, check_tree
+from .common import add_command, add_problem_arguments, load_task, print_json
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = add_command(
+        subparsers,
+        "check",
+        handle,
+        help="check a BehaviorTree.CPP XML tree: grounding, goal reached, cost against the optimum, coverage",
+        description=(
+            "Read a BehaviorTree.CPP v4 XML tree (written by obtea, a person or an LLM), map its\n"
+            "leaves to the domain's conditions and actions (node type and ports), tick it in\n"
+            "BehaviorTree.CPP over the simulated world from the initial state and from sampled\n"
+            "reachable start states, and report: valid, grounded, reaches the goal, executed cost\n"
+            "against the OBTEA optimum, ticks, coverage. Exit code 3 when the tree is not valid,\n"
+            "not grounded or does not reach the goal from the initial state.\n\n"
+            "examples:\n"
+            '  obtea check tree.xml --domain cafe --goal "On(Coffee,Table1)"\n'
+            "  obtea check tree.xml --problem examples/coffee.json --json"
+        ),
+    )
+    parser.add_argument("tree", metavar="TREE.xml", help="the BehaviorTree.CPP v4 XML file")
+    add_problem_arguments(parser)
+    parser.add_argument("--samples", type=int, default=20, metavar="N",
+                        help="reachable start states to sample besides the initial one (default 20)")
+    parser.add_argument("--sample-seed", type=int, default=0, metavar="S",
+                        help="seed of the sampled start states (default 0)")
+    parser.add_argument("--tick-limit", type=int, default=500, metavar="N",
+                        help="stop a run after N ticks (default 500)")
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+
+
+def handle(args: argparse.Namespace) -> int:
+    document = read_btcpp_file(args.tree)
+    task = load_task(args)
+    report = check_tree(document, task, getattr(args, "domain_model", None),
+                        samples=max(0, args.samples), seed=args.sample_seed, tick_limit=args.tick_limit)
+    report.source = args.tree
+    if args.json:
+        print_json(report.to_json())
+    else:
+        sys.stdout.write(render(report))
+    return 0 if report.valid and report.grounded and report.reaches_goal else 3
+
+
+def render(report: CheckReport) -> str:
+    """The report for people, one finding a line."""
+    lines = [f"tree: {report.source}"]
+    lines.append("valid: yes" if report.valid else "valid: no")
+    lines += [f"  {problem}" for problem in report.problems]
+    if report.grounded:
+        lines.append(f"grounded: yes ({report.leaves} leaves)")
+    else:
+        lines.append(f"grounded: no ({len(report.ungrounded)} of {report.leaves} leaves ground to nothing)")
+        lines += [f"  {report.source}:{u['line']}: {u['reason']}" for u in report.ungrounded]
+    start = report.initial
+    if start is not None:
+        optimum = "unreachable" if start.optimum is None else f"{start.optimum:g}"
+        ticks = f"{start.ticks} tick{'s' if start.ticks != 1 else ''}"
+        lines.append(f"reaches the goal: {'yes' if start.reached else 'no'} (root {start.status.upper()} after {ticks})")
+        lines.append(f"cost: {start.cost:g} (OBTEA optimum {optimum}{', optimal' if start.optimal else ''})")
+        lines.append(f"actions: {', '.join(start.actions) or '(none)'}")
+        c = report.coverage()
+        if c["states"]:
+            lines.append(
+                f"coverage: {c['reached']} of {c['states']} sampled start states ({c['coverage']:.0%}), "
+                f"optimal in {c['optimal']}; obtea's tree covers {c['obtea_covers']}: this tree reaches "
+                f"the goal from {c['reached_where_obtea_covers']} of them, "
+                f"{c['same_cost_as_obtea_tree']} at obtea's cost"
+            )
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,118 @@
+"""``obtea check``: trees written by hand (a correct one, one that misses the goal, one with
+ungrounded leaves) and every tree obtea exports, scored in BehaviorTree.CPP."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from obtea.bt.btcpp_xml import read_btcpp, read_btcpp_file
+from obtea.bt.export import export_tree
+from obtea.check import check_tree
+from obtea.cli.main import main
+from obtea.domain.cafe import cafe_task, load_cafe_domain
+from obtea.planning import plan
+from obtea.strips import read_problem
+
+pytest.importorskip("behaviortreepy")
+
+ROOT = Path(__file__).resolve().parent.parent
+COFFEE = str(ROOT / "examples" / "coffee.json")
+TREES = ROOT / "examples" / "trees"
+GOAL = "On(Coffee,Table1)"
+
+
+def check_cli(capsys, *argv: str) -> tuple[int, dict]:
+    code = main(["check", *argv, "--json"])
+    return code, json.loads(capsys.readouterr().out)
+
+
+def test_a_correct_hand_written_tree(capsys):
+    code, report = check_cli(capsys, str(TREES / "coffee_sequence.xml"), "--problem", COFFEE, "--goal", GOAL)
+    assert code == 0
+    assert report["valid"] and report["grounded"] and report["reaches_goal"]
+    initial = report["initial"]
+    assert initial["actions"] == ["MoveTo(CoffeeStation)", "MakeCoffee", "PickUp(Coffee)", "MoveTo(Table1)",
+                                  "PutDown(Coffee,Table1)"]
+    assert initial["cost"] == initial["optimum"] == 29 and initial["optimal"]
+    # a fixed sequence of actions cannot start from most other states (MakeCoffee needs a free hand)
+    samples = report["samples"]
+    assert samples["states"] == 20 and 0 < samples["reached"] < samples["obtea_covers"]
+
+
+def test_a_tree_that_misses_the_goal(capsys):
+    code, report = check_cli(capsys, str(TREES / "coffee_forgets_putdown.xml"), "--problem", COFFEE, "--goal", GOAL)
+    assert code == 3
+    assert report["valid"] and report["grounded"] and not report["reaches_goal"]
+    assert report["initial"]["status"] == "success"  # it claims success, but the coffee is still in hand
+    assert report["initial"]["actions"][-1] == "MoveTo(Table1)"
+    assert report["samples"]["reached"] == 0
+
+
+def test_a_tree_with_ungrounded_leaves(capsys):
+    code, report = check_cli(capsys, str(TREES / "coffee_grab.xml"), "--problem", COFFEE, "--goal", GOAL)
+    assert code == 3
+    assert report["valid"] and not report["grounded"] and not report["reaches_goal"]
+    assert [(u["line"], u["leaf"]) for u in report["ungrounded"]] == [(7, "On(arg0=Coffee,arg1=Table7)"),
+                                                                      (11, "Grab(object=Coffee)")]
+    assert "no predicate or action schema" in report["ungrounded"][1]["reason"]
+    assert report["initial"]["status"] == "failure"
+
+
+def test_the_text_report(capsys):
+    assert main(["check", str(TREES / "coffee_grab.xml"), "--problem", COFFEE, "--goal", GOAL, "--samples", "3"]) == 3
+    out = capsys.readouterr().out.splitlines()
+    assert out[:3] == [f"tree: {TREES / 'coffee_grab.xml'}", "valid: yes", "grounded: no (2 of 6 leaves ground to nothing)"]
+    assert out[3].endswith("coffee_grab.xml:7: On(arg0=Coffee,arg1=Table7): no atom or action of the task has these ports")
+    assert "reaches the goal: no (root FAILURE after 1 tick)" in out
+
+
+@pytest.mark.parametrize("options", [
+    {"format": "btcpp"}, {"format": "btcpp-flat"}, {"format": "btcpp", "subtrees": False},
+])
+def test_round_trip_every_exported_form(options):
+    """Exported, then checked: optimal from the initial state, and from every sampled state obtea's
+    tree covers the export reaches the goal at obtea's cost."""
+    for task, domain in ((read_problem(COFFEE), None), (cafe_task(goal="On(Coffee,Table1) | IsClean(Floor)"), load_cafe_domain())):
+        result = plan(task)
+        xml_text = export_tree(result.tree, task, options["format"], domain, subtrees=options.get("subtrees", True))
+        report = check_tree(read_btcpp(xml_text), task, domain, samples=8)
+        assert report.valid and report.grounded and report.reaches_goal
+        assert report.initial.optimal and report.initial.cost == result.cost
+        assert report.initial.actions == result.plan
+        coverage = report.coverage()
+        assert coverage["states"] == 8 and coverage["obtea_covers"] >= 1
+        assert coverage["reached_where_obtea_covers"] == coverage["same_cost_as_obtea_tree"] == coverage["obtea_covers"]
+
+
+def test_the_plain_form_is_not_for_ordinary_loops():
+    """The plain form, ticked without halting, stops after the first action: what the contract fixes."""
+    task = read_problem(COFFEE)
+    result = plan(task)
+    report = check_tree(read_btcpp(export_tree(result.tree, task, "btcpp", plain=True)), task, samples=0)
+    assert report.valid and report.grounded
+    assert not report.reaches_goal and report.initial.status == "success" and report.initial.actions == result.plan[:1]
+
+
+def test_structure_problems_make_a_tree_invalid(tmp_path):
+    path = tmp_path / "bad.xml"
+    path.write_text('<root BTCPP_format="4" main_tree_to_execute="Main">\n<BehaviorTree ID="Main">\n'
+                    '<Sequence><SubTree ID="Missing"/><Inverter/></Sequence>\n</BehaviorTree>\n</root>\n')
+    report = check_tree(read_btcpp_file(path), read_problem(COFFEE, goal=GOAL), samples=0)
+    assert not report.valid and report.initial is None
+    assert report.problems == [f"{path}:3: SubTree 'Missing' names no BehaviorTree", f"{path}:3: Inverter must have exactly one child"]
+
+
+def test_bad_files_are_one_line_errors(tmp_path, capsys):
+    broken = tmp_path / "broken.xml"
+    broken.write_text('<root BTCPP_format="4">\n<BehaviorTree ID="A">\n<Sequence>\n</BehaviorTree></root>\n')
+    assert main(["check", str(broken), "--problem", COFFEE]) == 1
+    assert capsys.readouterr().err == f"error: {broken}:4:3: invalid XML: mismatched tag\n"
+    assert main(["check", str(tmp_path / "none.xml"), "--problem", COFFEE]) == 1
+    assert "none.xml: cannot read the tree (No such file or directory)" in capsys.readouterr().err
+    other = tmp_path / "other.xml"
+    other.write_text("<svg/>")
+    assert main(["check", str(other), "--problem", COFFEE]) == 1
+    assert "not a BehaviorTree.CPP file: the root element is <svg>" in capsys.readouterr().err
