@@ -14,8 +14,8 @@ from typing import TYPE_CHECKING
 from ...errors import ObteaError
 from .btlog import BtLog, Transition, btlog_from_trace, decode_btlog, encode_btlog, read_btlog, write_btlog
 from .btxml import BtStatus, runtime_xml
-from .jsonl import RunLog, jsonl_lines, read_jsonl, write_jsonl
-from .trace import RunTrace, TickRecord, goal_summary, node_label, nodes_by_path, record_run
+from .jsonl import RunLog, jsonl_lines, read_jsonl, run_log, tree_nodes, write_jsonl
+from .trace import RunTrace, TickRecord, goal_summary, record_run
 
 if TYPE_CHECKING:
     from ...domain.model import Domain
@@ -47,7 +47,7 @@ def write_log(
 
 __all__ = [
     "LOG_EXTENSIONS", "BtLog", "BtStatus", "RunLog", "RunTrace", "TickRecord", "Transition",
-    "btlog_from_trace", "decode_btlog", "encode_btlog", "goal_summary", "jsonl_lines", "node_label",
-    "nodes_by_path", "read_btlog", "read_jsonl", "record_run", "runtime_xml", "write_btlog",
-    "write_jsonl", "write_log",
+    "btlog_from_trace", "decode_btlog", "encode_btlog", "goal_summary", "jsonl_lines", "read_btlog",
+    "read_jsonl", "record_run", "run_log", "runtime_xml", "tree_nodes", "write_btlog", "write_jsonl",
+    "write_log",
 ]

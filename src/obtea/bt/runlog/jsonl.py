@@ -27,7 +27,7 @@ from ...errors import ObteaError
 from ...fileio import atomic_write_text
 from ..runtime import Status
 from ..serialize import to_json
-from .trace import RunTrace, TickRecord, goal_summary, node_label, nodes_by_path
+from .trace import RunTrace, TickRecord, goal_summary
 
 FORMAT = "obtea-runlog"
 VERSION = 1
@@ -42,8 +42,9 @@ class RunLog:
     end: dict[str, Any] = field(default_factory=dict)
 
 
-def jsonl_lines(trace: RunTrace, instruction: str | None = None, step_limit: int = 500) -> list[str]:
-    """The log of ``trace`` as JSON lines (without newlines)."""
+def run_log(trace: RunTrace, instruction: str | None = None, step_limit: int = 500) -> RunLog:
+    """The :class:`RunLog` of a recorded run: what :func:`write_jsonl` writes and
+    :func:`read_jsonl` gives back."""
     task = trace.task
     goal, terms = goal_summary(task)
     header = {
@@ -51,9 +52,16 @@ def jsonl_lines(trace: RunTrace, instruction: str | None = None, step_limit: int
         "instruction": instruction, "goal": goal, "dnf": terms, "init": task.state_text(trace.states[0]),
         "tree": to_json(trace.tree, task), "step_limit": step_limit,
     }
-    labels = {path: node_label(node, task) for path, node in nodes_by_path(trace.tree).items()}
-    lines = [_dump(header)]
-    for record in trace.ticks:
+    run = trace.execution
+    end = {"type": "end", "status": run.status.value, "reached": run.reached, **run.metrics.as_dict()}
+    return RunLog(header, list(trace.ticks), end)
+
+
+def jsonl_lines(log: RunLog) -> list[str]:
+    """The log as JSON lines (without newlines)."""
+    labels = {path: label for path, label, _kind in tree_nodes(log.header["tree"])}
+    lines = [_dump(log.header)]
+    for record in log.ticks:
         for path, status in record.visits:
             lines.append(_dump({"type": "status", "tick": record.tick, "path": path, "node": labels[path],
                                 "status": status.value}))
@@ -62,14 +70,35 @@ def jsonl_lines(trace: RunTrace, instruction: str | None = None, step_limit: int
             "action_cost": record.action_cost, "total_cost": record.total_cost,
             "added": record.added, "removed": record.removed,
         }))
-    run = trace.execution
-    lines.append(_dump({"type": "end", "status": run.status.value, "reached": run.reached, **run.metrics.as_dict()}))
+    lines.append(_dump(log.end))
     return lines
+
+
+def tree_nodes(tree: dict[str, Any]) -> list[tuple[str, str, str]]:
+    """``(path, label, type)`` of every node of a DESIGN §5 JSON tree, depth first (parents
+    first). A label is ``fallback``, ``sequence``, ``inverter``, the action's name, or the
+    condition's literals joined by `` & `` (``true`` when empty)."""
+    found: list[tuple[str, str, str]] = []
+    stack: list[tuple[dict[str, Any], str]] = [(tree, "0")]
+    while stack:
+        item, path = stack.pop()
+        kind = item.get("type", "")
+        if kind == "condition":
+            label = " & ".join(item.get("literals", [])) or "true"
+        elif kind == "action":
+            label = str(item.get("name"))
+        else:
+            label = kind
+        found.append((path, label, kind))
+        children = item.get("children", []) if "child" not in item else [item["child"]]
+        stack.extend((child, f"{path}.{i}") for i, child in reversed(list(enumerate(children))))
+    return found
 
 
 def write_jsonl(path: str | Path, trace: RunTrace, instruction: str | None = None, step_limit: int = 500) -> None:
     """Write the JSON-lines log of ``trace`` to ``path`` (atomically)."""
-    atomic_write_text(path, "".join(line + "\n" for line in jsonl_lines(trace, instruction, step_limit)))
+    lines = jsonl_lines(run_log(trace, instruction, step_limit))
+    atomic_write_text(path, "".join(line + "\n" for line in lines))
 
 
 def read_jsonl(path: str | Path) -> RunLog:

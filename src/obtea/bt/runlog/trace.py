@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 from ...logic import dnf, term_text, to_text
 from ...strips import Action, State, Task
-from ..nodes import ActionNode, Condition, Fallback, Inverter, Node, Sequence
+from ..nodes import Node
 from ..runtime import Execution, Probe, Status, execute, probed
 
 
@@ -87,33 +87,6 @@ def record_run(tree: Node, task: Task, init: State | None = None, step_limit: in
     recorder = _Recorder(task, start)
     execution = execute(probed(tree, recorder), start, step_limit)
     return RunTrace(tree, task, execution, recorder.ticks, recorder.states)
-
-
-def node_label(node: Node, task: Task) -> str:
-    """How logs and the viewer name a node: ``fallback``, ``sequence``, ``inverter``, the
-    action's name, or the condition's literals joined by `` & `` (``true`` when empty)."""
-    if isinstance(node, Condition):
-        return " & ".join(task.atoms.literal_text(lit) for lit in node.literals) or "true"
-    if isinstance(node, ActionNode):
-        return node.action.name
-    if isinstance(node, Fallback):
-        return "fallback"
-    if isinstance(node, Sequence):
-        return "sequence"
-    if isinstance(node, Inverter):
-        return "inverter"
-    raise TypeError(f"not a behavior-tree node: {node!r}")
-
-
-def nodes_by_path(tree: Node) -> dict[str, Node]:
-    """Every position of the tree by its path (a shared node object appears once per position)."""
-    found: dict[str, Node] = {}
-    stack: list[tuple[Node, str]] = [(tree, "0")]
-    while stack:
-        node, path = stack.pop()
-        found[path] = node
-        stack.extend((child, f"{path}.{i}") for i, child in enumerate(node.children_of()))
-    return found
 
 
 def goal_summary(task: Task) -> tuple[str | None, list[list[str]]]:
