@@ -19,6 +19,18 @@ if ! command -v dot >/dev/null 2>&1; then
   fi
 fi
 
+# Headless Chromium and its WebDriver run the viewer's browser tests; optional like graphviz
+# (those tests skip without them).
+if ! command -v chromium >/dev/null 2>&1 || ! command -v chromedriver >/dev/null 2>&1; then
+  if command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
+    say "installing chromium and chromium-driver with apt-get (viewer tests)"
+    { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium chromium-driver >/dev/null; } \
+      || say "warning: chromium could not be installed; the viewer's browser tests will be skipped"
+  else
+    say "warning: chromium/chromedriver not found; the viewer's browser tests will be skipped"
+  fi
+fi
+
 if [ ! -x "$VENV/bin/python" ]; then
   say "creating virtual environment $VENV"
   "$PYTHON" -m venv "$VENV"

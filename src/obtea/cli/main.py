@@ -22,7 +22,7 @@ from types import FrameType
 from ..errors import EXIT_INTERRUPTED, EXIT_LIMIT, EXIT_TERMINATED, ObteaError, abbreviate
 
 # Subcommand modules, in the order ``obtea --help`` lists them.
-COMMANDS = ("solve", "plan", "run", "interpret", "ground", "export", "check", "domain", "bench")
+COMMANDS = ("solve", "plan", "run", "view", "interpret", "ground", "export", "check", "domain", "bench")
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -5,9 +5,10 @@ from __future__ import annotations
 import argparse
 import sys
 
-from ..bt import Execution, execute, from_json
+from ..bt import Execution, Node, execute, from_json
 from ..errors import ObteaError
 from ..fileio import parse_json, read_text_file
+from ..strips import Task
 from .common import add_command, add_problem_arguments, load_task, print_json
 from .plan import add_planner_arguments, run_planner
 
@@ -43,10 +44,7 @@ def handle(args: argparse.Namespace) -> int:
     if args.step_limit < 1:
         raise ObteaError(f"--step-limit must be at least 1, not {args.step_limit}")
     task = load_task(args)
-    if args.tree:
-        tree = from_json(_read_json(args.tree), task)
-    else:
-        tree = run_planner(task, args).tree
+    tree = tree_to_run(args, task)
     if args.log:
         run = _run_logged(tree, task, args)
     else:
@@ -59,6 +57,11 @@ def handle(args: argparse.Namespace) -> int:
             shown = ", ".join(value) if isinstance(value, list) else value
             sys.stdout.write(f"{key}: {shown}\n")
     return 0 if run.reached else 3
+
+
+def tree_to_run(args: argparse.Namespace, task: Task) -> Node:
+    """The saved tree of ``--tree``, else the planned one."""
+    return from_json(_read_json(args.tree), task) if args.tree else run_planner(task, args).tree
 
 
 def _run_logged(tree, task, args: argparse.Namespace) -> Execution:
