@@ -44,6 +44,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def handle(args: argparse.Namespace) -> int:
     from ..viewer import make_server, render_page
 
+    if args.step_limit < 1:
+        raise ObteaError(f"--step-limit must be at least 1, not {args.step_limit}")
     page = render_page(_view(args))
     out = args.out or (None if args.serve else "view.html")
     if out:
