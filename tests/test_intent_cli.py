@@ -13,7 +13,8 @@ from obtea.logic import equivalent, parse_goal
 
 DATA = Path(__file__).parent / "data" / "intent"
 COFFEE = "Could you please bring me a coffee at table one?"
-REPLAY = ["--backend", "replay", "--transcript"]
+# the recorded transcripts hold the model's answers: replay them through the model-only pipeline
+REPLAY = ["--pipeline", "legacy", "--backend", "replay", "--transcript"]
 
 
 def run(capsys, *argv):

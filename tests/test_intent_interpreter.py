@@ -1,4 +1,7 @@
-"""Reflective feedback: one conversation, cumulative blacklists, retry limit, grammar use."""
+"""Reflective feedback: one conversation, cumulative blacklists, retry limit, grammar use.
+
+These tests exercise the model loop itself, so they run the model-only ``legacy`` pipeline
+(the structure would answer most of these instructions without asking the model)."""
 
 from __future__ import annotations
 
@@ -11,13 +14,17 @@ from obtea.errors import BackendError
 from obtea.intent.backends import make_backend, read_transcript
 from obtea.intent.grammar import goal_grammar
 from obtea.intent.grounding import candidate_objects
-from obtea.intent.interpreter import interpret
+from obtea.intent.interpreter import interpret as _interpret
 from obtea.logic import Atom, parse_goal
 
 from intent_support import ScriptedBackend
 
 CAFE = load_cafe_domain()
 DATA = Path(__file__).parent / "data" / "intent"
+
+
+def interpret(*args, **options):
+    return _interpret(*args, pipeline="legacy", **options)
 
 
 def test_a_valid_first_answer_needs_no_feedback():

@@ -126,7 +126,7 @@ def settings_from_args(args: argparse.Namespace) -> tuple[list[Setting], list[in
     settings = [
         Setting(k, retrieve=args.retrieve and k > 0, grammar=not args.no_grammar,
                 narrow=not args.no_narrow, max_feedback=levels[-1],
-                mixed=args.mixed and not args.retrieve and k > 0)
+                mixed=args.mixed and not args.retrieve and k > 0, pipeline=args.pipeline)
         for k in shots
     ]
     return settings, levels

@@ -10,11 +10,19 @@ import argparse
 import sys
 
 from ..domain import Domain, load_domain
+from ..domain.native import read_lexicon
 from ..errors import ObteaError
-from ..intent.backends import Backend, make_backend
+from ..intent.backends import Backend, LazyBackend, make_backend
 from ..intent.dataset import read_examples
 from ..intent.feedback import describe
-from ..intent.interpreter import DEFAULT_MAX_FEEDBACK, DEFAULT_SHOTS, Interpretation, interpret
+from ..intent.interpreter import (
+    DEFAULT_MAX_FEEDBACK,
+    DEFAULT_PIPELINE,
+    DEFAULT_SHOTS,
+    Interpretation,
+    Pipeline,
+    interpret,
+)
 from ..logic import to_text
 from .common import add_command, print_json
 
@@ -26,9 +34,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         subparsers, "interpret", handle,
         help="turn an instruction into a goal formula (language model + checkers + feedback)",
         description=(
-            "Ask a language model for the goal of an instruction, check it against the domain and,\n"
-            "while it is invalid, tell the model what is wrong (up to --feedback rounds).\n"
-            "Exit code 1 when no valid goal came out.\n\n"
+            "Read the goal of an instruction from its words (the domain's lexicon and the clause\n"
+            "structure); where that finds nothing, ask the language model and, while its answer is\n"
+            "invalid or asks for something the instruction does not, tell it what is wrong (up to\n"
+            "--feedback rounds). --pipeline chooses the stages. Exit code 1 when no valid goal came out.\n\n"
             "examples:\n"
             '  obtea interpret "Could you bring me a coffee at table one?"\n'
             '  obtea interpret "Turn on the AC" --retrieve --shots 5 --json\n'
@@ -40,7 +49,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     add_backend_arguments(parser)
     add_prompt_arguments(parser)
     parser.add_argument("--json", action="store_true",
-                        help="print one JSON object: goal, dnf, valid, attempts (answers and errors)")
+                        help="print one JSON object: goal, dnf, valid, attempts (answers and errors), "
+                             "anchors, confidence, ungrounded, warnings")
 
 
 def add_domain_arguments(parser: argparse.ArgumentParser) -> None:
@@ -48,6 +58,17 @@ def add_domain_arguments(parser: argparse.ArgumentParser) -> None:
                         help="cafe (default), a .pddl domain file or a native .toml/.json domain")
     parser.add_argument("--problem", metavar="FILE",
                         help="the PDDL problem file (objects, initial state) of a .pddl domain")
+    parser.add_argument("--lexicon", metavar="FILE",
+                        help="TOML file of words for the domain ([synonyms], [lexicon.<Predicate>], "
+                             "[related]; see docs/DOMAINS.md); its entries win")
+
+
+def domain_from_args(args: argparse.Namespace) -> Domain:
+    """The domain of ``--domain``/``--problem`` with the words of ``--lexicon``."""
+    domain = load_domain(args.domain, args.problem)
+    if getattr(args, "lexicon", None):
+        read_lexicon(args.lexicon, domain)
+    return domain
 
 
 def add_backend_arguments(parser: argparse.ArgumentParser) -> None:
@@ -76,6 +97,11 @@ def add_prompt_arguments(parser: argparse.ArgumentParser, *, single: bool = True
         parser.add_argument("--demonstrations", metavar="FILE",
                             help="demonstration pool ('Instruction: …' / 'Goal: …' blocks) instead of "
                                  "the domain's shipped one")
+    parser.add_argument("--pipeline", choices=[p.value for p in Pipeline], default=None,
+                        help="structure: lexicon and clause analysis only; ranked: + the model ranks "
+                             "ambiguous readings and writes the goal where the structure finds none; "
+                             "full (default): + checkers and feedback; llm: the model writes every goal "
+                             "(with anchoring); legacy: the paper's pipeline, no anchoring")
     parser.add_argument("--retrieve", action="store_true",
                         help="choose the demonstrations most similar to the instruction (TF-IDF) "
                              "instead of fixed ones")
@@ -93,6 +119,8 @@ def backend_from_args(args: argparse.Namespace) -> Backend:
         if args.model or args.base_url:
             raise ObteaError("--model and --base-url do not apply to --backend replay")
         return make_backend("replay", transcript=args.transcript)
+    if args.backend == "embedded":  # load the model only if a stage needs it
+        return LazyBackend(lambda: make_backend("embedded", model=args.model, record=args.transcript), "embedded")
     return make_backend(args.backend, model=args.model, base_url=args.base_url, record=args.transcript)
 
 
@@ -110,7 +138,7 @@ def interpret_from_args(instruction: str, domain: Domain, args: argparse.Namespa
     return interpret(
         instruction, domain, backend_from_args(args), shots=args.shots, retrieve=args.retrieve,
         grammar=not args.no_grammar, narrow_objects=not args.no_narrow, max_feedback=args.feedback,
-        pool=pool,
+        pool=pool, pipeline=args.pipeline or DEFAULT_PIPELINE,
     )
 
 
@@ -119,6 +147,10 @@ class InvalidInterpretation(ObteaError):
 
     def __init__(self, result: Interpretation):
         self.result = result
+        if not result.attempts:
+            reasons = result.warnings or ["the structure found no request (try --pipeline full for the model)"]
+            super().__init__(f"no goal for {result.instruction!r}: " + "; ".join(reasons))
+            return
         lines = [f"no valid goal for {result.instruction!r} after {len(result.attempts)} attempt(s):"]
         for index, attempt in enumerate(result.attempts):
             problems = "; ".join(describe(p) for p in attempt.problems)
@@ -136,10 +168,16 @@ def print_interpretation(result: Interpretation) -> None:
             out.write(f"  {index}: {attempt.answer}  ({verdict})\n")
     out.write(f"goal: {to_text(result.goal)}\n")
     out.write(f"goal (DNF): {' | '.join(' & '.join(term) for term in result.to_json()['dnf'])}\n")
+    if result.confidence is not None:
+        out.write(f"confidence: {result.confidence:.2f} ({result.source})\n")
+        for literal, anchor in result.anchors.items():
+            out.write(f"  {literal}  <-  \"{anchor.text}\"\n")
+        for warning in result.warnings:
+            out.write(f"warning: {warning}\n")
 
 
 def handle(args: argparse.Namespace) -> int:
-    domain = load_domain(args.domain, args.problem)
+    domain = domain_from_args(args)
     result = interpret_from_args(args.instruction, domain, args)
     if args.json:
         print_json(result.to_json())

@@ -11,9 +11,11 @@ import argparse
 import sys
 
 from ..bt.export import write_tree
-from ..domain import Domain, ground, load_domain
+from ..domain import Domain, ground
 from ..domain.cafe import cafe_task
-from ..errors import UnreachableGoalError
+from ..errors import ObteaError, UnreachableGoalError
+from ..intent.interpreter import Interpretation
+from ..intent.wording import goal_words
 from ..logic import Formula, to_text
 from ..strips import Task
 from .common import add_command, print_json
@@ -22,6 +24,7 @@ from .interpret import (
     add_backend_arguments,
     add_domain_arguments,
     add_prompt_arguments,
+    domain_from_args,
     interpret_from_args,
 )
 from .plan import add_planner_arguments, print_result, run_planner
@@ -32,8 +35,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         subparsers, "solve", handle,
         help="instruction in, behavior tree out (the whole pipeline; the default command)",
         description=(
-            "Interpret an instruction as a goal, then plan the behavior tree that reaches it at\n"
-            "minimal cost. `obtea \"...\"` is short for `obtea solve \"...\"`.\n"
+            "Interpret an instruction as a goal, say it in plain words, then plan the behavior tree\n"
+            "that reaches it at minimal cost. `obtea \"...\"` is short for `obtea solve \"...\"`.\n"
+            "When the reading is uncertain or names something the domain lacks, it asks first on a\n"
+            "terminal; elsewhere it stops with exit code 1 and the reason (--yes plans anyway).\n"
             "Exit code 1 when no valid goal came out, 2 when the goal is unreachable.\n\n"
             "examples:\n"
             '  obtea "Could you please bring me a coffee at table one?"\n'
@@ -49,8 +54,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--out", metavar="PATH",
                         help="also write the tree; the format follows the extension (.xml .dot .svg .png .txt .json)")
     parser.add_argument("--json", action="store_true",
-                        help="print one JSON object: the interpretation (goal, dnf, valid, attempts) "
-                             "and the plan (goal_dnf, cost, plan, bt, stats)")
+                        help="print one JSON object: the interpretation (goal, dnf, valid, attempts, "
+                             "anchors, confidence, ungrounded, warnings) and the plan (goal_dnf, cost, "
+                             "plan, bt, stats)")
+    parser.add_argument("-y", "--yes", action="store_true",
+                        help="plan an uncertain reading without asking")
 
 
 def task_for_goal(spec: str, domain: Domain, goal: Formula) -> Task:
@@ -60,14 +68,44 @@ def task_for_goal(spec: str, domain: Domain, goal: Formula) -> Task:
     return ground(domain, goal=goal)
 
 
+def confirm(result: Interpretation, args: argparse.Namespace) -> None:
+    """Ask before planning an uncertain reading; stop with the reason where nobody can answer."""
+    if not result.needs_confirmation or args.yes:
+        return
+    reasons = result.warnings or [f"confidence {result.confidence:.2f}"]
+    reason = "; ".join(reasons)
+    interactive = not args.json and sys.stdin.isatty() and sys.stdout.isatty()
+    if interactive:
+        sys.stdout.write(f"uncertain: {reason}\n")
+        sys.stdout.flush()
+        try:
+            answer = input("Plan this goal? [y/N] ").strip().lower()
+        except EOFError:
+            answer = ""
+        if answer in ("y", "yes"):
+            return
+        raise ObteaError("not planned: the reading was not confirmed")
+    raise ObteaError(f"not planning an uncertain reading of {result.instruction!r} "
+                     f"(goal {to_text(result.goal)}): {reason}; pass --yes to plan it anyway")
+
+
 def handle(args: argparse.Namespace) -> int:
-    domain = load_domain(args.domain, args.problem)
+    domain = domain_from_args(args)
     result = interpret_from_args(args.instruction, domain, args)
     output = result.to_json()
     if not result.valid:
         if args.json:
             print_json(output)
         raise InvalidInterpretation(result)
+    if not args.json:
+        sys.stdout.write(f"instruction: {args.instruction}\n")
+        sys.stdout.write(f"goal: {to_text(result.goal)}\n")
+        sys.stdout.write(f"meaning: {goal_words(result.goal, domain)}\n")
+        if len(result.attempts) > 1:
+            sys.stdout.write(f"(valid after {len(result.attempts) - 1} feedback round(s))\n")
+    elif result.needs_confirmation and not args.yes:
+        print_json(output)
+    confirm(result, args)
     task = task_for_goal(args.domain, domain, result.goal)
     try:
         planned = run_planner(task, args)
@@ -81,10 +119,6 @@ def handle(args: argparse.Namespace) -> int:
     if args.json:
         print_json({**output, **planned.to_json()})
         return 0
-    sys.stdout.write(f"instruction: {args.instruction}\n")
-    sys.stdout.write(f"goal: {to_text(result.goal)}\n")
-    if len(result.attempts) > 1:
-        sys.stdout.write(f"(valid after {len(result.attempts) - 1} feedback round(s))\n")
     print_result(planned)
     if args.out:
         sys.stdout.write(f"tree written to {args.out}\n")

@@ -148,16 +148,29 @@ class MutexDeclaration:
         return " | ".join(str(a) for a in self.atoms)
 
 
+@dataclass(frozen=True)
+class PredicatePhrases:
+    """How people say a predicate (the intent lexicon): phrases that ask for it and phrases
+    that ask for its negation, with ``{slot}`` arguments (a parameter name or type, e.g.
+    ``"bring {item} to {place}"``; docs/DOMAINS.md gives the phrase syntax)."""
+
+    positive: tuple[str, ...] = ()
+    negative: tuple[str, ...] = ()
+
+
 @dataclass
 class Domain:
     """Types (each with its parent), objects with their type, predicates, action schemas.
 
     ``synonyms`` maps lower-case phrases people use ("air conditioner") to object names
-    (``AC``); ``init`` is the default initial state as atom strings ``P(a,b)``; ``goal`` a
-    default goal (a PDDL problem's); ``mutexes`` declared mutex groups, and with
-    ``infer_mutexes`` false the only ones (no inference). ``negations`` maps a predicate to
-    the predicate of its explicit negation (the paper's reference writes ``Not On(a,b)`` as an
-    atom of its own): a goal literal ``~On(a,b)`` then means ``NotOn(a,b)``.
+    (``AC``); ``lexicon`` the phrases of each predicate (:class:`PredicatePhrases`);
+    ``related`` maps names of things the domain does *not* have ("cappuccino") to the closest
+    object it has (``Coffee``), so the intent stage can say so; ``init`` is the default
+    initial state as atom strings ``P(a,b)``; ``goal`` a default goal (a PDDL problem's);
+    ``mutexes`` declared mutex groups, and with ``infer_mutexes`` false the only ones (no
+    inference). ``negations`` maps a predicate to the predicate of its explicit negation (the
+    paper's reference writes ``Not On(a,b)`` as an atom of its own): a goal literal
+    ``~On(a,b)`` then means ``NotOn(a,b)``.
     """
 
     name: str
@@ -167,6 +180,8 @@ class Domain:
     actions: list[ActionSchema] = field(default_factory=list)
     init: list[str] = field(default_factory=list)
     synonyms: dict[str, str] = field(default_factory=dict)
+    lexicon: dict[str, PredicatePhrases] = field(default_factory=dict)
+    related: dict[str, str] = field(default_factory=dict)
     source: str = "<domain>"
     goal: Formula | None = None
     mutexes: list[MutexDeclaration] = field(default_factory=list)

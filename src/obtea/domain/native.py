@@ -52,6 +52,7 @@ from .model import (
     MutexDeclaration,
     Parameter,
     Predicate,
+    PredicatePhrases,
 )
 from .syntax import parse_atom, parse_literal, parse_parameter
 from .validation import validate_domain
@@ -62,7 +63,9 @@ else:  # pragma: no cover - Python 3.10
     import tomli as tomllib
 
 _TOP_KEYS = ("name", "description", "types", "objects", "predicates", "actions", "init", "goal",
-             "mutex", "infer_mutex", "negations", "synonyms")
+             "mutex", "infer_mutex", "negations", "synonyms", "lexicon", "related")
+_LEXICON_FILE_KEYS = ("synonyms", "lexicon", "related")
+_LEXICON_KEYS = ("says", "negated")
 _ACTION_KEYS = ("name", "label", "description", "parameters", "pre", "add", "del", "forall", "cost")
 _FORALL_KEYS = ("vars", "when", "add", "del")
 _PREDICATE_KEYS = ("parameters", "description", "goal_types")
@@ -85,6 +88,29 @@ def parse_native(text: str, source: str = "<domain>", syntax: str = "toml") -> D
         raise DomainError(f"{source}: invalid TOML: {err}") from None
     locator = SourceLocator(source, text)
     domain = _Reader(locator).domain(data)
+    validate_domain(domain, locator)
+    return domain
+
+
+def read_lexicon(path: str | Path, domain: Domain) -> Domain:
+    """Add the words of a lexicon file (TOML with ``[synonyms]``, ``[lexicon.<Predicate>]``,
+    ``[related]``, as in a native domain) to ``domain``; the file's entries win."""
+    source = str(path)
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except OSError as err:
+        raise DomainError(f"{source}: cannot read the lexicon: {err.strerror or err}") from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as err:
+        raise DomainError(f"{source}: invalid TOML: {err}") from None
+    locator = SourceLocator(source, text)
+    reader = _Reader(locator)
+    reader.check_keys(data, _LEXICON_FILE_KEYS, "lexicon file")
+    synonyms, lexicon, related = reader.words(data)
+    domain.synonyms.update(synonyms)
+    domain.lexicon.update(lexicon)
+    domain.related.update(related)
     validate_domain(domain, locator)
     return domain
 
@@ -155,9 +181,7 @@ class _Reader:
                     self.fail(f"[negations]: {pred} is not a declared predicate", pred)
             negations[positive] = negative
         infer = self.expect(data.get("infer_mutex", True), bool, "'infer_mutex'", "infer_mutex")
-        synonyms = {}
-        for phrase, obj in self.expect(data.get("synonyms", {}), dict, "[synonyms]", "synonyms").items():
-            synonyms[phrase.lower()] = self.expect(obj, str, f"synonym {phrase!r}", phrase)
+        synonyms, lexicon, related = self.words(data)
         domain = Domain(
             name=name,
             types=types,
@@ -166,6 +190,8 @@ class _Reader:
             actions=actions,
             init=[t.strip() for t in self.strings(data.get("init"), "'init'", "init")],
             synonyms=synonyms,
+            lexicon=lexicon,
+            related=related,
             source=self.at.source,
             mutexes=mutexes,
             description=self.expect(data.get("description", ""), str, "'description'", "description"),
@@ -180,6 +206,24 @@ class _Reader:
             except GoalSyntaxError as err:
                 self.fail(f"goal: {err}", "goal")
         return domain
+
+    def words(self, data: dict) -> tuple[dict[str, str], dict[str, PredicatePhrases], dict[str, str]]:
+        """The ``[synonyms]``, ``[lexicon.<Predicate>]`` and ``[related]`` tables."""
+        synonyms = {}
+        for phrase, obj in self.expect(data.get("synonyms", {}), dict, "[synonyms]", "synonyms").items():
+            synonyms[phrase.lower()] = self.expect(obj, str, f"synonym {phrase!r}", phrase)
+        lexicon = {}
+        for pred_name, spec in self.expect(data.get("lexicon", {}), dict, "[lexicon]", "lexicon").items():
+            self.expect(spec, dict, f"[lexicon.{pred_name}]", pred_name)
+            self.check_keys(spec, _LEXICON_KEYS, f"[lexicon.{pred_name}]")
+            lexicon[pred_name] = PredicatePhrases(
+                tuple(self.strings(spec.get("says"), f"[lexicon.{pred_name}] says", pred_name)),
+                tuple(self.strings(spec.get("negated"), f"[lexicon.{pred_name}] negated", pred_name)),
+            )
+        related = {}
+        for phrase, obj in self.expect(data.get("related", {}), dict, "[related]", "related").items():
+            related[phrase.lower()] = self.expect(obj, str, f"related name {phrase!r}", phrase)
+        return synonyms, lexicon, related
 
     def predicate(self, name: str, spec: Any) -> Predicate:
         line = self.at.line_of(name)

@@ -7,6 +7,7 @@ assume every name is declared, every arity right and every argument well typed.
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Iterable
 
 from ..errors import DomainError
@@ -57,12 +58,40 @@ class _Checker:
             if obj not in self.domain.objects:
                 self.fail(f"synonym {phrase!r} names unknown object {obj!r}"
                           f"{self.hint(obj, self.domain.objects)}", phrase)
+        for pred_name, phrases in self.domain.lexicon.items():
+            if pred_name not in self.domain.predicates:
+                self.fail(f"[lexicon.{pred_name}]: unknown predicate {pred_name!r}"
+                          f"{self.hint(pred_name, self.domain.predicates)}", pred_name)
+            for phrase in (*phrases.positive, *phrases.negative):
+                self.check_phrase(pred_name, phrase)
+        for phrase, obj in self.domain.related.items():
+            if obj not in self.domain.objects:
+                self.fail(f"related name {phrase!r} names unknown object {obj!r}"
+                          f"{self.hint(obj, self.domain.objects)}", phrase)
         for declaration in self.domain.mutexes:
             for atom in declaration.atoms:
                 self.check_atom_shape(atom, f"mutex group {declaration}", str(atom))
                 for arg in atom.args:
                     if arg != "*" and not is_variable(arg) and arg not in self.domain.objects:
                         self.fail(f"mutex group {declaration}: unknown object {arg!r}", arg)
+
+    def check_phrase(self, pred_name: str, phrase: str) -> None:
+        """A lexicon phrase's ``{slot}``s name a parameter (by name or type) of its predicate,
+        or give default objects of the domain (``{a=TubeLight|HallLight}``)."""
+        predicate = self.domain.predicates[pred_name]
+        for slot in re.findall(r"\{([^}]*)\}", phrase):
+            key, _, defaults = slot.partition("=")
+            key = key.strip()
+            names = {p.name.lstrip("?") for p in predicate.parameters}
+            kinds = {t for p in predicate.parameters for t in p.types}
+            if key not in names and not any(self.domain.is_subtype(key, k) or self.domain.is_subtype(k, key)
+                                            for k in kinds if key in self.domain.types):
+                self.fail(f"[lexicon.{pred_name}] phrase {phrase!r}: slot {{{key}}} is no parameter "
+                          f"of {predicate.signature()}", phrase)
+            for obj in filter(None, (d.strip() for d in defaults.split("|"))):
+                if obj not in self.domain.objects:
+                    self.fail(f"[lexicon.{pred_name}] phrase {phrase!r}: unknown object {obj!r}"
+                              f"{self.hint(obj, self.domain.objects)}", phrase)
 
     # -- types -----------------------------------------------------------------------------
     def check_types(self) -> None:

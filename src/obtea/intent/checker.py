@@ -29,7 +29,7 @@ from ..logic import And, Atom, Formula, Not, Or, atoms, dnf, parse_goal
 from .grammar import goal_predicates
 
 #: Problem kinds, in the order the feedback lists them.
-KINDS = ("syntax", "predicate", "object", "type", "arity", "literal", "unsatisfiable")
+KINDS = ("syntax", "predicate", "object", "type", "arity", "literal", "unsatisfiable", "anchor", "negation")
 
 
 @dataclass(frozen=True)

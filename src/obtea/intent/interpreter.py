@@ -1,6 +1,25 @@
-"""From an instruction to a checked goal formula: prompt, model, checkers, reflective feedback.
+"""From an instruction to a checked goal formula: structure first, then the model, checkers
+and reflective feedback.
 
-:func:`interpret` asks the model for a goal, checks the answer (syntax, then names, types
+The stages run are chosen by :class:`Pipeline` (``obtea interpret --pipeline``):
+
+* ``structure`` — the lexicon and the clause analysis alone (:mod:`obtea.intent.analysis`),
+  no model: the first candidate goal, or no goal when the structure finds no request;
+* ``ranked`` — as ``structure``, but several candidates (an ambiguous "the table") are ranked
+  by their likelihood as the model's answer to the prompt (backends with ``score``, i.e. the
+  embedded one; others keep the structure's order), and where the structure finds nothing the
+  model writes the goal under the grammar, once, without feedback;
+* ``full`` (the default) — as ``ranked``, with the checkers and the reflective feedback
+  (syntax, names, types, and anchoring) on a model-written goal;
+* ``llm`` — the model writes every goal; checkers, anchoring and feedback as in ``full``;
+* ``legacy`` — the model writes every goal; syntax and name checkers and feedback only, no
+  anchoring (the pipeline of the paper, kept for comparison).
+
+Every pipeline but ``legacy`` anchors the goal's literals in the instruction
+(:mod:`obtea.intent.anchoring`) and reports ``anchors``, ``confidence``, ``ungrounded`` and
+``warnings``.
+
+In the model stages, :func:`interpret` asks the model for a goal, checks the answer (syntax, then names, types
 and arities against the domain) and, while it is invalid, continues the *same* conversation:
 the answer becomes an assistant turn and a feedback user turn lists the problems and the
 cumulative blacklists (REFERENCE §5.3, as the authors' earlier version does; their published
@@ -16,11 +35,15 @@ or every object when none is recognised.
 from __future__ import annotations
 
 import logging
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from enum import Enum
 
 from ..domain.model import Domain
 from ..logic import DNF, Formula, dnf, term_text, to_text
+from .analysis import Anchor, Reading, analyse
+from .anchoring import anchor_goal
 from .backends import Backend
 from .checker import Problem, check_goal
 from .dataset import Example, demonstration_pool, retrieval_pool
@@ -34,6 +57,29 @@ log = logging.getLogger(__name__)
 
 DEFAULT_SHOTS = 1  # measured: with the embedded model 1 fixed demonstration beats 5 (which it copies)
 DEFAULT_MAX_FEEDBACK = 5
+#: Below this confidence ``obtea "..."`` asks before planning.
+LOW_CONFIDENCE = 0.6
+
+
+class Pipeline(str, Enum):
+    """The stages :func:`interpret` runs (see the module docs)."""
+
+    STRUCTURE = "structure"
+    RANKED = "ranked"
+    FULL = "full"
+    LLM = "llm"
+    LEGACY = "legacy"
+
+    @property
+    def uses_structure(self) -> bool:
+        return self in (Pipeline.STRUCTURE, Pipeline.RANKED, Pipeline.FULL)
+
+    @property
+    def anchors(self) -> bool:
+        return self is not Pipeline.LEGACY
+
+
+DEFAULT_PIPELINE = Pipeline.FULL
 
 
 @dataclass(frozen=True)
@@ -74,10 +120,23 @@ class Interpretation:
     messages: list[Message]
     demonstrations: list[Example] = field(default_factory=list)
     objects: list[str] | None = None
+    pipeline: Pipeline = DEFAULT_PIPELINE
+    source: str = "model"  # structure | ranked | model
+    anchors: dict[str, Anchor] = field(default_factory=dict)
+    confidence: float | None = None  # None: not measured (the legacy pipeline)
+    ungrounded: list[dict] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
 
     @property
     def valid(self) -> bool:
         return self.goal is not None
+
+    @property
+    def needs_confirmation(self) -> bool:
+        """Low confidence or a noun that names nothing in the domain: ask before acting."""
+        if not self.valid or self.confidence is None:
+            return False
+        return self.confidence < LOW_CONFIDENCE or bool(self.ungrounded)
 
     @property
     def first_valid(self) -> int | None:
@@ -96,6 +155,12 @@ class Interpretation:
             "attempts": [attempt.to_json() for attempt in self.attempts],
             "demonstrations": [example.id for example in self.demonstrations],
             "objects": self.objects,
+            "pipeline": self.pipeline.value,
+            "source": self.source,
+            "anchors": {literal: anchor.to_json() for literal, anchor in self.anchors.items()},
+            "confidence": None if self.confidence is None else round(self.confidence, 3),
+            "ungrounded": self.ungrounded,
+            "warnings": self.warnings,
         }
 
 
@@ -125,19 +190,32 @@ def interpret(
     max_feedback: int = DEFAULT_MAX_FEEDBACK,
     pool: Sequence[Example] | None = None,
     difficulty: str | None = None,
+    pipeline: Pipeline | str = DEFAULT_PIPELINE,
 ) -> Interpretation:
-    """Interpret ``instruction`` as a goal over ``domain`` with up to ``max_feedback`` rounds.
+    """Interpret ``instruction`` as a goal over ``domain`` with the stages of ``pipeline``
+    (:class:`Pipeline`; the model stages take up to ``max_feedback`` feedback rounds).
 
     ``pool`` holds the demonstrations to choose from (default: the ones shipped for the
     domain, and for retrieval also its shipped instruction items); ``difficulty`` picks the
-    paper's per-difficulty fixed demonstrations.
+    paper's per-difficulty fixed demonstrations. The backend is only asked when a stage needs
+    it (wrap it in :class:`~obtea.intent.backends.LazyBackend` to load a model only then).
     """
+    pipeline = Pipeline(pipeline)
+    reading = analyse(instruction, domain) if pipeline.anchors else None
     if pool is None:
         pool = retrieval_pool(domain.name) if retrieve else demonstration_pool(domain.name)
     demonstrations = choose_demonstrations(instruction, pool, shots, retrieve, difficulty)
     if len(demonstrations) < shots:
         log.info("only %d demonstrations available for %d shots", len(demonstrations), shots)
     messages = build_messages(instruction, domain, demonstrations)
+    if reading is not None and pipeline.uses_structure and reading.candidates:
+        return _from_structure(instruction, domain, backend, reading, messages, demonstrations, pipeline)
+    if pipeline is Pipeline.STRUCTURE or (reading is not None and pipeline.uses_structure and reading.ungrounded):
+        # no request the structure can read, or one naming what the domain lacks: no guess
+        result = Interpretation(instruction, None, [], messages, demonstrations, pipeline=pipeline, source="structure")
+        return _report(result, reading)
+    if pipeline is Pipeline.RANKED:
+        max_feedback = 0
     objects: list[str] | None = None
     gbnf: str | None = None
     if grammar:
@@ -150,17 +228,76 @@ def interpret(
     for round_index in range(max_feedback + 1):
         answer = backend.complete(messages, grammar=gbnf)
         checked = check_goal(answer, domain)
-        if checked.valid:
+        problems = checked.problems
+        if checked.valid and reading is not None:
+            problems = tuple(anchor_goal(checked.goal, reading)[1])
+        if not problems:
             attempts.append(Attempt(answer, checked.text, ()))
             goal = checked.goal
             break
-        log.info("attempt %d %r: %s", round_index, answer, "; ".join(p.message for p in checked.problems))
+        log.info("attempt %d %r: %s", round_index, answer, "; ".join(p.message for p in problems))
         feedback = None
         if round_index < max_feedback:
-            blacklists.add(checked.text, checked.problems)
-            feedback = feedback_message(checked.problems, blacklists)
+            blacklists.add(checked.text, problems)
+            feedback = feedback_message(problems, blacklists)
             messages = [*messages, {"role": "assistant", "content": answer},
                         {"role": "user", "content": feedback}]
-        attempts.append(Attempt(answer, checked.text, checked.problems, feedback))
+        attempts.append(Attempt(answer, checked.text, problems, feedback))
     conversation = [*messages, {"role": "assistant", "content": attempts[-1].answer}]
-    return Interpretation(instruction, goal, attempts, conversation, demonstrations, objects)
+    result = Interpretation(instruction, goal, attempts, conversation, demonstrations, objects, pipeline=pipeline)
+    return _report(result, reading)
+
+
+def _from_structure(
+    instruction: str, domain: Domain, backend: Backend, reading: Reading, messages: list[Message],
+    demonstrations: list[Example], pipeline: Pipeline,
+) -> Interpretation:
+    """The structure's goal: its only candidate, or the one the model finds most likely."""
+    texts = [to_text(c, style="dataset") for c in reading.candidates]
+    probabilities = [1.0 / len(texts)] * len(texts)
+    source = "structure"
+    if len(texts) > 1 and pipeline is not Pipeline.STRUCTURE:
+        scores = rank_scores(backend, messages, texts)
+        if scores is not None:
+            top = max(scores)
+            weights = [math.exp(s - top) for s in scores]
+            probabilities = [w / sum(weights) for w in weights]
+            source = "ranked"
+    best = max(range(len(texts)), key=lambda i: (probabilities[i], -i))
+    checked = check_goal(texts[best], domain)
+    attempt = Attempt(texts[best], checked.text, checked.problems)
+    conversation = [*messages, {"role": "assistant", "content": texts[best]}]
+    goal = checked.goal if checked.valid else None
+    result = Interpretation(instruction, goal, [attempt], conversation, demonstrations,
+                            pipeline=pipeline, source=source)
+    result.confidence = probabilities[best]
+    return _report(result, reading)
+
+
+def rank_scores(backend: Backend, messages: list[Message], answers: list[str]) -> list[float] | None:
+    """The backend's log-likelihood of each answer, or None when it cannot score."""
+    score = getattr(backend, "score", None)
+    return None if score is None else score(messages, answers)
+
+
+def _report(result: Interpretation, reading: Reading | None) -> Interpretation:
+    """Anchors, warnings, ungrounded words and the confidence of ``result``."""
+    if reading is None:
+        return result
+    result.ungrounded = list(reading.ungrounded)
+    result.warnings = list(reading.warnings)
+    if result.goal is None:
+        result.confidence = 0.0
+        return result
+    if result.confidence is None:
+        result.confidence = 0.5  # written by the model and anchored; the structure found nothing
+    result.anchors, problems = anchor_goal(result.goal, reading)
+    if result.source == "model":
+        result.warnings.append("the goal was written by the language model: the structure found no request")
+    result.warnings += [p.message for p in problems]
+    confidence = result.confidence * (0.9 if reading.complete else 0.6)
+    confidence *= 0.85 ** sum("not part of the goal" in w for w in reading.warnings)
+    if result.ungrounded or problems:
+        confidence = min(confidence, 0.4)
+    result.confidence = confidence
+    return result

@@ -9,6 +9,7 @@ the model's one-line answer to a conversation, optionally constrained by a GBNF 
 from __future__ import annotations
 
 import inspect
+from collections.abc import Callable
 
 from ...errors import BackendError
 from ...suggest import closest_names
@@ -19,6 +20,30 @@ from .rendering import completion_prompt
 from .transcript import RecordingBackend, ReplayBackend, exchange_key, read_transcript
 
 KINDS = {"embedded": EmbeddedBackend, "openai": OpenAIBackend, "replay": ReplayBackend}
+
+
+class LazyBackend:
+    """A backend built on first use: interpretations the structure answers by itself never
+    load a model. ``score`` is offered when the built backend has one (else it gives None)."""
+
+    def __init__(self, factory: Callable[[], Backend], name: str):
+        self._factory = factory
+        self._backend: Backend | None = None
+        self.name = name
+
+    @property
+    def backend(self) -> Backend:
+        if self._backend is None:
+            self._backend = self._factory()
+            self.name = self._backend.name
+        return self._backend
+
+    def complete(self, messages: list[Message], grammar: str | None = None) -> str:
+        return self.backend.complete(messages, grammar=grammar)
+
+    def score(self, messages: list[Message], answers: list[str]) -> list[float] | None:
+        score = getattr(self.backend, "score", None)
+        return None if score is None else score(messages, answers)
 
 
 def make_backend(kind: str = "embedded", **options) -> Backend:
@@ -53,7 +78,7 @@ def make_backend(kind: str = "embedded", **options) -> Backend:
 
 
 __all__ = [
-    "Backend", "BackendError", "EmbeddedBackend", "KINDS", "Message", "OpenAIBackend",
+    "Backend", "BackendError", "EmbeddedBackend", "KINDS", "LazyBackend", "Message", "OpenAIBackend",
     "RecordingBackend", "ReplayBackend", "completion_prompt", "exchange_key", "make_backend",
     "read_transcript",
 ]

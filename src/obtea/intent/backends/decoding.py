@@ -143,3 +143,19 @@ def decode_line(
         if step + 1 < max_tokens:
             llama.eval([token])
     return b"".join(pieces).decode("utf-8", errors="replace")
+
+
+def score_continuation(llama: Any, tokens: list[int], continuation: list[int]) -> float:
+    """The log-probability of ``continuation`` after ``tokens`` (natural log, summed over its
+    tokens); the prompt prefix stays cached, so scoring several continuations of one prompt
+    evaluates the prompt once."""
+    n_vocab = llama.n_vocab()
+    evaluate_prompt(llama, tokens)
+    total = 0.0
+    for index, token in enumerate(continuation):
+        logits = np.ctypeslib.as_array(llama._ctx.get_logits_ith(-1), shape=(n_vocab,)).astype(np.float64)
+        top = logits.max()
+        total += float(logits[token] - top - np.log(np.exp(logits - top).sum()))
+        if index + 1 < len(continuation):
+            llama.eval([token])
+    return total

@@ -27,7 +27,7 @@ import numpy as np
 
 from ...errors import BackendError
 from .base import Message, first_line
-from .decoding import GrammarFilter, decode_line
+from .decoding import GrammarFilter, decode_line, score_continuation
 from .rendering import DEFAULT_CUE, completion_prompt
 
 log = logging.getLogger(__name__)
@@ -166,3 +166,16 @@ class EmbeddedBackend:
                     constraint.close()
         log.debug("%s: %d prompt tokens -> %r", self.name, len(tokens), text)
         return first_line(text)
+
+    def score(self, messages: list[Message], answers: list[str]) -> list[float]:
+        """The log-likelihood of each one-line ``answers`` entry as the model's answer to
+        ``messages`` (the candidates of the structure, ranked without generating)."""
+        prompt = completion_prompt(messages, self.cue)
+        tokens = self._llama.tokenize(prompt.encode("utf-8"))
+        scores = []
+        with self._lock:
+            for answer in answers:
+                continuation = self._llama.tokenize(f" {answer}\n".encode("utf-8"), add_bos=False, special=False)
+                scores.append(score_continuation(self._llama, tokens, continuation))
+        log.debug("%s: scored %d answers", self.name, len(answers))
+        return scores

@@ -1,0 +1,702 @@
+"""Clause and connective analysis: from an instruction's words to candidate goal formulas.
+
+The instruction is cut into sentences and, inside them, into *units* at connectives:
+
+* "and", "also", "as well as", "plus", "then", "but", a comma -> ``&``;
+* "or", "otherwise", "alternatively" -> ``|``; "either ... or" groups its alternatives;
+* "neither ... nor" -> ``~(a | b)``; "without", "instead of", "rather than" negate the unit after;
+* a bare comma takes the kind of the next connective of its sentence ("coffee, tea, or water").
+
+Each unit is read as one request: the best-matching lexicon phrase (:mod:`obtea.intent.lexicon`)
+gives its predicate and polarity, the object mentions (:mod:`obtea.intent.mentions`) fill the
+predicate's parameters by type. A negating word of the unit ("not", "don't", "never",
+"avoid", "refrain", "stop", "no") flips the polarity, except in "don't forget" and in
+complaints ("not too cold" = "too cold"). A unit without a phrase continues the previous
+request (ellipsis: "clean the floor and the chairs", "chips to table 1 or water to table 2"),
+including its negation ("do not put chips on the bar or bar 2" asks for neither); a parameter a
+unit leaves open is shared with its neighbours ("a milk or a yogurt at the bar"); "I am at
+table 3" sets the place of requests that name none. Sentences are joined by ``&``; inside a
+sentence ``&`` binds looser than ``|`` ("turn on the AC and bring chips or water" = AC & (chips | water)).
+
+Every literal keeps the span of the unit that asks for it (:class:`Anchor`). Where a mention is
+ambiguous ("the table" among nine tables, "the light"), every reading is a candidate; the
+model may rank them (:mod:`obtea.intent.interpreter`).
+"""
+
+from __future__ import annotations
+
+import itertools
+import logging
+from dataclasses import dataclass, field
+
+from ..domain.model import Domain
+from ..logic import And, Atom, Formula, Not, Or, to_text
+from ..suggest import closest_names
+from .grammar import goal_parameter_types, goal_predicates
+from .lexicon import Phrase, Slot, Word, domain_phrases
+from .mentions import Mention, Unknown, find_mentions, find_unknowns
+from .text import SENTENCE_END, Token, span_text, tokenize
+
+log = logging.getLogger(__name__)
+
+AND, OR, NOR, COMMA = "and", "or", "nor", ","
+#: Connective words and word pairs, and the kind of join they make.
+_CONNECTIVES = {
+    ("and",): AND, ("also",): AND, ("plus",): AND, ("then",): AND, ("but",): AND,
+    ("as", "well", "as"): AND, ("along", "with"): AND, ("after", "that"): AND,
+    ("afterwards",): AND, ("afterward",): AND, ("while",): AND, ("additionally",): AND,
+    ("or",): OR, ("otherwise",): OR, ("alternatively",): OR, ("else",): OR, ("nor",): NOR,
+    (",",): COMMA, (":",): COMMA,
+}
+_NEGATING_CONNECTIVES = {("without",), ("instead", "of"), ("rather", "than")}
+_NEGATORS = {"not", "never", "no", "avoid", "refrain", "stop", "nothing", "neither", "nor", "prevent"}
+_CANCEL_NEGATION = {"forget", "fail", "hesitate"}  # "don't forget to ..." asks for it
+#: Words that wrap a request without changing it ("make sure", "please"): never phrase words.
+_WRAPPERS = {("make", "sure"), ("make", "certain"), ("see", "to")}
+_DETERMINERS = {"a", "an", "some", "the", "my", "any", "this", "that", "our", "your", "more"}
+_SPEAKER = {("i", "am"), ("we", "are"), ("i", "will", "be"), ("we", "will", "be"), ("i", "sit"), ("my", "table", "is")}
+_PRONOUNS = {"me", "us", "i", "you", "it", "them"}
+#: Words that never name an object the domain lacks (for "no object '...'" reports).
+_COMMON = {
+    "moment", "minute", "second", "while", "time", "bit", "lot", "way", "thing", "something", "one",
+    "area", "place", "spot", "side", "good", "nice", "little", "favor", "favour", "hand", "heads",
+    "please", "thanks", "sure", "same", "other", "rest", "order", "serving", "cup", "glass", "bottle",
+    "bag", "piece", "plate", "bowl", "can", "box", "couple", "few", "pair", "quick", "look", "chance",
+    "room", "here", "there", "now", "today", "again", "too", "very", "fresh", "hot", "cold", "new",
+    "clean", "treat", "kind", "sort", "type", "delivery", "help", "favourite", "favorite",
+}
+#: Words too common to make a phrase match on their own, unless every slot is bound.
+_WEAK_WORDS = {"is", "are", "be", "to", "at", "on", "for", "in", "of", "from", "with", "by", "off",
+               "over", "stays", "stay", "away", "up", "down", "the", "it", "there"}
+MAX_GAP = 3  # tokens a phrase may skip between two of its elements
+MAX_CANDIDATES = 12
+
+
+@dataclass(frozen=True)
+class Anchor:
+    """The characters ``start``..``end`` of the instruction that ask for a literal."""
+
+    start: int
+    end: int
+    text: str
+
+    def to_json(self) -> dict:
+        return {"text": self.text, "start": self.start, "end": self.end}
+
+
+@dataclass
+class _Value:
+    """What fills one parameter: objects, how several of them combine, where they come from."""
+
+    objects: tuple[str, ...]
+    mode: str = "one"  # one | and | or | ambiguous
+    mention: Mention | None = None
+
+
+@dataclass
+class _Unit:
+    """One request of the instruction (tokens ``first``..``last``)."""
+
+    first: int
+    last: int
+    join: str | None = None  # connective to the unit before
+    marker: str | None = None  # "either" / "neither" opens a group here
+    negated_by_connective: bool = False
+    sentence: int = 0
+    mentions: list[Mention] = field(default_factory=list)
+    phrase: Phrase | None = None
+    bound: dict[int, Mention] = field(default_factory=dict)
+    cue: set[int] = field(default_factory=set)  # token positions of the phrase words
+    negated: bool = False
+    inherited: bool = False
+    values: dict[int, _Value] = field(default_factory=dict)
+    predicate: str | None = None
+    negative: bool = False
+    context: str | None = None  # "I am at table 3": a place, not a request
+
+
+@dataclass
+class Reading:
+    """The analysis of one instruction.
+
+    ``candidates`` are goal formulas, best first (empty: the structure found no request);
+    ``anchors`` map each literal of the candidates (``to_text``) to its span; ``asked`` the
+    signed atoms some unit asks for (every reading), ``mentioned`` every object named,
+    ``cued`` the predicates some phrase names, ``negations`` the spans of negating words;
+    ``ungrounded`` names of things the domain lacks with their closest objects; ``warnings``
+    what the user should know (words left out, parameters left open).
+    """
+
+    instruction: str
+    candidates: list[Formula] = field(default_factory=list)
+    anchors: dict[str, Anchor] = field(default_factory=dict)
+    asked: dict[tuple[Atom, bool], Anchor] = field(default_factory=dict)
+    mentioned: dict[str, Anchor] = field(default_factory=dict)
+    cued: set[str] = field(default_factory=set)
+    negations: list[Anchor] = field(default_factory=list)
+    ungrounded: list[dict] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
+    complete: bool = True
+
+    @property
+    def ambiguous(self) -> bool:
+        return len(self.candidates) > 1
+
+
+def analyse(instruction: str, domain: Domain) -> Reading:
+    """Read ``instruction`` against ``domain``'s lexicon and objects (see the module docs)."""
+    return _Analysis(instruction, domain).run()
+
+
+class _Analysis:
+    def __init__(self, instruction: str, domain: Domain):
+        self.text = instruction
+        self.domain = domain
+        self.tokens = tokenize(instruction)
+        self.mentions = find_mentions(self.tokens, domain)
+        self.unknowns = find_unknowns(self.tokens, domain)
+        self.in_mention = {i for m in self.mentions for i in range(m.first, m.last + 1)}
+        self.wrapped = self._wrapped()
+        self.phrases = [p for p in domain_phrases(domain) if p.words]
+        self.reading = Reading(instruction)
+        self.param_domains = {
+            name: [set(domain.objects_of_type(t)) for t in goal_parameter_types(domain, name)]
+            for name in goal_predicates(domain)
+        }
+
+    # -- driver ------------------------------------------------------------------------------
+    def run(self) -> Reading:
+        reading = self.reading
+        for mention in self.mentions:
+            for obj in mention.objects if mention.exact or len(mention.objects) == 1 else ():
+                reading.mentioned.setdefault(obj, self.anchor(mention.first, mention.last))
+        units = self.units()
+        for unit in units:
+            self.read_unit(unit)
+        context = next((u.context for u in units if u.context), None)
+        units = [u for u in units if u.context is None]
+        units = self.lend_triggers(units)
+        self.inherit(units)
+        self.share_arguments(units, context)
+        units = [u for u in units if u.predicate is not None]
+        requests = [u for u in units if not self.is_hint(u)]
+        if requests:  # "It's so hot. Turn on the AC": the complaint explains the request
+            units = requests
+        self.report_ungrounded(units)
+        alternatives = [self.unit_formulas(u) for u in units]
+        alternatives = [a for a in alternatives if a]
+        if not alternatives:
+            return reading
+        for choice in itertools.islice(itertools.product(*alternatives), MAX_CANDIDATES):
+            formula = self.combine(units, list(choice))
+            if formula is not None and all(not _same(formula, c) for c in reading.candidates):
+                reading.candidates.append(formula)
+        return reading
+
+    def anchor(self, first: int, last: int) -> Anchor:
+        return Anchor(self.tokens[first].start, self.tokens[last].end, span_text(self.text, self.tokens, first, last))
+
+    # -- segmentation --------------------------------------------------------------------------
+    def _wrapped(self) -> set[int]:
+        """Positions of words that only wrap a request ("make" of "make sure")."""
+        words = [t.text for t in self.tokens]
+        wrapped = set()
+        for i in range(len(words)):
+            for pair in _WRAPPERS:
+                if tuple(words[i : i + len(pair)]) == pair:
+                    wrapped.update(range(i, i + len(pair)))
+        return wrapped
+
+    def units(self) -> list[_Unit]:
+        """Cut the tokens into units at connectives and sentence ends."""
+        tokens = self.tokens
+        units: list[_Unit] = []
+        start, join, marker, negate, sentence = 0, None, None, False, 0
+        i = 0
+
+        def close(end: int) -> None:
+            nonlocal join, marker, negate
+            if end >= start:
+                units.append(_Unit(start, end, join, marker, negate, sentence))
+                join, marker, negate = None, None, False
+            elif join is None and units:  # nothing between two connectives: keep the stronger
+                pass
+
+        while i < len(tokens):
+            word = tokens[i].text
+            if i in self.in_mention:
+                i += 1
+                continue
+            if word in SENTENCE_END:
+                close(i - 1)
+                start, join, marker, negate = i + 1, None, None, False
+                sentence += 1
+                i += 1
+                continue
+            matched = self._connective_at(i)
+            if matched is not None:
+                length, kind = matched
+                close(i - 1)
+                start = i + length
+                if kind in ("either", "neither"):
+                    marker = kind
+                elif kind == "negate":
+                    join, negate = _merge_join(join, AND), True
+                else:
+                    join = _merge_join(join, kind)
+                i += length
+                continue
+            i += 1
+        close(len(tokens) - 1)
+        return self._resolve_commas(units)
+
+    def _connective_at(self, i: int) -> tuple[int, str] | None:
+        words = [t.text for t in self.tokens[i : i + 3]]
+        if words[0] in ("either", "neither"):
+            return 1, words[0]
+        for pair in _NEGATING_CONNECTIVES:
+            if tuple(words[: len(pair)]) == pair:
+                return len(pair), "negate"
+        for size in (3, 2, 1):
+            kind = _CONNECTIVES.get(tuple(words[:size]))
+            if kind is not None:
+                return size, kind
+        return None
+
+    @staticmethod
+    def _resolve_commas(units: list[_Unit]) -> list[_Unit]:
+        """A bare comma joins like the next connective of its sentence (default ``&``)."""
+        for index, unit in enumerate(units):
+            if unit.join != COMMA:
+                continue
+            later = (u.join for u in units[index + 1 :] if u.sentence == unit.sentence)
+            unit.join = next((j for j in later if j not in (None, COMMA)), AND)
+        return units
+
+    # -- one unit ------------------------------------------------------------------------------
+    def read_unit(self, unit: _Unit) -> None:
+        unit.mentions = [m for m in self.mentions if unit.first <= m.first and m.last <= unit.last]
+        words = [t.text for t in self.tokens[unit.first : unit.last + 1]]
+        best: tuple | None = None
+        for phrase in self.phrases:
+            found = self.match(phrase, unit)
+            if found is None:
+                continue
+            bound, cue = found
+            complete = self.fillable(phrase, unit, bound)
+            score = (complete, len(cue), len(bound), not phrase.derived)
+            if best is None or score > best[0]:
+                best = (score, phrase, bound, cue)
+        if best is not None:
+            _, unit.phrase, unit.bound, unit.cue = best
+            self.reading.cued.add(unit.phrase.predicate)
+        if best is None or unit.phrase.predicate in self._location_predicates():
+            if self._speaker_place(unit, words):
+                return
+        negators = [i for i in range(unit.first, unit.last + 1)
+                    if self.tokens[i].text in _NEGATORS and i not in self.in_mention]
+        cancelled = any(t.text in _CANCEL_NEGATION for t in self.tokens[unit.first : unit.last + 1])
+        unit.negated = bool(negators) and not cancelled
+        if unit.phrase is not None and unit.phrase.complaint:
+            unit.negated = False
+        unit.negated ^= unit.negated_by_connective
+        self.reading.negations += [self.anchor(i, i) for i in negators if not cancelled]
+        if unit.phrase is not None and unit.phrase.negative:
+            self.reading.negations.append(self.anchor(min(unit.cue), max(unit.cue)))
+        if unit.phrase is not None:
+            unit.predicate = unit.phrase.predicate
+            unit.negative = unit.phrase.negative ^ unit.negated
+            self.fill(unit)
+
+    def _location_predicates(self) -> set[str]:
+        return {"On"} | {p for p in self.param_domains if len(self.param_domains[p]) == 2}
+
+    def _speaker_place(self, unit: _Unit, words: list[str]) -> bool:
+        """"I am at table 3", "we're by the window table 6": remember the place."""
+        for start in range(min(len(words), 3)):
+            for pattern in _SPEAKER:
+                if tuple(words[start : start + len(pattern)]) == pattern:
+                    places = [m for m in unit.mentions if m.exact and len(m.objects) == 1]
+                    if places and not any(self._is_item(m.objects[0]) for m in places):
+                        unit.context = places[-1].objects[0]
+                        return True
+        return False
+
+    def _is_item(self, obj: str) -> bool:
+        on = self.param_domains.get("On")
+        return bool(on) and obj in on[0] and obj not in on[-1]
+
+    def match(self, phrase: Phrase, unit: _Unit) -> tuple[dict[int, Mention], set[int]] | None:
+        """Match ``phrase`` inside ``unit``: its words in order (gaps of at most
+        :data:`MAX_GAP` tokens), slots bound to well-typed mentions where there are some. A
+        word before a later slot may be missing with its slot ("bring {item} to {place}"
+        matches "bring a coffee"), to be filled from the unit's neighbours."""
+        starts = {m.first: m for m in unit.mentions}
+        domains = self.param_domains[phrase.predicate]
+        elements = phrase.elements
+        best: tuple | None = None
+
+        def step(index: int, pos: int, first: bool, bound: dict, cue: set) -> None:
+            nonlocal best
+            if index == len(elements):
+                key = (len(bound), -max(cue, default=0))
+                if best is None or key > best[0]:
+                    best = (key, dict(bound), set(cue))
+                return
+            element = elements[index]
+            limit = unit.last if first else min(unit.last, pos + MAX_GAP)
+            if isinstance(element, Word):
+                if (cue and index + 1 < len(elements) and isinstance(elements[index + 1], Slot)
+                        and any(isinstance(e, Slot) for e in elements[:index])):
+                    step(index + 2, pos, False, bound, cue)  # "bring {item} [to {place}]"
+                for j in range(pos, limit + 1):
+                    token = self.tokens[j]
+                    if j in self.in_mention or j in self.wrapped:
+                        continue
+                    if token.form in element.stems or token.text in element.stems:
+                        step(index + 1, j + 1, False, bound, cue | {j})
+                        if first:
+                            continue
+                        break
+                return
+            assert isinstance(element, Slot)
+            for j in range(pos, limit + 1):
+                mention = starts.get(j)
+                if mention is None or mention in bound.values():
+                    continue
+                if any(o in domains[element.parameter] for o in mention.objects):
+                    step(index + 1, mention.last + 1, False, {**bound, element.parameter: mention}, cue)
+                    break
+            step(index + 1, pos, first, bound, cue)  # the slot may stay open
+
+        step(0, unit.first, True, {}, set())
+        if best is None or not best[2]:
+            return None
+        bound, cue = best[1], best[2]
+        slots = sum(isinstance(e, Slot) for e in elements)
+        if all(self.tokens[j].text in _WEAK_WORDS for j in cue) and len(bound) < slots:
+            return None  # "the chips are tasty" is no "{item} are on {place}"
+        return bound, cue
+
+    def fillable(self, phrase: Phrase, unit: _Unit, bound: dict[int, Mention]) -> bool:
+        """Can every parameter of the phrase's predicate be filled within the unit?"""
+        domains = self.param_domains[phrase.predicate]
+        used = set(bound.values())
+        for index, allowed in enumerate(domains):
+            if index in bound:
+                continue
+            mention = next((m for m in unit.mentions if m not in used and any(o in allowed for o in m.objects)), None)
+            if mention is not None:
+                used.add(mention)
+                continue
+            if self._default(phrase, index) is None:
+                return False
+        return True
+
+    def _default(self, phrase: Phrase | None, index: int) -> _Value | None:
+        if phrase is not None:
+            for element in phrase.elements:
+                if isinstance(element, Slot) and element.parameter == index and element.defaults:
+                    return _Value(element.defaults, "or" if len(element.defaults) > 1 else "one")
+        if phrase is not None:
+            allowed = self.param_domains[phrase.predicate][index]
+            if len(allowed) == 1:
+                return _Value(tuple(allowed))
+        return None
+
+    def fill(self, unit: _Unit) -> None:
+        """Parameters from the bound slots, then from the unit's other mentions by type."""
+        domains = self.param_domains[unit.predicate]
+        for index, mention in list(unit.bound.items()):
+            if self.tokens[mention.first].text in _PRONOUNS:  # "join me at the bar": the bar
+                other = [m for m in self.real_mentions(unit) if m not in unit.bound.values()
+                         and any(o in domains[index] for o in m.objects)]
+                if other:
+                    unit.bound[index] = other[0]
+        used = set(unit.bound.values())
+        for index, mention in unit.bound.items():
+            unit.values[index] = self.value(mention, domains[index])
+        for index, allowed in enumerate(domains):
+            if index in unit.values:
+                continue
+            candidates = [m for m in unit.mentions if m not in used and any(o in allowed for o in m.objects)]
+            candidates.sort(key=lambda m: self.tokens[m.first].text in _PRONOUNS)
+            if candidates:
+                used.add(candidates[0])
+                unit.values[index] = self.value(candidates[0], allowed)
+            else:
+                default = self._default(unit.phrase, index)
+                if default is not None:
+                    unit.values[index] = default
+        for mention in unit.mentions:
+            if mention not in used and mention.exact and self.tokens[mention.first].text not in _PRONOUNS:
+                names = ", ".join(mention.objects)
+                self.reading.warnings.append(
+                    f"'{span_text(self.text, self.tokens, mention.first, mention.last)}' ({names}) is "
+                    "mentioned but not part of the goal")
+
+    def value(self, mention: Mention, allowed: set[str]) -> _Value:
+        objects = tuple(o for o in mention.objects if o in allowed)
+        if len(objects) == 1:
+            return _Value(objects, "one", mention)
+        if mention.exact:
+            return _Value(objects, mention.joiner, mention)
+        return _Value(objects, "and" if mention.plural else "ambiguous", mention)
+
+    # -- across units --------------------------------------------------------------------------
+    def lend_triggers(self, units: list[_Unit]) -> list[_Unit]:
+        """A request word with nothing to act on ("pick up and hold the water", "bring either
+        coffee or tea") passes its phrase to the next unit and is dropped."""
+        kept: list[_Unit] = []
+        for index, unit in enumerate(units):
+            empty = not self.real_mentions(unit) and not self._complete(unit)
+            if not empty:
+                kept.append(unit)
+                continue
+            following = units[index + 1] if index + 1 < len(units) else None
+            if unit.phrase is not None and following is not None and following.phrase is None \
+                    and self.real_mentions(following):
+                following.phrase, following.negated = unit.phrase, following.negated or unit.negated
+                following.predicate = unit.predicate
+                following.negative = unit.phrase.negative ^ following.negated
+                following.cue = set(unit.cue)
+                self.fill(following)
+            if following is not None:  # keep the connective and group marker of the dropped unit
+                following.join = following.join if unit.join is None else _merge_join(unit.join, following.join)
+                following.marker = following.marker or unit.marker
+        return kept
+
+    def is_hint(self, unit: _Unit) -> bool:
+        """A unit that names no object and takes every argument from its phrase's defaults
+        ("it is too dark"): a request only when nothing else in the instruction is one."""
+        return not self.real_mentions(unit) and all(v.mention is None for v in unit.values.values())
+
+    def real_mentions(self, unit: _Unit) -> list[Mention]:
+        """The unit's mentions other than pronouns ("me" names the customer)."""
+        return [m for m in unit.mentions if self.tokens[m.first].text not in _PRONOUNS]
+
+    def _complete(self, unit: _Unit) -> bool:
+        if unit.predicate is None:
+            return False
+        return all(i in unit.values for i in range(len(self.param_domains[unit.predicate])))
+
+    def inherit(self, units: list[_Unit]) -> None:
+        """A unit without a phrase continues the last request before it; with none before,
+        it takes the only predicate its mentions fit."""
+        previous: _Unit | None = None
+        for unit in units:
+            if unit.phrase is None and unit.mentions:
+                if previous is not None and self._fits(unit, previous.predicate):
+                    unit.phrase, unit.predicate, unit.inherited = previous.phrase, previous.predicate, True
+                    unit.negated = previous.negated or unit.negated
+                    unit.negative = previous.phrase.negative ^ unit.negated
+                    self.fill(unit)
+                else:
+                    self.by_types(unit)
+            if unit.phrase is not None:
+                previous = unit
+
+    def _fits(self, unit: _Unit, predicate: str | None) -> bool:
+        """Does some mention of the unit fit a parameter of ``predicate``?"""
+        if predicate is None:
+            return False
+        domains = self.param_domains[predicate]
+        return any(o in allowed for m in self.real_mentions(unit) for allowed in domains for o in m.objects)
+
+    def by_types(self, unit: _Unit) -> None:
+        """The one goal predicate whose parameters the unit's mentions fill exactly."""
+        fits = []
+        mentions = self.real_mentions(unit)
+        for name, domains in self.param_domains.items():
+            # only relations: "milk to the kitchen" is at(milk,kitchen), but "the door" alone
+            # says nothing of whether it should be open
+            if len(domains) != len(mentions) or len(domains) < 2:
+                continue
+            if all(any(o in allowed for o in m.objects) for m, allowed in zip(mentions, domains)):
+                fits.append(name)
+        if len(fits) != 1:
+            for mention in self.real_mentions(unit):
+                self.reading.warnings.append(
+                    f"'{span_text(self.text, self.tokens, mention.first, mention.last)}' "
+                    f"({', '.join(mention.objects)}) is mentioned but not part of the goal")
+            return
+        if len(fits) == 1:
+            unit.predicate = fits[0]
+            unit.negative = unit.negated
+            for index, (mention, allowed) in enumerate(zip(mentions, self.param_domains[fits[0]])):
+                unit.values[index] = self.value(mention, allowed)
+
+    def share_arguments(self, units: list[_Unit], context: str | None) -> None:
+        """Open parameters from the neighbours that ask for the same predicate (the nearest
+        after first, "coffee and dessert to table 3"; then before), then from "I am at ..."."""
+        for index, unit in enumerate(units):
+            if unit.predicate is None:
+                continue
+            for param in range(len(self.param_domains[unit.predicate])):
+                if param in unit.values:
+                    continue
+                value = self._neighbour_value(units, index, param)
+                if value is None and context is not None and context in self.param_domains[unit.predicate][param]:
+                    value = _Value((context,))
+                if value is not None:
+                    unit.values[param] = value
+                else:
+                    unit.values.pop(param, None)
+
+    def _neighbour_value(self, units: list[_Unit], index: int, param: int) -> _Value | None:
+        unit = units[index]
+        after = []
+        for other in units[index + 1 :]:
+            if other.phrase is not None and not other.inherited and not other.phrase.bare \
+                    and other.phrase is not unit.phrase:
+                break
+            after.append(other)
+        for other in [*after, *reversed(units[:index])]:
+            if other.predicate == unit.predicate and param in other.values:
+                return other.values[param]
+        return None
+
+    def report_ungrounded(self, units: list[_Unit]) -> None:
+        """Requests with an open parameter: name the unknown noun and the closest objects."""
+        reported = set()
+        for unknown in self.unknowns:
+            self._ungrounded(unknown.phrase, unknown.closest, reported)
+        for unit in units:
+            open_params = [p for p in range(len(self.param_domains[unit.predicate])) if p not in unit.values]
+            if not open_params:
+                continue
+            word = self._unknown_noun(unit)
+            kinds = goal_parameter_types(self.domain, unit.predicate)
+            if word is not None and not any(u.first <= word <= u.last for u in self.unknowns):
+                noun = self.tokens[word].text
+                pool = [*self.domain.objects, *self.domain.synonyms]
+                closest = tuple(dict.fromkeys(self.domain.synonyms.get(n, n) for n in closest_names(noun, pool)))
+                self._ungrounded(noun, closest, reported)
+            missing = ", ".join(kinds[p] for p in open_params)
+            self.reading.warnings.append(
+                f"'{span_text(self.text, self.tokens, unit.first, unit.last)}' asks for {unit.predicate} "
+                f"but names no {missing}")
+            self.reading.complete = False
+
+    def _ungrounded(self, word: str, closest: tuple[str, ...], reported: set) -> None:
+        if word in reported:
+            return
+        reported.add(word)
+        self.reading.ungrounded.append({"word": word, "closest": list(closest)})
+        hint = f"; closest: {', '.join(closest)}" if closest else ""
+        self.reading.warnings.append(f"no object '{word}' in the domain{hint}")
+
+    def _unknown_noun(self, unit: _Unit) -> int | None:
+        for i in range(unit.first + 1, unit.last + 1):
+            token = self.tokens[i]
+            if (self.tokens[i - 1].text in _DETERMINERS and token.text.isalpha() and len(token.text) >= 3
+                    and i not in self.in_mention and i not in unit.cue and token.text not in _COMMON
+                    and token.text not in _PRONOUNS):
+                return i
+        return None
+
+    # -- formulas ------------------------------------------------------------------------------
+    def unit_formulas(self, unit: _Unit) -> list[Formula]:
+        """The readings of one unit (several when a mention is ambiguous); records anchors."""
+        domains = self.param_domains[unit.predicate]
+        if any(i not in unit.values for i in range(len(domains))):
+            return []
+        anchor = self.anchor(unit.first, unit.last)
+        options: list[list[tuple[tuple[str, ...], str]]] = []
+        for index in range(len(domains)):
+            value = unit.values[index]
+            if value.mode == "ambiguous":
+                options.append([((o,), "one") for o in value.objects])
+            else:
+                options.append([(value.objects, value.mode)])
+        formulas = []
+        for choice in itertools.product(*options):
+            formulas.append(self.literals(unit, choice, anchor))
+        return formulas
+
+    def literals(self, unit: _Unit, choice, anchor: Anchor) -> Formula:
+        """The literals of one reading: several objects joined as their mention joins them; a
+        negating word over several objects asks for none of them."""
+        combos = list(itertools.product(*(objects for objects, _ in choice)))
+        modes = {mode for objects, mode in choice if len(objects) > 1}
+        parts: list[Formula] = []
+        for args in combos:
+            atom = Atom(unit.predicate, tuple(args))
+            literal: Formula = Not(atom) if unit.negative else atom
+            parts.append(literal)
+            self.reading.anchors.setdefault(to_text(literal), anchor)
+            self.reading.asked.setdefault((atom, not unit.negative), anchor)
+        if len(parts) == 1:
+            return parts[0]
+        joiner = "or" if modes == {"or"} else "and"
+        if unit.negated and joiner == "or":
+            joiner = "and"  # "do not bring chips to tables 1 or 2": to neither
+        return Or(tuple(parts)) if joiner == "or" else And(tuple(parts))
+
+    def combine(self, units: list[_Unit], formulas: list[Formula]) -> Formula | None:
+        """Join the unit formulas: groups ("either/neither"), then ``|`` inside ``&`` parts."""
+        sentences: dict[int, list[tuple[_Unit, Formula]]] = {}
+        for unit, formula in zip(units, formulas):
+            sentences.setdefault(unit.sentence, []).append((unit, formula))
+        parts = [self._sentence(items) for items in sentences.values()]
+        return _join(And, [p for p in parts if p is not None])
+
+    def _sentence(self, items: list[tuple[_Unit, Formula]]) -> Formula | None:
+        # 1. either/neither groups
+        joined: list[tuple[str | None, Formula]] = []
+        index = 0
+        while index < len(items):
+            unit, formula = items[index]
+            join = unit.join if joined else None
+            if unit.inherited and unit.negated and join == OR:
+                join = AND  # "not on the bar or bar 2": on neither
+            if unit.marker in ("either", "neither"):
+                group = [formula]
+                index += 1
+                while index < len(items) and items[index][0].join in (OR, NOR, COMMA):
+                    group.append(items[index][1])
+                    index += 1
+                if unit.marker == "neither":
+                    joined.append((join, And(tuple(_negate(f) for f in group)) if len(group) > 1 else _negate(group[0])))
+                else:
+                    joined.append((join, _join(Or, group)))
+                continue
+            if join == NOR:
+                formula, join = _negate(formula), AND
+            joined.append((join, formula))
+            index += 1
+        # 2. "&" binds looser than "|"
+        conjuncts: list[list[Formula]] = []
+        for join, formula in joined:
+            if join == OR and conjuncts:
+                conjuncts[-1].append(formula)
+            else:
+                conjuncts.append([formula])
+        return _join(And, [_join(Or, group) for group in conjuncts])
+
+
+def _negate(formula: Formula) -> Formula:
+    return formula.operand if isinstance(formula, Not) else Not(formula)
+
+
+def _merge_join(first: str | None, second: str | None) -> str | None:
+    """Two connectives with nothing between them (", and", ", or"): the one that is no comma."""
+    if first in (None, COMMA):
+        return second if second is not None else first
+    return first
+
+
+def _join(kind, parts: list[Formula]) -> Formula | None:
+    flat: list[Formula] = []
+    for part in parts:
+        if part is None:
+            continue
+        flat.extend(part.operands if isinstance(part, kind) else (part,))
+    unique = list(dict.fromkeys(flat))
+    if not unique:
+        return None
+    return unique[0] if len(unique) == 1 else kind(tuple(unique))
+
+
+def _same(a: Formula, b: Formula) -> bool:
+    return to_text(a) == to_text(b)

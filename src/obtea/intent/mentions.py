@@ -1,0 +1,133 @@
+"""Where an instruction names objects: :class:`Mention` spans over its tokens.
+
+The same phrase index as object narrowing (:mod:`obtea.intent.grounding`: names split at case
+changes and digits, numbers in any spelling before or after the noun, plurals, misspellings of
+long words, the domain's synonyms), but with token spans, so that every literal built from a
+mention can point at the words that ask for it. Lists of numbers after one noun ("tables 1
+and 3") are one mention of several objects, joined by the list's connective. A bare head noun
+("the lights", "the table") is a mention of every object it heads, marked inexact.
+
+Names of things the domain does not have (``Domain.related``: "cappuccino" -> closest
+``Coffee``) are found as :class:`Unknown` spans.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..domain.model import Domain
+from .grounding import _index, _spell
+from .text import Token, singular
+
+_FILLERS = {"number", "no", "nr", "num", "."}
+_LIST_WORDS = {"and": "and", "or": "or", ",": "and"}
+
+
+@dataclass(frozen=True)
+class Mention:
+    """Tokens ``first``..``last`` name ``objects``; several objects are joined by ``joiner``
+    ("and"/"or"); ``exact`` is False for a bare head noun; ``plural`` when the noun was plural."""
+
+    first: int
+    last: int
+    objects: tuple[str, ...]
+    joiner: str = "and"
+    exact: bool = True
+    plural: bool = False
+
+
+@dataclass(frozen=True)
+class Unknown:
+    """Tokens ``first``..``last`` name something the domain lacks; ``closest`` its nearest object."""
+
+    first: int
+    last: int
+    phrase: str
+    closest: tuple[str, ...]
+
+
+def _content(tokens: list[Token]) -> list[int]:
+    """Token positions that take part in name matching: fillers before a number are skipped
+    ("table number 2", "bar no. 2")."""
+    keep = []
+    for i, token in enumerate(tokens):
+        following = next((t for t in tokens[i + 1 :] if t.text not in _FILLERS), None)
+        if token.text in _FILLERS and following is not None and following.text.isdigit():
+            continue
+        keep.append(i)
+    return keep
+
+
+def find_mentions(tokens: list[Token], domain: Domain) -> list[Mention]:
+    """The object mentions of ``tokens``, longest phrase first, in order."""
+    index = _index(domain)
+    positions = _content(tokens)
+    words = _spell([singular(tokens[i].text) for i in positions], index.vocabulary)
+    mentions: list[Mention] = []
+    covered = [False] * len(words)
+    start = 0
+    while start < len(words):
+        found = None
+        for length in range(min(max(index.longest, 3), len(words) - start), 0, -1):
+            span = words[start : start + length]
+            if any(tokens[positions[start + k]].is_punct for k in range(length)):
+                continue
+            names = index.phrases.get(tuple(span))
+            if names is None and length > 1:  # "soft drink" names Softdrink
+                names = index.phrases.get(("".join(span),))
+            if names is not None:
+                found = (length, names)
+                break
+        if found is None:
+            start += 1
+            continue
+        length, names = found
+        end = start + length
+        objects = list(_ordered(names, domain))
+        joiner = "and"
+        span = words[start:end]
+        # "tables 1 and 3": the same phrase with each further number
+        while span[-1].isdigit() and end + 1 < len(words) and words[end] in _LIST_WORDS and words[end + 1].isdigit():
+            more = index.phrases.get((*span[:-1], words[end + 1]))
+            if not more:
+                break
+            joiner = _LIST_WORDS[words[end]] if words[end] != "," else joiner
+            objects += [o for o in _ordered(more, domain) if o not in objects]
+            end += 2
+        covered[start:end] = [True] * (end - start)
+        raw = tokens[positions[start]].text
+        mentions.append(Mention(positions[start], positions[end - 1], tuple(objects), joiner,
+                                plural=raw != singular(raw)))
+        start = end
+    for k, word in enumerate(words):
+        if covered[k]:
+            continue
+        heads = index.heads.get(word)
+        if heads:
+            raw = tokens[positions[k]].text
+            mentions.append(Mention(positions[k], positions[k], tuple(_ordered(heads, domain)),
+                                    exact=False, plural=raw != singular(raw)))
+    return sorted(mentions, key=lambda m: m.first)
+
+
+def _ordered(names, domain: Domain) -> list[str]:
+    return [name for name in domain.objects if name in names]
+
+
+def find_unknowns(tokens: list[Token], domain: Domain) -> list[Unknown]:
+    """Spans naming something in ``Domain.related`` (things the domain does not have)."""
+    related = {tuple(singular(w) for w in phrase.split()): obj for phrase, obj in domain.related.items()}
+    longest = max((len(p) for p in related), default=0)
+    words = [singular(t.text) for t in tokens]
+    found: list[Unknown] = []
+    start = 0
+    while start < len(words):
+        for length in range(min(longest, len(words) - start), 0, -1):
+            key = tuple(words[start : start + length])
+            if key in related:
+                found.append(Unknown(start, start + length - 1, " ".join(t.text for t in tokens[start : start + length]),
+                                     (related[key],)))
+                start += length - 1
+                break
+        start += 1
+    return found
