@@ -1,4 +1,6 @@
-"""GA/IA metrics on hand-made results, strict vs lenient IA, the resumable results file."""
+"""GA/IA metrics on hand-made results, strict vs lenient IA, the resumable results file.
+
+Scripted backends answer for the model, so evaluations run the model-only ``legacy`` pipeline."""
 
 from __future__ import annotations
 
@@ -99,7 +101,7 @@ def test_evaluate_scores_and_records_each_item(tmp_path):
         "~Active_AC & On_Water_Table1 | On_Water_Table1 & ~Active_AC",  # hard-1: equivalent
     ])
     results_file = ResultsFile(tmp_path / "r.jsonl")
-    setting = Setting(0, grammar=False)
+    setting = Setting(0, grammar=False, pipeline="legacy")  # the scripted model answers every item
     seen = []
     results = evaluate(items(), CAFE, backend, [setting], results_file=results_file, on_result=seen.append)
     assert [r.first_valid for r in results] == [0, 1, 0]
@@ -113,7 +115,7 @@ def test_evaluate_scores_and_records_each_item(tmp_path):
 
 def test_evaluate_resumes_from_the_results_file(tmp_path):
     path = tmp_path / "r.jsonl"
-    setting = Setting(0, grammar=False)
+    setting = Setting(0, grammar=False, pipeline="legacy")
     evaluate(items()[:2], CAFE, ScriptedBackend(["Exists_Coffee", "Active_TubeLight"]), [setting],
              results_file=ResultsFile(path))
     with path.open("a") as handle:
@@ -128,12 +130,12 @@ def test_evaluate_resumes_from_the_results_file(tmp_path):
 
 def test_results_of_another_backend_are_not_mixed(tmp_path):
     path = tmp_path / "r.jsonl"
-    evaluate(items()[:1], CAFE, ScriptedBackend(["Exists_Coffee"]), [Setting(0, grammar=False)],
+    evaluate(items()[:1], CAFE, ScriptedBackend(["Exists_Coffee"]), [Setting(0, grammar=False, pipeline="legacy")],
              results_file=ResultsFile(path))
     other = ScriptedBackend(["Exists_Coffee"])
     other.name = "replay"
     with pytest.raises(ObteaError, match="holds results of backend scripted"):
-        evaluate(items()[:1], CAFE, other, [Setting(0, grammar=False)], results_file=ResultsFile(path))
+        evaluate(items()[:1], CAFE, other, [Setting(0, grammar=False, pipeline="legacy")], results_file=ResultsFile(path))
 
 
 def test_a_corrupt_results_file_is_an_error(tmp_path):
@@ -155,7 +157,7 @@ def test_mixed_fixed_demonstrations_ignore_the_item_difficulty():
     assert Setting(5, mixed=True).label == "5-shot mixed, grammar, narrowed"
     hard = items()[2]
     backend = ScriptedBackend(["On_Water_Table1 & ~Active_AC", "On_Water_Table1 & ~Active_AC"])
-    evaluate([hard], CAFE, backend, [Setting(1, grammar=False), Setting(1, grammar=False, mixed=True)])
+    evaluate([hard], CAFE, backend, [Setting(1, grammar=False, pipeline="legacy"), Setting(1, grammar=False, mixed=True, pipeline="legacy")])
     per_difficulty, mixed = (messages[0]["content"] for messages, _ in backend.calls)
     assert "Instruction: Please bring a sandwich or some bread to table three" in per_difficulty
     assert "Instruction: Could you bring a banana over to the reading nook?" in mixed
@@ -179,13 +181,13 @@ def test_results_record_their_demonstrations_and_old_lines_still_load():
     del line["demonstrations"]
     assert ItemResult.from_json(line).demonstrations == ()
     backend = ScriptedBackend(["Exists_Coffee"])
-    (scored,) = evaluate(items()[:1], CAFE, backend, [Setting(1, grammar=False)])
+    (scored,) = evaluate(items()[:1], CAFE, backend, [Setting(1, grammar=False, pipeline="legacy")])
     assert scored.demonstrations == ("demo-easy-1",)
 
 
 def test_a_recorded_result_for_other_words_is_redone(tmp_path):
     path = tmp_path / "r.jsonl"
-    setting = Setting(0, grammar=False)
+    setting = Setting(0, grammar=False, pipeline="legacy")
     evaluate(items()[:1], CAFE, ScriptedBackend(["Active_AC"]), [setting], results_file=ResultsFile(path))
     edited = [Example("easy-1", "easy", "Please brew some coffee.", "Exists_Coffee")]
     backend = ScriptedBackend(["Exists_Coffee"])

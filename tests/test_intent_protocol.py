@@ -42,7 +42,7 @@ def test_retrieved_demonstrations_never_share_the_items_goal():
     """The nearest sentence by TF-IDF is the one with the same goal; it must not be shown."""
     backend = ScriptedBackend(["~Active_TubeLight & ~Active_HallLight", "~Active_TubeLight",
                                "On_Chips_Table2", "On_Chips_Table3"])
-    results = evaluate(items(), CAFE, backend, [Setting(3, retrieve=True, grammar=False)])
+    results = evaluate(items(), CAFE, backend, [Setting(3, retrieve=True, grammar=False, pipeline="legacy")])
     goals = {item.id: item.goal for item in items()}
     oracle = GoalOracle(CAFE)
     pool_goals = {example.id: example.goal for example in demonstrations_for(
@@ -63,7 +63,7 @@ def test_a_demonstration_with_the_items_goal_is_refused():
     """Enforced on what the interpreter used, not only on the pool it was given."""
     item, same_goal = items()[0], items()[1]
     with pytest.raises(ProtocolError, match="leave-one-goal-out broken: item easy-1 .* demonstration easy-2"):
-        evaluate_item(item, CAFE, ScriptedBackend(["Active_AC"]), Setting(1, retrieve=True, grammar=False),
+        evaluate_item(item, CAFE, ScriptedBackend(["Active_AC"]), Setting(1, retrieve=True, grammar=False, pipeline="legacy"),
                       pool=[same_goal])
     assert issubclass(ProtocolError, ObteaError)  # a one-line error on the command line
 
