@@ -66,6 +66,7 @@ def view_from_btlog(log: BtLog, title: str | None = None) -> dict[str, Any]:
     if main is None or len(main) != 1:
         raise ObteaError("the log's tree XML has no main tree (a <BehaviorTree _fullpath=\"\">)")
     kinds, labels, parents, fold = [], [], [], []
+    subtree_paths: dict[int, str] = {}
     by_uid: dict[int, int] = {}
     stack: list[tuple[ET.Element, int]] = [(main[0], -1)]
     while stack:
@@ -82,6 +83,7 @@ def view_from_btlog(log: BtLog, title: str | None = None) -> dict[str, Any]:
         children = list(element)
         if element.tag == "SubTree":
             fold.append(i)
+            subtree_paths[i] = element.get("_fullpath", "")
             instance = instances.get(element.get("_fullpath", ""))
             children = list(instance) if instance is not None else []
         stack.extend((child, i) for child in reversed(children))
@@ -113,9 +115,13 @@ def view_from_btlog(log: BtLog, title: str | None = None) -> dict[str, Any]:
                 action = labels[node]
     if statuses:
         close()
+    hints = _hints(kinds, labels, parents)
+    for i, path in subtree_paths.items():  # a sub-tree's own name is the last part of its path
+        name = path.rpartition("/")[2]
+        hints[i] = "" if name.startswith(f"{labels[i]}::") else name
     return {
         "title": title or "BehaviorTree.CPP log", "instruction": None, "goal": None, "dnf": [],
-        "kind": kinds, "label": labels, "hint": _hints(kinds, labels, parents), "parent": parents, "fold": fold,
+        "kind": kinds, "label": labels, "hint": hints, "parent": parents, "fold": fold,
         "init": None, "ticks": ticks,
         "end": None,
     }
