@@ -379,3 +379,65 @@ def test_costs_whose_sum_overflows_are_an_error_not_unreachable(capsys, tmp_path
     path.write_text(json.dumps({"actions": actions, "init": [], "goal": "Y"}))
     code, _, err = run_cli(capsys, "plan", "--problem", str(path))
     assert code == 4 and "overflows" in error_line(err)
+
+
+# 7. Search limits -----------------------------------------------------------------------------
+
+def _blocksworld(tmp_path: Path, blocks: int) -> list[str]:
+    """A tower of ``blocks`` blocks to build from the table (8 blocks take seconds to plan)."""
+    names = " ".join(f"b{i}" for i in range(blocks))
+    init = " ".join(f"(ontable b{i}) (clear b{i})" for i in range(blocks))
+    goal = " ".join(f"(on b{i} b{i + 1})" for i in range(blocks - 1))
+    problem = tmp_path / "tower.pddl"
+    problem.write_text(f"(define (problem tower) (:domain blocksworld) (:objects {names} - block)"
+                       f" (:init (handempty) {init}) (:goal (and {goal})))")
+    return ["--domain", str(ROOT / "examples" / "pddl" / "blocksworld" / "domain.pddl"), "--problem", str(problem)]
+
+
+def test_the_time_limit_stops_planning_with_exit_4(capsys, tmp_path) -> None:
+    code, out, err = run_cli(capsys, "plan", *_blocksworld(tmp_path, 8), "--time-limit", "0.2")
+    assert code == 4 and out == ""
+    assert "time limit of 0.2 s was reached" in error_line(err) and "conditions stored" in err
+
+
+@pytest.mark.parametrize("command", ["plan", "run"])
+def test_the_condition_limit_stops_planning_with_exit_4(capsys, tmp_path, command: str) -> None:
+    code, _, err = run_cli(capsys, command, *_blocksworld(tmp_path, 8), "--max-conditions", "500")
+    assert code == 4 and "stored 501 conditions, more than the limit of 500" in error_line(err)
+
+
+def test_solve_takes_the_limit_options() -> None:
+    from obtea.cli.main import build_parser
+
+    args = build_parser().parse_args(["solve", "Bring me a coffee", "--time-limit", "5", "--max-conditions", "9"])
+    assert (args.time_limit, args.max_conditions, args.memory_limit) == (5.0, 9, None)
+
+
+def test_limit_options_are_checked(capsys) -> None:
+    for option, value in [("--time-limit", "-1"), ("--max-conditions", "-5"), ("--memory-limit", "0")]:
+        code, _, err = run_cli(capsys, "plan", "--problem", COFFEE, option, value)
+        assert code == 1 and option in error_line(err)
+
+
+def test_the_memory_limit_ends_in_exit_4(tmp_path) -> None:
+    """In a child process: its address space may grow 40 MB more than at the start."""
+    args = _blocksworld(tmp_path, 8) + ["--max-conditions", "0", "--time-limit", "0"]
+    script = (
+        "import re, sys\n"
+        "from obtea.cli.main import main\n"
+        "size = int(re.search(r'VmSize:\\s+(\\d+)', open('/proc/self/status').read()).group(1)) // 1024\n"
+        f"sys.exit(main(['plan', *{args!r}, '--memory-limit', str(size + 40)]))\n"
+    )
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300,
+                         env={**os.environ, "PYTHONPATH": str(ROOT / "src")})
+    assert out.returncode == 4, out.stderr[-500:]
+    assert "error: out of memory" in error_line(out.stderr)
+
+
+def test_a_benchmark_problem_stopped_by_a_limit_is_a_row_not_a_crash(capsys, caplog) -> None:
+    code, out, err = run_cli(capsys, "bench", "random", "--case", "0", "--runs", "2", "--jobs", "1",
+                             "--no-progress", "--json", "--max-conditions", "1")
+    assert code == 0, err
+    rows = {row["algorithm"]: row for row in json.loads(out)["rows"]}
+    assert rows["obtea"]["problems"] == 2 and rows["obtea"]["reached"] < 2
+    assert "stopped by a limit" in caplog.text

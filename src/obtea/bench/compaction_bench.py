@@ -14,11 +14,11 @@ from dataclasses import dataclass
 from typing import Any
 
 from ..bt import Node, execute, tree_size
-from ..errors import UnreachableGoalError
+from ..errors import LimitExceededError, UnreachableGoalError
 from ..intent.dataset import DIFFICULTIES, Example
 from ..planning import PlanResult, plan
 from .cafe_bench import CafeSetting, cafe_task_for, goal_formula
-from .measure import STEP_LIMIT
+from .measure import STEP_LIMIT, stopped_by
 from .report import group, markdown_table, mean_of_means
 
 DEFAULT_MAX_DEPTH = 19
@@ -47,9 +47,9 @@ class CompactionJob:
         try:
             result = plan(task, goal_formula(self.example), algorithm="obtea", compaction_depth=0,
                           assembly=self.setting.assembly)
-        except UnreachableGoalError:
+        except (UnreachableGoalError, LimitExceededError, MemoryError) as err:
             return [{"costs": self.setting.costs, "list": self.action_list, "difficulty": self.example.difficulty,
-                     "goal_id": self.example.id, "depth": None, "reached": False}]
+                     "goal_id": self.example.id, "depth": None, "reached": False, **stopped_by(err)}]
         rows = []
         for depth in range(self.max_depth + 1):
             tree = recompacted(result, depth)

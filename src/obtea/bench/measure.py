@@ -12,7 +12,7 @@ import logging
 from typing import Any
 
 from ..bt import Condition, Node, execute, tree_size
-from ..errors import UnreachableGoalError
+from ..errors import LimitExceededError, UnreachableGoalError
 from ..logic import Formula
 from ..planning import plan
 from ..strips import Task
@@ -20,6 +20,16 @@ from ..strips import Task
 log = logging.getLogger(__name__)
 
 STEP_LIMIT = 500  # root ticks, as in the paper's evaluation loop
+
+
+def stopped_by(error: BaseException) -> dict[str, str]:
+    """``{"stopped": reason}`` for a problem a limit stopped (``--time-limit``,
+    ``--max-conditions``, ``--memory-limit``), nothing for an unreachable goal."""
+    if isinstance(error, MemoryError):
+        return {"stopped": "out of memory"}
+    if isinstance(error, LimitExceededError):
+        return {"stopped": str(error)}
+    return {}
 
 
 def measure(
@@ -35,6 +45,7 @@ def measure(
 
     ``goal=None`` is the empty conjunction (the random generator can produce it): it holds in
     every state, so the tree is one condition without literals and nothing is planned.
+    A problem stopped by a limit is not reached and says why under ``stopped``.
     Keys: ``reached``, ``cost``, ``condition_ticks``, ``literal_checks``,
     ``reference_condition_ticks``, ``steps``, ``planning_seconds``, ``expanded``, ``explored``,
     ``tree_nodes``, ``tree_conditions``, ``tree_actions``, and with ``with_uncompacted`` the
@@ -48,12 +59,12 @@ def measure(
         try:
             result = plan(task, goal, algorithm=algorithm, compaction_depth=compaction_depth,
                           step_limit=STEP_LIMIT, assembly=assembly)
-        except UnreachableGoalError as err:
-            log.warning("%s: %s", task.name, err)
+        except (UnreachableGoalError, LimitExceededError, MemoryError) as err:
+            log.warning("%s: %s", task.name, err or "out of memory")
             return {"reached": False, "cost": None, "condition_ticks": None, "literal_checks": None,
                     "reference_condition_ticks": None, "steps": None, "planning_seconds": None,
                     "expanded": None, "explored": None, "tree_nodes": None,
-                    "tree_conditions": None, "tree_actions": None}
+                    "tree_conditions": None, "tree_actions": None, **stopped_by(err)}
         tree, uncompacted = result.tree, result.uncompacted
         seconds = result.seconds
         expanded, explored = result.stats["expanded"], result.stats["explored"]

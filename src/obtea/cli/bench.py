@@ -10,6 +10,7 @@ and prints a markdown table, or with ``--json`` one object ``{"rows": [...]}``.
 from __future__ import annotations
 
 import argparse
+import logging
 import importlib.util
 import sys
 from typing import Any, Callable
@@ -21,7 +22,10 @@ from ..domain.cafe import CAFE_DOMAINS
 from ..planning import ASSEMBLIES
 from ..errors import ObteaError
 from ..intent.dataset import DIFFICULTIES
-from .common import add_command, print_json
+from ..planning.limits import limits_as_default
+from .common import add_command, add_limit_arguments, apply_limits, print_json
+
+log = logging.getLogger(__name__)
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -62,6 +66,7 @@ def _add_run_options(parser: argparse.ArgumentParser, *, plot: bool) -> None:
                              "a rerun skips the problems already in it")
     parser.add_argument("--json", action="store_true", help='print one JSON object {"rows": [...]}')
     parser.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+    add_limit_arguments(parser, time_limit=None)
     if plot:
         parser.add_argument("--plot", metavar="PATH", help="also write the figure as PNG")
 
@@ -251,8 +256,15 @@ def _check_runs(runs: int) -> None:
 
 
 def _run(args: argparse.Namespace, jobs, total: int, description: str) -> list[dict[str, Any]]:
-    return run_jobs(jobs, workers=args.jobs, results=args.results, progress=not args.no_progress,
-                    description=description, total=total)
+    """Run the jobs with the limits of the options applying to each problem."""
+    with limits_as_default(apply_limits(args)):
+        rows = run_jobs(jobs, workers=args.jobs, results=args.results, progress=not args.no_progress,
+                        description=description, total=total)
+    stopped = [row for row in rows if row.get("stopped")]
+    if stopped:
+        log.warning("%d problem(s) stopped by a limit, counted as not reached; the first: %s",
+                    len(stopped), stopped[0]["stopped"])
+    return rows
 
 
 def _emit(args: argparse.Namespace, summary: list[dict[str, Any]],
