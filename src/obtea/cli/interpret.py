@@ -13,6 +13,7 @@ from ..domain import Domain, load_domain
 from ..domain.native import read_lexicon
 from ..errors import ObteaError
 from ..intent.backends import Backend, LazyBackend, make_backend
+from ..intent.backends.openai_compat import DEFAULT_TIMEOUT
 from ..intent.dataset import read_examples
 from ..intent.feedback import describe
 from ..intent.interpreter import (
@@ -82,6 +83,9 @@ def add_backend_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--transcript", metavar="FILE",
                         help="JSONL transcript: answers are read from it with --backend replay, "
                              "and appended to it otherwise")
+    parser.add_argument("--timeout", type=float, metavar="SECONDS",
+                        help=f"openai backend: seconds one answer may take, retries included "
+                             f"(default {DEFAULT_TIMEOUT:g})")
 
 
 def add_prompt_arguments(parser: argparse.ArgumentParser, *, single: bool = True) -> None:
@@ -113,6 +117,8 @@ def add_prompt_arguments(parser: argparse.ArgumentParser, *, single: bool = True
 
 def backend_from_args(args: argparse.Namespace) -> Backend:
     """The backend the arguments choose, recording to ``--transcript`` unless it replays it."""
+    if args.timeout is not None and args.backend != "openai":
+        raise ObteaError("--timeout applies to --backend openai")
     if args.backend == "replay":
         if not args.transcript:
             raise ObteaError("--backend replay needs --transcript FILE (a recorded JSONL transcript)")
@@ -121,7 +127,8 @@ def backend_from_args(args: argparse.Namespace) -> Backend:
         return make_backend("replay", transcript=args.transcript)
     if args.backend == "embedded":  # load the model only if a stage needs it
         return LazyBackend(lambda: make_backend("embedded", model=args.model, record=args.transcript), "embedded")
-    return make_backend(args.backend, model=args.model, base_url=args.base_url, record=args.transcript)
+    return make_backend(args.backend, model=args.model, base_url=args.base_url, record=args.transcript,
+                        timeout=args.timeout)
 
 
 def check_counts(args: argparse.Namespace) -> None:

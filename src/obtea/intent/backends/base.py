@@ -9,9 +9,16 @@ backend supports it.
 
 from __future__ import annotations
 
+import logging
 from typing import Protocol, runtime_checkable
 
 from ...errors import BackendError
+
+log = logging.getLogger(__name__)
+
+#: Longest answer kept from any backend: a goal is far shorter, and every feedback round
+#: quotes the previous answer, so a runaway answer would grow every later prompt.
+MAX_ANSWER_CHARS = 1_000
 
 #: One turn of a conversation: ``{"role": "system"|"user"|"assistant", "content": str}``.
 Message = dict
@@ -57,6 +64,14 @@ def first_line(text: str) -> str:
         if line.strip():
             return line.strip()
     return ""
+
+
+def cap_answer(text: str, source: str, limit: int = MAX_ANSWER_CHARS) -> str:
+    """``text`` cut to ``limit`` characters (with a warning naming ``source`` when cut)."""
+    if len(text) <= limit:
+        return text
+    log.warning("%s: the answer has %d characters; only the first %d are kept", source, len(text), limit)
+    return text[:limit]
 
 
 def prompt_preview(messages: list[Message], words: int = 8) -> str:

@@ -26,7 +26,7 @@ from typing import Any
 import numpy as np
 
 from ...errors import BackendError
-from .base import Message, first_line
+from .base import Message, cap_answer, first_line
 from .decoding import GrammarFilter, decode_line, score_continuation
 from .rendering import DEFAULT_CUE, completion_prompt
 
@@ -165,7 +165,7 @@ class EmbeddedBackend:
                 if constraint is not None:
                     constraint.close()
         log.debug("%s: %d prompt tokens -> %r", self.name, len(tokens), text)
-        return first_line(text)
+        return cap_answer(first_line(text), self.name)
 
     def score(self, messages: list[Message], answers: list[str]) -> list[float]:
         """The log-likelihood of each one-line ``answers`` entry as the model's answer to

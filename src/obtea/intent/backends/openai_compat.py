@@ -16,18 +16,23 @@ Options left out are read from the environment where set: ``OPENAI_BASE_URL``,
 ``OBTEA_OPENAI_MODEL``, ``OBTEA_OPENAI_API`` and ``OBTEA_GRAMMAR_FIELD``; the key comes from the
 variable named by ``api_key_env`` (``OPENAI_API_KEY``), and local servers get a dummy key.
 
-Requests use temperature 0 (unless told otherwise) and a fixed seed, time out, and are retried
-with exponential back-off on connection errors, rate limits and server errors.
+Requests use temperature 0 (unless told otherwise) and a fixed seed, and are retried with
+exponential back-off on connection errors, rate limits and server errors; ``timeout`` bounds the
+whole of one answer, retries and back-off included. Responses are not trusted: the body is read
+up to :data:`MAX_BODY_BYTES`, must be the JSON of the API (``choices[0].message.content`` or
+``choices[0].text`` a string; anything else is a "malformed response" error), and the answer
+is cut at :data:`~.base.MAX_ANSWER_CHARS`.
 """
 
 from __future__ import annotations
 
+import json
 import logging
 import os
 import time
 
-from ...errors import BackendError
-from .base import Message, check_messages, first_line
+from ...errors import BackendError, abbreviate
+from .base import Message, cap_answer, check_messages, first_line
 from .rendering import DEFAULT_CUE, completion_prompt
 
 log = logging.getLogger(__name__)
@@ -37,6 +42,10 @@ APIS = ("chat", "completions")
 DEFAULT_MODEL = "gpt-4o-mini"
 DEFAULT_KEY_ENV = "OPENAI_API_KEY"
 LOCAL_DUMMY_KEY = "sk-no-key-required"
+#: Seconds one answer may take, retries included.
+DEFAULT_TIMEOUT = 30.0
+#: Largest response body read; a longer one is refused (a goal answer is a few hundred bytes).
+MAX_BODY_BYTES = 1_000_000
 
 
 def grammar_body(grammar: str | None, field: str) -> dict:
@@ -62,7 +71,7 @@ class OpenAIBackend:
         api_key_env: str = DEFAULT_KEY_ENV,
         api: str | None = None,
         grammar_field: str | None = None,
-        timeout: float = 60.0,
+        timeout: float = DEFAULT_TIMEOUT,
         max_retries: int = 3,
         backoff: float = 1.0,
         temperature: float = 0.0,
@@ -86,6 +95,8 @@ class OpenAIBackend:
             raise BackendError(
                 f"unknown grammar_field {grammar_field!r}; expected one of {', '.join(GRAMMAR_FIELDS)}"
             )
+        if not timeout > 0:
+            raise BackendError(f"the timeout must be more than 0 seconds, not {timeout:g}")
         key = os.environ.get(api_key_env)
         if not key:
             if base_url is None:
@@ -100,6 +111,7 @@ class OpenAIBackend:
         self.url = base_url or "https://api.openai.com/v1"
         self.api = api
         self.grammar_field = grammar_field
+        self.timeout = timeout
         self.max_retries = max_retries
         self.backoff = backoff
         self.temperature = temperature
@@ -110,7 +122,8 @@ class OpenAIBackend:
         self._client = openai.OpenAI(base_url=base_url, api_key=key, timeout=timeout, max_retries=0)
         self._warned_grammar = False
 
-    def _request(self, messages: list[Message], grammar: str | None) -> str:
+    def _request(self, messages: list[Message], grammar: str | None, deadline: float) -> str:
+        """One request, answered before ``deadline`` (a monotonic time) or a timeout error."""
         common = dict(
             model=self.model,
             temperature=self.temperature,
@@ -119,12 +132,27 @@ class OpenAIBackend:
             stop=["\n"],
             extra_body=grammar_body(grammar, self.grammar_field) or None,
         )
+        client = self._client.with_options(timeout=max(0.001, deadline - time.monotonic()))
         if self.api == "chat":
-            response = self._client.chat.completions.create(messages=messages, **common)
-            choices = response.choices
-            return (choices[0].message.content or "") if choices else ""
-        response = self._client.completions.create(prompt=completion_prompt(messages, self.cue), **common)
-        return response.choices[0].text if response.choices else ""
+            call, common["messages"] = client.chat.completions.with_streaming_response.create, messages
+        else:
+            call = client.completions.with_streaming_response.create
+            common["prompt"] = completion_prompt(messages, self.cue)
+        with call(**common) as response:
+            body = self._read_body(response, deadline)
+        return answer_text(body, self.api, self.url)
+
+    def _read_body(self, response, deadline: float) -> bytes:
+        chunks, size = [], 0
+        for chunk in response.iter_bytes(65536):
+            size += len(chunk)
+            if size > MAX_BODY_BYTES:
+                raise BackendError(f"malformed response from the server at {self.url}: "
+                                   f"the body is larger than {MAX_BODY_BYTES:,} bytes")
+            if time.monotonic() > deadline:
+                raise self._openai.APITimeoutError(request=response.http_request)
+            chunks.append(chunk)
+        return b"".join(chunks)
 
     def complete(self, messages: list[Message], grammar: str | None = None) -> str:
         messages = check_messages(messages)
@@ -133,20 +161,27 @@ class OpenAIBackend:
             self._warned_grammar = True
         errors = self._openai
         retryable = (errors.APIConnectionError, errors.RateLimitError, errors.InternalServerError)
+        deadline = time.monotonic() + self.timeout
         attempt = 0
         while True:
             attempt += 1
             try:
-                text = self._request(messages, grammar)
-                log.debug("%s: %r", self.name, text)
-                return first_line(text)
+                text = self._request(messages, grammar, deadline)
+                log.debug("%s: %r", self.name, text[:200])
+                return cap_answer(first_line(text), self.name)
             except retryable as err:
+                left = deadline - time.monotonic()
+                if isinstance(err, errors.APITimeoutError) or left <= 0:
+                    raise BackendError(
+                        f"no answer from the server at {self.url} within {self.timeout:g} s "
+                        f"({attempt} attempt(s)): {_reason(err)}; see --timeout"
+                    ) from None
                 if attempt > self.max_retries:
                     what = "cannot reach" if isinstance(err, errors.APIConnectionError) else "no answer from"
                     raise BackendError(
                         f"{what} the server at {self.url} after {attempt} attempt(s): {_reason(err)}"
                     ) from None
-                delay = self.backoff * 2 ** (attempt - 1)
+                delay = min(self.backoff * 2 ** (attempt - 1), left)
                 log.info("%s: %s; retrying in %.1f s", self.url, _reason(err), delay)
                 time.sleep(delay)
             except errors.APIStatusError as err:
@@ -155,10 +190,46 @@ class OpenAIBackend:
                 ) from None
 
 
+def answer_text(body: bytes, api: str, url: str) -> str:
+    """The answer in a response body of the chat or completions API; anything that is not
+    that JSON shape is a :class:`BackendError` saying "malformed response" and what is wrong."""
+    def malformed(what: str) -> BackendError:
+        return BackendError(f"malformed response from the server at {url}: {what}")
+
+    try:
+        data = json.loads(body)
+    except (ValueError, RecursionError):
+        start = body[:200].decode("utf-8", errors="replace").strip().replace("\n", " ")
+        kind = "an HTML page" if start.lower().startswith(("<!doctype html", "<html")) else "not JSON"
+        raise malformed(f"{kind} ({abbreviate(start) or 'empty body'!r})") from None
+    choices = data.get("choices") if isinstance(data, dict) else None
+    if not isinstance(choices, list) or not choices:
+        keys = ", ".join(sorted(map(str, data))[:5]) if isinstance(data, dict) else type(data).__name__
+        raise malformed(f"no 'choices' list with an answer (found {abbreviate(keys) or 'nothing'})")
+    choice = choices[0]
+    if not isinstance(choice, dict):
+        raise malformed("'choices[0]' is not an object")
+    if api == "chat":
+        message = choice.get("message")
+        if not isinstance(message, dict):
+            raise malformed("'choices[0]' has no 'message' object")
+        content = message.get("content")
+        if content is None:  # e.g. a refusal: no text at all
+            return ""
+        if not isinstance(content, str):
+            raise malformed(f"'choices[0].message.content' is a {type(content).__name__}, not a string")
+        return content
+    text = choice.get("text")
+    if not isinstance(text, str):
+        raise malformed(f"'choices[0].text' is {'missing' if text is None else 'a ' + type(text).__name__}, "
+                        "not a string")
+    return text
+
+
 def _reason(err: Exception) -> str:
     """A one-line reason from an openai exception (its message, or its cause's)."""
     text = str(err).strip() or type(err).__name__
     cause = err.__cause__
     if cause is not None and str(cause).strip() and text in ("Connection error.", "Request timed out."):
         text = f"{text.rstrip('.')} ({str(cause).strip()})"
-    return text.splitlines()[0]
+    return abbreviate(text.splitlines()[0], 200)

@@ -25,7 +25,7 @@ from pathlib import Path
 
 from ...errors import BackendError
 from ...fileio import read_text_file
-from .base import Backend, Message, check_messages, prompt_preview
+from .base import Backend, Message, cap_answer, check_messages, prompt_preview
 
 log = logging.getLogger(__name__)
 
@@ -127,4 +127,4 @@ class ReplayBackend:
             )
         index = self._served.get(key, 0)
         self._served[key] = index + 1
-        return answers[min(index, len(answers) - 1)]["answer"]
+        return cap_answer(answers[min(index, len(answers) - 1)]["answer"], f"transcript {self.transcript}")
