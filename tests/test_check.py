@@ -116,3 +116,22 @@ def test_bad_files_are_one_line_errors(tmp_path, capsys):
     other.write_text("<svg/>")
     assert main(["check", str(other), "--problem", COFFEE]) == 1
     assert "not a BehaviorTree.CPP file: the root element is <svg>" in capsys.readouterr().err
+
+
+def test_a_py_trees_xml_tree_is_built_by_py_trees(capsys, tmp_path):
+    code, report = check_cli(capsys, str(TREES / "coffee_pytrees.xml"), "--problem", COFFEE, "--goal", GOAL)
+    assert code == 0 and report["dialect"] == "pytrees"
+    assert report["valid"] and report["grounded"] and report["reaches_goal"] and report["initial"]["optimal"]
+    assert report["initial"]["actions"][-1] == "PutDown(Coffee,Table1)"
+    # the same file read as BehaviorTree.CPP XML: Selector is no BT.CPP node, so it is an unknown leaf
+    code, report = check_cli(capsys, str(TREES / "coffee_pytrees.xml"), "--problem", COFFEE, "--goal", GOAL,
+                             "--dialect", "btcpp", "--samples", "0")
+    assert code == 3 and not report["grounded"]
+    assert any(u["leaf"] == "Selector(memory=false)" for u in report["ungrounded"])
+    # py_trees' decorators take one child
+    bad = tmp_path / "bad.xml"
+    bad.write_text('<root main_tree_to_execute="M"><BehaviorTree ID="M">\n<SuccessIsRunning>'
+                   '<MakeCoffee/><MakeCoffee/></SuccessIsRunning></BehaviorTree></root>')
+    report = check_tree(read_btcpp_file(bad, "auto"), read_problem(COFFEE, goal=GOAL), samples=0)
+    assert report.dialect == "pytrees" and not report.valid
+    assert report.problems == [f"{bad}:2: SuccessIsRunning must have exactly one child"]

@@ -1,5 +1,10 @@
 """Reading BehaviorTree.CPP v4 XML written by anyone: its trees, sub-trees and custom leaves.
 
+py_trees 2.6 reads the same layout (``<root>``, ``<BehaviorTree ID>``, ``<SubTree ID>``, leaves
+as tags with their ports as attributes) with its own control nodes (``Sequence``,
+``Selector`` / ``Fallback`` and ``Parallel`` with a ``memory`` attribute, decorators named
+after ``py_trees.decorators``, case-insensitive); ``dialect="pytrees"`` reads such files.
+
 A custom leaf is written either explicitly (``<Condition ID="On" o="Cup"/>``,
 ``<Action ID="PickUp" .../>``) or compactly, with its node type as the tag
 (``<On o="Cup"/>``). Every element whose tag is not one of BehaviorTree.CPP's built-in nodes
@@ -34,6 +39,13 @@ BUILTIN_LEAVES = frozenset({
     "UnsetBlackboard", "Sleep", "WasEntryUpdated",
 })
 BUILTINS = BUILTIN_CONTROLS | BUILTIN_DECORATORS | BUILTIN_LEAVES | {"SubTree"}
+#: py_trees 2.6's XML control nodes (compared in lower case), as its parser knows them.
+PYTREES_COMPOSITES = frozenset({"sequence", "selector", "fallback", "parallel"})
+PYTREES_DECORATORS = frozenset({
+    "condition", "count", "eternalguard", "failureisrunning", "failureissuccess", "foreach",
+    "inverter", "oneshot", "passthrough", "repeat", "retry", "runningisfailure",
+    "runningissuccess", "statustoblackboard", "successisfailure", "successisrunning", "timeout",
+})
 #: Attributes that are not ports.
 NOT_PORTS = frozenset({"ID", "name", "_description", "_uid", "_fullpath"})
 
@@ -68,14 +80,19 @@ class BtcppDocument:
     leaves: list[Leaf]
     problems: list[str]
     lines: dict[int, int] = field(repr=False, default_factory=dict)
+    dialect: str = "btcpp"
+    path: Path | None = None  # the file it was read from, if any
 
     def line(self, element: ET.Element) -> int:
         return self.lines.get(id(element), 0)
 
 
-def read_btcpp(text: str, source: str = "<xml>") -> BtcppDocument:
-    """Parse BehaviorTree.CPP v4 XML; malformed XML is an :class:`ObteaError` with its line."""
+def read_btcpp(text: str, source: str = "<xml>", dialect: str = "btcpp") -> BtcppDocument:
+    """Parse BehaviorTree.CPP v4 XML (or py_trees' XML, ``dialect="pytrees"``); malformed XML
+    is an :class:`ObteaError` with its line. ``dialect="auto"`` picks :func:`guess_dialect`."""
     root, lines = _parse(text, source)
+    if dialect == "auto":
+        dialect = guess_dialect(root)
     if root.tag != "root":
         raise ObteaError(f"{source}:1: not a BehaviorTree.CPP file: the root element is <{root.tag}>, not <root>")
     problems: list[str] = []
@@ -96,7 +113,7 @@ def read_btcpp(text: str, source: str = "<xml>") -> BtcppDocument:
     for models in root.findall("TreeNodesModel"):
         for element in models:
             model[element.get("ID") or ""] = element.tag
-    document = BtcppDocument(root, main, trees, [], problems, lines)
+    document = BtcppDocument(root, main, trees, [], problems, lines, dialect)
     for tree_id, tree in trees.items():
         if len(tree) != 1:
             problems.append(f"{source}:{document.line(tree)}: BehaviorTree {tree_id!r} must have exactly one child")
@@ -106,7 +123,19 @@ def read_btcpp(text: str, source: str = "<xml>") -> BtcppDocument:
     return document
 
 
-def read_btcpp_file(path: str | Path) -> BtcppDocument:
+def guess_dialect(root: ET.Element) -> str:
+    """``pytrees`` for a file without ``BTCPP_format`` that uses py_trees' own control nodes
+    (``Selector``, a ``memory`` attribute, a py_trees decorator), else ``btcpp``."""
+    if root.get("BTCPP_format") is not None:
+        return "btcpp"
+    for element in root.iter():
+        tag = element.tag.lower()
+        if tag == "selector" or "memory" in element.attrib or (tag in PYTREES_DECORATORS and tag != "inverter"):
+            return "pytrees"
+    return "btcpp"
+
+
+def read_btcpp_file(path: str | Path, dialect: str = "btcpp") -> BtcppDocument:
     """:func:`read_btcpp` of a file; an unreadable file is an :class:`ObteaError` naming it."""
     try:
         text = Path(path).read_text(encoding="utf-8")
@@ -114,20 +143,26 @@ def read_btcpp_file(path: str | Path) -> BtcppDocument:
         raise ObteaError(f"{path}: cannot read the tree ({err.strerror})") from None
     except UnicodeDecodeError as err:
         raise ObteaError(f"{path}: not UTF-8 text ({err.reason})") from None
-    return read_btcpp(text, str(path))
+    document = read_btcpp(text, str(path), dialect)
+    document.path = Path(path)
+    return document
 
 
 def _visit(element: ET.Element, tree_id: str, model: dict[str, str], document: BtcppDocument, source: str) -> None:
     tag, line = element.tag, document.line(element)
     where = f"{source}:{line}"
-    if tag in BUILTIN_DECORATORS and len(element) != 1:
+    if document.dialect == "pytrees":
+        decorator, builtin = tag.lower() in PYTREES_DECORATORS, tag.lower() in PYTREES_COMPOSITES
+    else:
+        decorator, builtin = tag in BUILTIN_DECORATORS, tag in BUILTINS
+    if decorator and len(element) != 1:
         document.problems.append(f"{where}: {tag} must have exactly one child")
     elif tag == "SubTree":
         if element.get("ID") not in document.trees:
             document.problems.append(f"{where}: SubTree {element.get('ID')!r} names no BehaviorTree")
     elif tag in ("Control", "Decorator"):
         document.problems.append(f"{where}: custom {tag.lower()} node {element.get('ID')!r} is not supported")
-    elif tag not in BUILTINS:
+    elif not (builtin or decorator):
         explicit = tag in ("Condition", "Action")
         node_id = element.get("ID", "") if explicit else tag
         kind = tag if explicit else model.get(node_id, "?")

@@ -8,7 +8,8 @@ exported) tree wants to know:
   (:class:`~obtea.bt.leaf_grounding.LeafGrounder`); each leaf that maps to nothing is listed;
 * **reaches the goal** from the initial state when ticked in BehaviorTree.CPP the ordinary
   way over a simulated robot (:func:`~obtea.bt.btcpp_sim.simulate`; each action takes one
-  tick), with its root status, ticks, executed cost and actions, next to the OBTEA optimum;
+  tick), or in py_trees for py_trees' XML (:func:`~obtea.bt.pytrees_xml.simulate_pytrees_xml`),
+  with its root status, ticks, executed cost and actions, next to the OBTEA optimum;
 * **coverage**: the share of sampled reachable start states from which it reaches the goal,
   and in how many of them at the optimal cost. The optimum of a start state is OBTEA's
   optimal cost planned from it. The states obtea's own tree (planned from the initial state,
@@ -25,10 +26,10 @@ from dataclasses import asdict, dataclass, field
 from typing import TYPE_CHECKING, Any
 
 from ..bt import Status, execute
-from ..bt.btcpp_sim import ground_leaves, simulate
+from ..bt.btcpp_sim import simulate
 from ..bt.btcpp_xml import BtcppDocument
 from ..bt.export.btcpp import guarded_tree
-from ..bt.leaf_grounding import Grounded
+from ..bt.leaf_grounding import Grounded, LeafGrounder
 from ..bt.simulation import SimulatedWorld
 from ..errors import ObteaError, UnreachableGoalError
 from ..planning import plan
@@ -71,6 +72,7 @@ class CheckReport:
     ungrounded: list[dict[str, Any]]
     initial: StartResult | None
     samples: list[StartResult] = field(default_factory=list)
+    dialect: str = "btcpp"
 
     @property
     def grounded(self) -> bool:
@@ -101,6 +103,7 @@ class CheckReport:
 
         return {
             "tree": self.source,
+            "dialect": self.dialect,
             "valid": self.valid,
             "problems": self.problems,
             "grounded": self.grounded,
@@ -124,27 +127,30 @@ def check_tree(
     """Score ``document`` on ``task`` (its goal must be set); see the module docstring."""
     if task.goal is None:
         raise ObteaError("checking a tree needs a goal; give --goal FORMULA")
-    groundings = ground_leaves(document, task, domain)
+    grounder = LeafGrounder(task, domain)
+    groundings = {n: grounder.ground(leaf) for n, leaf in enumerate(document.leaves)}
     ungrounded = [
         {"line": leaf.line, "leaf": leaf.label, "name": leaf.name, "reason": groundings[n]}
         for n, leaf in enumerate(document.leaves) if isinstance(groundings[n], str)
     ]
-    report = CheckReport(document.main, not document.problems, list(document.problems),
-                         len(document.leaves), ungrounded, None)
+    report = CheckReport(str(document.path or document.main), not document.problems, list(document.problems),
+                         len(document.leaves), ungrounded, None, dialect=document.dialect)
     if document.problems:
         return report
     try:
         obtea_tree = guarded_tree(plan(task).tree, task)
     except UnreachableGoalError:
         obtea_tree = None
+    if document.dialect == "pytrees" and document.path is None:
+        raise ObteaError("py_trees' XML is checked from a file (read_btcpp_file)")
     try:
-        report.initial = _run(document, task, task.init, groundings, obtea_tree, tick_limit)
-    except ObteaError as err:  # BehaviorTree.CPP refuses to build it
+        report.initial = _run(document, task, task.init, grounder, groundings, obtea_tree, tick_limit)
+    except ObteaError as err:  # BehaviorTree.CPP (or py_trees) refuses to build it
         report.valid = False
         report.problems.append(str(err))
         return report
     for state in reachable_states(task, samples, seed):
-        report.samples.append(_run(document, task, state, groundings, obtea_tree, tick_limit))
+        report.samples.append(_run(document, task, state, grounder, groundings, obtea_tree, tick_limit))
     return report
 
 
@@ -152,13 +158,19 @@ def _run(
     document: BtcppDocument,
     task: Task,
     state: State,
+    grounder: LeafGrounder,
     groundings: dict[int, Grounded | str],
     obtea_tree,
     tick_limit: int,
 ) -> StartResult:
     start = Task(task.atoms, task.actions, state, task.goal, task.mutex_groups, name=task.name)
     world = SimulatedWorld(start)
-    run = simulate(document, world, tick_limit=tick_limit, groundings=groundings)
+    if document.dialect == "pytrees":
+        from ..bt.pytrees_xml import simulate_pytrees_xml  # py_trees is slow to import
+
+        run = simulate_pytrees_xml(document.path, document, world, grounder, tick_limit=tick_limit)
+    else:
+        run = simulate(document, world, tick_limit=tick_limit, groundings=groundings)
     reached = run.status is Status.SUCCESS and world.goal_holds()
     try:
         optimum = plan(start).cost

@@ -28,7 +28,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
             "  obtea check tree.xml --problem examples/coffee.json --json"
         ),
     )
-    parser.add_argument("tree", metavar="TREE.xml", help="the BehaviorTree.CPP v4 XML file")
+    parser.add_argument("tree", metavar="TREE.xml", help="the BehaviorTree.CPP v4 XML file (or py_trees' XML)")
+    parser.add_argument("--dialect", choices=("auto", "btcpp", "pytrees"), default="auto",
+                        help="BehaviorTree.CPP v4 XML, ticked in BehaviorTree.CPP, or py_trees 2.6's XML, "
+                             "built by its parser and ticked in py_trees (default: auto, py_trees when the "
+                             "file has no BTCPP_format and uses Selector, memory= or a py_trees decorator)")
     add_problem_arguments(parser)
     parser.add_argument("--samples", type=int, default=20, metavar="N",
                         help="reachable start states to sample besides the initial one (default 20)")
@@ -40,7 +44,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def handle(args: argparse.Namespace) -> int:
-    document = read_btcpp_file(args.tree)
+    document = read_btcpp_file(args.tree, args.dialect)
     task = load_task(args)
     report = check_tree(document, task, getattr(args, "domain_model", None),
                         samples=max(0, args.samples), seed=args.sample_seed, tick_limit=args.tick_limit)
@@ -54,7 +58,7 @@ def handle(args: argparse.Namespace) -> int:
 
 def render(report: CheckReport) -> str:
     """The report for people, one finding a line."""
-    lines = [f"tree: {report.source}"]
+    lines = [f"tree: {report.source}" + (" (py_trees XML)" if report.dialect == "pytrees" else "")]
     lines.append("valid: yes" if report.valid else "valid: no")
     lines += [f"  {problem}" for problem in report.problems]
     if report.grounded:
