@@ -192,3 +192,13 @@ def test_btlog_equals_behaviortree_cpp_filelogger2(tmp_path: Path, form: str) ->
     if form == "retry-subtrees":
         assert [el.get("_fullpath") for el in ET.fromstring(real.xml).findall("BehaviorTree")] == \
             ["", "Deliver::3", "Deliver::3/holding"]
+
+
+def test_a_tree_that_succeeds_without_the_goal_is_logged_in_the_plain_form(tmp_path: Path, caplog) -> None:
+    task = coffee_task()
+    tree = from_json({"type": "condition", "literals": ["HandEmpty"]}, task)  # holds, the goal does not
+    path = tmp_path / "run.btlog"
+    write_log(path, record_run(tree, task), start_usec=0)
+    assert "logging the plain form" in caplog.text
+    nodes = read_btlog(path).nodes()
+    assert [el.tag for el in nodes.values()] == ["HandEmpty"]

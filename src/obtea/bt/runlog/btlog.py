@@ -34,6 +34,10 @@ TICK_USEC = 100_000
 _RECORD = 9
 
 
+class ReplayMismatch(ObteaError):
+    """The exported XML does not do what the tree did at some tick."""
+
+
 @dataclass(frozen=True)
 class Transition:
     """One status change: microseconds since the log's start, the node's uid, its new status."""
@@ -63,7 +67,7 @@ def btlog_from_trace(trace: RunTrace, xml_text: str, start_usec: int | None = No
     Each tick is replayed on the exported XML in the state obtea's run saw, with conditions
     read from that state and the action obtea executed starting (RUNNING); the statuses
     BehaviorTree.CPP's nodes take are recorded. The XML must do what the tree did: the same
-    root status and the same action each tick, or this is an :class:`ObteaError`.
+    root status and the same action each tick, or this is a :class:`ReplayMismatch`.
     """
     document, root = runtime_xml(xml_text)
     task = trace.task
@@ -94,7 +98,7 @@ def btlog_from_trace(trace: RunTrace, xml_text: str, start_usec: int | None = No
         started.clear()
         status = simulator.tick_once()
         if status is not expected[record.status] or started[:1] != ([record.action] if record.action else []):
-            raise ObteaError(
+            raise ReplayMismatch(
                 f"tick {record.tick}: the exported XML returns {status.name} starting {started[:1] or 'nothing'}, "
                 f"the tree {record.status.name} with {record.action or 'no action'}"
             )
