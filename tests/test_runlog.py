@@ -18,6 +18,7 @@ from obtea.bt.runlog import (
 )
 from obtea.cli.main import main
 from obtea.errors import ObteaError
+from obtea.viewer import view_from_btlog
 
 
 def test_the_recorded_run_is_the_run() -> None:
@@ -189,6 +190,7 @@ def test_btlog_equals_behaviortree_cpp_filelogger2(tmp_path: Path, form: str) ->
         return [(el.tag, el.attrib) for tree in ET.fromstring(xml).findall("BehaviorTree") for el in tree.iter()]
 
     assert shape(ours.xml) == shape(real.xml)
+    assert len(view_from_btlog(real)["ticks"]) == len(real_run.actions) + 1  # the viewer reads BT.CPP's log
     if form == "retry-subtrees":
         assert [el.get("_fullpath") for el in ET.fromstring(real.xml).findall("BehaviorTree")] == \
             ["", "Deliver::3", "Deliver::3/holding"]
