@@ -12,7 +12,7 @@ from obtea.domain.cafe import load_cafe_domain
 from obtea.errors import ObteaError
 from obtea.intent.dataset import Example
 from obtea.intent.evaluation import (
-    ItemResult, ResultsFile, Setting, evaluate, literal_inclusion, markdown_table, summarize,
+    ItemResult, ResultsFile, Setting, evaluate, failures_table, literal_inclusion, markdown_table, summarize,
 )
 from obtea.logic import parse_goal
 
@@ -193,3 +193,12 @@ def test_a_recorded_result_for_other_words_is_redone(tmp_path):
     backend = ScriptedBackend(["Exists_Coffee"])
     (redone,) = evaluate(edited, CAFE, backend, [setting], results_file=ResultsFile(path))
     assert redone.equivalent and redone.instruction == "Please brew some coffee." and not backend.answers
+
+
+def test_the_failures_table_lists_what_was_wrong():
+    backend = ScriptedBackend(["Exists_Coffee", "Active_TubeLight", "On_Water_Table1 | Active_AC"])
+    results = evaluate(items(), CAFE, backend, [Setting(0, grammar=False)])
+    table = failures_table(results, [Setting(0, grammar=False)], 5)
+    assert table.splitlines()[2:] == [
+        "| 0-shot, no grammar | hard-1 | Bring water to table one and keep the AC off. | "
+        "On(Water,Table1) & ~Active(AC) | On(Water,Table1) \\| Active(AC) |"]

@@ -23,7 +23,9 @@ from ..fileio import atomic_write_text
 from ..intent.dataset import (
     DIFFICULTIES, Example, cafe_dev_instructions, cafe_instructions, read_instruction_folder,
 )
-from ..intent.evaluation import DEFAULT_LEVELS, ResultsFile, Setting, evaluate, markdown_table, summarize
+from ..intent.evaluation import (
+    DEFAULT_LEVELS, ResultsFile, Setting, evaluate, failures_table, markdown_table, summarize,
+)
 from .common import add_command, print_json
 from .interpret import add_backend_arguments, add_domain_arguments, add_prompt_arguments, backend_from_args
 
@@ -77,6 +79,9 @@ def register(benches: argparse._SubParsersAction) -> None:
                              "a rerun skips the items already in it")
     parser.add_argument("--markdown", metavar="FILE", help="also write the table to FILE")
     parser.add_argument("--json", action="store_true", help='print one JSON object {"rows": [...]}')
+    parser.add_argument("--failures", action="store_true",
+                        help="after the table, list the items whose goal is not equivalent to the "
+                             "ground truth (with --json: a \"failures\" list of result objects)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
 
 
@@ -157,8 +162,14 @@ def handle(args: argparse.Namespace) -> int:
     table = markdown_table(rows, levels)
     if args.markdown:
         atomic_write_text(args.markdown, table)
+    top = levels[-1]
     if args.json:
-        print_json({"rows": rows})
+        data: dict = {"rows": rows}
+        if args.failures:
+            data["failures"] = [r.to_json() for r in results if not r.correct_at(top)]
+        print_json(data)
     else:
         sys.stdout.write(table)
+        if args.failures:
+            sys.stdout.write("\n" + failures_table(results, settings, top))
     return 0

@@ -394,3 +394,15 @@ def markdown_table(rows: Sequence[dict], levels: Sequence[int] = DEFAULT_LEVELS)
         cells += [f"{row['seconds-median']:.2f}", f"{row['seconds-mean']:.2f}"]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
+
+
+def failures_table(results: Iterable[ItemResult], settings: Sequence[Setting], feedback: int) -> str:
+    """The items not strictly right within ``feedback`` rounds, per setting: what was asked,
+    the ground truth and the goal given (``none``: no valid goal), as a markdown table."""
+    labels = {setting.key: setting.label for setting in settings}
+    lines = ["| setting | item | instruction | ground truth | goal |", "|---|---|---|---|---|"]
+    for result in results:
+        if result.setting in labels and not result.correct_at(feedback):
+            cells = [labels[result.setting], result.id, result.instruction, result.truth, result.goal or "none"]
+            lines.append("| " + " | ".join(cell.replace("|", "\\|") for cell in cells) + " |")
+    return "\n".join(lines) + "\n"
