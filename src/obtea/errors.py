@@ -88,6 +88,10 @@ class DomainError(ObteaError):
     """A malformed domain (native or PDDL); the message names the file and line where known."""
 
 
+class StateError(ObteaError):
+    """A current state (``--init``) that does not parse or does not fit the domain or task."""
+
+
 class UnreachableGoalError(ObteaError):
     """No sub-goal of the goal can be reached from the initial state."""
 

@@ -7,6 +7,8 @@ import json
 import sys
 from typing import Any, Callable
 
+from ..domain.model import Domain
+from ..domain.state import StateAtom, parse_state, state_from_domain, state_from_task
 from ..errors import ObteaError
 from ..planning.limits import SearchLimits
 from ..strips import Task, read_problem
@@ -57,6 +59,7 @@ def add_problem_arguments(parser: argparse.ArgumentParser) -> None:
                         help="a domain to ground: cafe (built in), FILE.pddl (with --problem P.pddl) "
                              "or a native FILE.toml / FILE.json")
     parser.add_argument("--goal", metavar="FORMULA", help="goal formula; overrides the file's goal")
+    add_init_argument(parser)
     costs = parser.add_argument_group("domain costs (with --domain)")
     costs.add_argument("--costs", choices=("human", "paper"), default="human",
                        help="human: the domain's own action costs (default); paper: the paper's "
@@ -68,10 +71,48 @@ def add_problem_arguments(parser: argparse.ArgumentParser) -> None:
                             "multiple_num; 5 in its Table 3; default 0)")
 
 
+def add_init_argument(parser: argparse.ArgumentParser) -> None:
+    """``--init STATE``: plan from the robot's current state instead of the problem's."""
+    parser.add_argument("--init", metavar="STATE",
+                        help='the complete current state: the atoms that hold, space-separated '
+                             '("RobotNear(Bar) Holding(Nothing)"; PDDL "(at cup kitchen)" too), @FILE to '
+                             "read them from a file, - from standard input; atoms no action changes "
+                             "keep the problem's values")
+
+
+def read_init_argument(spec: str) -> list[StateAtom]:
+    """The atoms of an ``--init`` value (text, ``@FILE`` or ``-``)."""
+    if spec == "-":
+        return parse_state(sys.stdin.read(), "<stdin>")
+    if spec.startswith("@"):
+        path = spec[1:]
+        try:
+            with open(path, encoding="utf-8") as handle:
+                return parse_state(handle.read(), path)
+        except OSError as err:
+            raise ObteaError(f"{path}: cannot read the state ({err.strerror})") from None
+    return parse_state(spec, "--init")
+
+
+def init_atoms(args: argparse.Namespace) -> list[StateAtom] | None:
+    """The ``--init`` atoms, read before any slow work so that a bad state fails at once."""
+    spec = getattr(args, "init", None)
+    return None if spec is None else read_init_argument(spec)
+
+
+def apply_init(task: Task, atoms: list[StateAtom] | None, domain: Domain | None = None) -> Task:
+    """The task starting in the ``--init`` state when one is given (checked against the
+    domain when there is one, else against the ground task)."""
+    if atoms is None:
+        return task
+    return state_from_domain(domain, task, atoms) if domain is not None else state_from_task(task, atoms)
+
+
 def load_task(args: argparse.Namespace) -> Task:
     """The task the arguments describe; with ``--domain`` the domain is kept in
     ``args.domain_model`` for commands that export per predicate."""
     domain_spec = getattr(args, "domain", None)
+    atoms = init_atoms(args)
     if domain_spec is None:
         if args.problem is None:
             raise ObteaError("give --problem FILE (a ground problem) or --domain NAME|FILE (cafe, "
@@ -81,7 +122,7 @@ def load_task(args: argparse.Namespace) -> Task:
         task = read_problem(args.problem, goal=args.goal)
         if task.goal is None:
             raise ObteaError(f"{args.problem}: the problem has no 'goal'; give --goal FORMULA")
-        return task
+        return apply_init(task, atoms)
     from ..domain import ground, load_domain
     from ..domain.costs import paper_cost_action_lists
 
@@ -95,7 +136,7 @@ def load_task(args: argparse.Namespace) -> Task:
         actions = paper_cost_action_lists(task, args.seed, 1, args.copies)[0]
         task = task.with_actions(actions)
     args.domain_model = domain
-    return task
+    return apply_init(task, atoms, domain)
 
 
 def add_limit_arguments(parser: argparse.ArgumentParser, *, time_limit: float | None = DEFAULT_TIME_LIMIT) -> None:

@@ -19,6 +19,7 @@ import signal
 import sys
 from types import FrameType
 
+from .. import __version__
 from ..errors import EXIT_INTERRUPTED, EXIT_LIMIT, EXIT_TERMINATED, ObteaError, abbreviate
 
 # Subcommand modules, in the order ``obtea --help`` lists them.
@@ -34,6 +35,7 @@ def build_parser() -> argparse.ArgumentParser:
         ),
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
+    parser.add_argument("--version", action="version", version=f"obtea {__version__}")
     parser.add_argument("-v", "--verbose", action="count", default=0, help="more log output (-vv for debug)")
     parser.add_argument("--debug", action="store_true", default=False,
                         help="show tracebacks instead of one-line errors")

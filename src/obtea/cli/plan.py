@@ -8,6 +8,7 @@ import sys
 
 from ..bt import to_text
 from ..bt.export import write_tree
+from ..domain.pddl.plan_file import write_ipc_plan
 from ..errors import ObteaError, UnreachableGoalError
 from ..planning import ALGORITHMS, ASSEMBLIES, PlanResult, plan
 from .common import add_command, add_limit_arguments, add_problem_arguments, apply_limits, load_task, print_json
@@ -25,7 +26,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
             "examples:\n"
             "  obtea plan --problem examples/coffee.json\n"
             '  obtea plan --problem examples/coffee.json --goal "On(Tea,Table1)" --json\n'
-            '  obtea plan --domain cafe --goal "On_Coffee_Table1" --out tree.xml'
+            '  obtea plan --domain cafe --goal "On_Coffee_Table1" --out tree.xml\n'
+            "  obtea plan --domain domain.pddl --problem p01.pddl --plan-out p01.plan\n"
+            '  obtea plan --problem examples/coffee.json --init "RobotNear(Table1) Holding(Coffee)"'
         ),
     )
     add_problem_arguments(parser)
@@ -33,6 +36,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--json", action="store_true", help="print one JSON object (DESIGN §5)")
     parser.add_argument("--out", metavar="PATH",
                         help="also write the tree; the format follows the extension (.xml .dot .svg .png .txt .json)")
+    parser.add_argument("--plan-out", metavar="FILE",
+                        help="also write the executed plan in the IPC format ('(pick ball1 rooma left)' "
+                             "lines and '; cost = N (unit cost|general cost)'), as VAL reads it")
 
 
 def add_planner_arguments(parser: argparse.ArgumentParser) -> None:
@@ -74,6 +80,8 @@ def handle(args: argparse.Namespace) -> int:
         raise
     if args.out:
         write_tree(result.tree, task, args.out, domain=getattr(args, "domain_model", None))
+    if args.plan_out:
+        write_ipc_plan(task, result.plan, result.cost, args.plan_out)
     if args.json:
         print_json(result.to_json())
     else:

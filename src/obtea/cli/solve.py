@@ -18,7 +18,7 @@ from ..intent.interpreter import Interpretation
 from ..intent.wording import goal_words
 from ..logic import Formula, to_text
 from ..strips import Task
-from .common import add_command, print_json
+from .common import add_command, add_init_argument, apply_init, init_atoms, print_json
 from .interpret import (
     InvalidInterpretation,
     add_backend_arguments,
@@ -48,6 +48,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     parser.add_argument("instruction", help="what the person asks, in their words")
     add_domain_arguments(parser)
+    add_init_argument(parser)
     add_backend_arguments(parser)
     add_prompt_arguments(parser)
     add_planner_arguments(parser)
@@ -90,6 +91,7 @@ def confirm(result: Interpretation, args: argparse.Namespace) -> None:
 
 
 def handle(args: argparse.Namespace) -> int:
+    atoms = init_atoms(args)
     domain = domain_from_args(args)
     result = interpret_from_args(args.instruction, domain, args)
     output = result.to_json()
@@ -106,7 +108,7 @@ def handle(args: argparse.Namespace) -> int:
     elif result.needs_confirmation and not args.yes:
         print_json(output)
     confirm(result, args)
-    task = task_for_goal(args.domain, domain, result.goal)
+    task = apply_init(task_for_goal(args.domain, domain, result.goal), atoms, domain)
     try:
         planned = run_planner(task, args)
     except UnreachableGoalError:

@@ -212,9 +212,10 @@ class _Checker:
                           f"{atom.predicate} expects type {param.type} there", needle, arg)
 
 
-def check_ground_atoms(domain: Domain, texts: Iterable[str], where: str) -> None:
+def check_ground_atoms(domain: Domain, texts: Iterable[str], where: str, source: str | None = None) -> None:
     """Raise :class:`DomainError` for the first atom text that is not a well-typed ground
-    atom of the domain (``where`` names the list, e.g. ``init``)."""
-    checker = _Checker(domain, SourceLocator(where, None))
+    atom of the domain (``where`` names the list, e.g. ``init``; ``source`` the place the
+    message starts with, ``where`` by default)."""
+    checker = _Checker(domain, SourceLocator(source or where, None))
     for text in texts:
         checker.check_ground_atom(Atom.from_text(text), where, text)

@@ -1,8 +1,12 @@
 """PDDL in and out: reading typed STRIPS domains and problems (with the ``pddl`` package) into
 a :class:`~obtea.domain.model.Domain`, writing ground tasks as PDDL for Fast Downward, and
-solving them with Fast Downward to cross-check optimal costs."""
+solving them with Fast Downward to cross-check optimal costs; plans in the IPC format and a
+VAL-style replay that checks them against the PDDL files."""
 
+from .plan_file import format_ipc_plan, ipc_step, parse_ipc_plan, write_ipc_plan
 from .reader import parse_pddl, read_pddl
+from .replay import ReplayError, ReplayResult, replay_files
 from .writer import PddlNames, task_to_pddl, write_pddl
 
-__all__ = ["PddlNames", "parse_pddl", "read_pddl", "task_to_pddl", "write_pddl"]
+__all__ = ["PddlNames", "ReplayError", "ReplayResult", "format_ipc_plan", "ipc_step", "parse_ipc_plan",
+           "parse_pddl", "read_pddl", "replay_files", "task_to_pddl", "write_ipc_plan", "write_pddl"]

@@ -33,6 +33,9 @@ log = logging.getLogger(__name__)
 
 SEARCH = "astar(lmcut())"  # what up-fast-downward's fast-downward-opt engine runs
 _UNSOLVABLE = {10, 11}  # Fast Downward's TRANSLATE_UNSOLVABLE, SEARCH_UNSOLVABLE
+_OUT_OF_MEMORY = {20, 22}  # TRANSLATE_OUT_OF_MEMORY, SEARCH_OUT_OF_MEMORY
+_OUT_OF_TIME = {21, 23, 24}  # TRANSLATE_OUT_OF_TIME, SEARCH_OUT_OF_TIME, SEARCH_OUT_OF_MEMORY_AND_TIME
+_COST_LINE = re.compile(r"^;\s*cost\s*=\s*([0-9.eE+-]+)", re.MULTILINE)
 
 
 @dataclass
@@ -43,6 +46,7 @@ class FastDownwardResult:
     status: str
     cost: float | None
     plan: list[str]
+    error: str | None = None
 
 
 def fast_downward_available() -> bool:
@@ -85,14 +89,54 @@ def _result(task: Task, plan: list[str]) -> FastDownwardResult:
     return FastDownwardResult("SOLVED_OPTIMALLY", sum(by_name[name].cost for name in plan), plan)
 
 
-def _run_driver(task: Task, names: PddlNames, domain_file: Path, problem_file: Path, folder: Path,
-                timeout: float | None) -> FastDownwardResult:
+def _driver_script():
     try:
-        driver = importlib.resources.files("up_fast_downward").joinpath("downward/fast-downward.py")
+        return importlib.resources.files("up_fast_downward").joinpath("downward/fast-downward.py")
     except ModuleNotFoundError:
         raise BackendError("Fast Downward cross-checks need the up-fast-downward package") from None
+
+
+def solve_pddl_files(domain_file: str | Path, problem_file: str | Path, *, time_limit: float = 300,
+                     memory_mb: int | None = None) -> FastDownwardResult:
+    """Plan optimally on PDDL files as they are, read by Fast Downward's own translator.
+
+    ``time_limit`` is Fast Downward's overall CPU-time limit (translation and search) and
+    ``memory_mb`` its memory limit; ``status`` is ``SOLVED_OPTIMALLY`` (``plan`` holds the
+    IPC steps, ``cost`` the plan file's cost), ``UNSOLVABLE_PROVEN``, ``TIMEOUT``,
+    ``OUT_OF_MEMORY`` or ``ERROR`` (the message in ``plan``'s place is in ``error``).
+    """
+    from ...processes import run_limited
+
+    with tempfile.TemporaryDirectory(prefix="obtea-fd-") as folder, \
+            importlib.resources.as_file(_driver_script()) as script:
+        plan_file = Path(folder, "plan")
+        command = [sys.executable, str(script), "--plan-file", str(plan_file),
+                   "--overall-time-limit", f"{max(1, int(time_limit))}s"]
+        if memory_mb is not None:
+            command += ["--overall-memory-limit", f"{int(memory_mb)}M"]
+        command += [str(Path(domain_file).resolve()), str(Path(problem_file).resolve()), "--search", SEARCH]
+        done = run_limited(command, time_limit=time_limit + 10, cwd=folder)
+        code = done.returncode
+        if code == 0 and plan_file.exists():
+            text = plan_file.read_text()
+            cost = _COST_LINE.search(text)
+            steps = re.findall(r"^\(.+\)\s*$", text, re.MULTILINE)
+            return FastDownwardResult("SOLVED_OPTIMALLY", float(cost.group(1)) if cost else float(len(steps)),
+                                      [s.strip() for s in steps])
+    if code in _UNSOLVABLE:
+        return FastDownwardResult("UNSOLVABLE_PROVEN", None, [])
+    if code in _OUT_OF_TIME or done.timed_out:
+        return FastDownwardResult("TIMEOUT", None, [])
+    if code in _OUT_OF_MEMORY:
+        return FastDownwardResult("OUT_OF_MEMORY", None, [])
+    tail = (done.stdout + done.stderr).strip().splitlines()[-2:]
+    return FastDownwardResult("ERROR", None, [], error=f"exit code {code}: {' | '.join(tail)}")
+
+
+def _run_driver(task: Task, names: PddlNames, domain_file: Path, problem_file: Path, folder: Path,
+                timeout: float | None) -> FastDownwardResult:
     plan_file = folder / "plan"
-    with importlib.resources.as_file(driver) as script:
+    with importlib.resources.as_file(_driver_script()) as script:
         command = [sys.executable, str(script), "--plan-file", str(plan_file), str(domain_file),
                    str(problem_file), "--search", SEARCH]
         try:

@@ -1,0 +1,97 @@
+"""Running a command under a time and a memory limit, and killing it (with its children) when
+it runs over.
+
+The time limit is on CPU time (``RLIMIT_CPU``, inherited by every process the command starts),
+so a busy machine does not count against the command; a wall-clock deadline of
+``wall_factor`` times the limit (plus a few seconds) catches a command that sleeps or waits.
+The memory limit is on the address space (``RLIMIT_AS``). The command runs in its own process
+group, which is killed as a whole at the deadline. Linux and other POSIX systems only.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import resource
+import signal
+import subprocess
+import tempfile
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+log = logging.getLogger(__name__)
+
+_POLL_SECONDS = 0.02
+
+
+@dataclass
+class LimitedRun:
+    """How a limited command ended: ``returncode`` (negative: killed by that signal),
+    its output, the CPU seconds it (and its waited-for children) used, the wall seconds, and
+    whether it ran out of time (CPU limit or wall deadline)."""
+
+    returncode: int
+    stdout: str
+    stderr: str
+    cpu_seconds: float
+    wall_seconds: float
+    timed_out: bool
+
+
+def run_limited(command: Sequence[str], *, time_limit: float | None, memory_mb: int | None = None,
+                wall_factor: float = 3.0, cwd: str | None = None,
+                env: dict[str, str] | None = None) -> LimitedRun:
+    """Run ``command`` to its end or its limit; never raises for the command's own failure."""
+
+    def limit_resources() -> None:  # runs in the child before exec
+        if time_limit is not None:
+            seconds = max(1, int(time_limit + 0.999))
+            resource.setrlimit(resource.RLIMIT_CPU, (seconds, seconds + 5))
+        if memory_mb is not None:
+            size = int(memory_mb) * 1024 * 1024
+            resource.setrlimit(resource.RLIMIT_AS, (size, size))
+
+    deadline = None if time_limit is None else time.monotonic() + wall_factor * time_limit + 5
+    with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
+        started = time.monotonic()
+        process = subprocess.Popen(list(command), stdout=out, stderr=err, stdin=subprocess.DEVNULL,
+                                   cwd=cwd, env=env, preexec_fn=limit_resources, start_new_session=True)
+        status, usage, killed = _wait(process, deadline)
+        wall = time.monotonic() - started
+        out.seek(0)
+        err.seek(0)
+        stdout = out.read().decode("utf-8", errors="replace")
+        stderr = err.read().decode("utf-8", errors="replace")
+    code = -os.WTERMSIG(status) if os.WIFSIGNALED(status) else os.WEXITSTATUS(status)
+    cpu = usage.ru_utime + usage.ru_stime
+    timed_out = killed or code in (-signal.SIGXCPU, -signal.SIGKILL) and time_limit is not None \
+        and cpu >= time_limit - 0.5
+    return LimitedRun(code, stdout, stderr, cpu, wall, timed_out)
+
+
+def _wait(process: subprocess.Popen, deadline: float | None):
+    """Wait for the process, killing its group at the deadline; (status, rusage, killed)."""
+    killed = False
+    try:
+        while True:
+            pid, status, usage = os.wait4(process.pid, os.WNOHANG)
+            if pid:
+                process.returncode = 0  # reaped here; keep Popen from waiting again
+                _kill_group(process.pid)  # children it left behind
+                return status, usage, killed
+            if deadline is not None and time.monotonic() > deadline and not killed:
+                log.info("process %d passed its wall-clock deadline; killing its group", process.pid)
+                _kill_group(process.pid)
+                killed = True
+            time.sleep(_POLL_SECONDS)
+    except BaseException:
+        _kill_group(process.pid)
+        raise
+
+
+def _kill_group(pid: int) -> None:
+    try:
+        os.killpg(pid, signal.SIGKILL)
+    except (ProcessLookupError, PermissionError):
+        pass
