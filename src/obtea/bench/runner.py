@@ -8,6 +8,10 @@ which process runs it or when, so results are the same whatever the number of wo
 With a results file, every finished job's rows are appended to it at once as JSON lines
 (each row carries the job key under ``"job"``); a restarted run reads the file and skips the
 jobs already there. A line cut off by an interruption is dropped on restart.
+
+Jobs run in this process (one worker), in a local process pool, or on a ``dask.distributed``
+cluster (``executor="dask"`` with the scheduler's address): the results file is written by
+this process in every case, so resuming works the same way whichever executor ran the jobs.
 """
 
 from __future__ import annotations
@@ -28,6 +32,7 @@ from ..fileio import atomic_write_text
 log = logging.getLogger(__name__)
 
 Row = dict[str, Any]
+EXECUTORS = ("local", "dask")
 
 
 class Job(Protocol):
@@ -99,14 +104,24 @@ def run_jobs(
     progress: bool = True,
     description: str = "bench",
     total: int | None = None,
+    executor: str = "local",
+    scheduler: str | None = None,
 ) -> list[Row]:
     """Run the jobs (skipping those the results file already holds); rows in job order.
 
     Jobs are consumed lazily, so a generator of jobs is never materialised beyond what the
-    workers have in hand. Each row gets the job's key under ``"job"``.
+    workers have in hand. Each row gets the job's key under ``"job"``. With
+    ``executor="dask"`` the jobs go to the ``dask.distributed`` scheduler at ``scheduler``
+    (``workers`` is then unused: the cluster has its own).
     """
     if workers < 1:
         raise ObteaError(f"--jobs must be at least 1 (got {workers})")
+    if executor not in EXECUTORS:
+        raise ObteaError(f"unknown executor {executor!r}; expected one of {', '.join(EXECUTORS)}")
+    if executor == "dask" and not scheduler:
+        raise ObteaError("--executor dask needs --scheduler ADDRESS (e.g. tcp://10.0.0.5:8786)")
+    if executor != "dask" and scheduler:
+        raise ObteaError("--scheduler is for --executor dask")
     store = ResultsLog(results) if results is not None else None
     done = store.load() if store else {}
     order: list[tuple] = []
@@ -135,7 +150,9 @@ def run_jobs(
 
     bar = tqdm(total=total, desc=description, unit="job", disable=not progress, dynamic_ncols=True)
     try:
-        if workers == 1:
+        if executor == "dask":
+            _run_dask(pending(), scheduler, finish)
+        elif workers == 1:
             for job in pending():
                 finish(job, job.run())
         else:
@@ -175,6 +192,40 @@ def _worker_started() -> None:
     """Workers die at once on SIGTERM (a forked worker inherits the command's own handler,
     which is for cleaning up the files the command writes)."""
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+def _run_dask(jobs: Iterator[Job], scheduler: str, finish) -> None:
+    """Keep twice the cluster's threads busy with jobs; finish them here as they complete."""
+    try:
+        from distributed import Client, as_completed
+    except ImportError:
+        raise ObteaError("--executor dask needs dask.distributed (pip install 'obtea[dask]')") from None
+    try:
+        client = Client(scheduler, timeout="20s")
+    except (OSError, TimeoutError, ValueError) as err:
+        raise ObteaError(f"cannot reach the dask scheduler at {scheduler}: {err}") from None
+    with client:
+        threads = sum(client.nthreads().values())
+        limit = 2 * max(threads, 1)
+        log.info("dask scheduler %s: %d worker threads", scheduler, threads)
+        in_flight: dict[Any, Job] = {}
+        completed = as_completed()
+        try:
+            for job in jobs:
+                future = client.submit(_run_job, job, pure=False)
+                in_flight[future] = job
+                completed.add(future)
+                if len(in_flight) >= limit:
+                    _finish_dask(next(completed), in_flight, finish)
+            while in_flight:
+                _finish_dask(next(completed), in_flight, finish)
+        except BaseException:
+            client.cancel(list(in_flight))
+            raise
+
+
+def _finish_dask(future, in_flight: dict, finish) -> None:
+    job = in_flight.pop(future)
+    finish(job, future.result())
 
 
 def _collect(in_flight: dict[Future, Job], finish, how) -> None:

@@ -2,9 +2,10 @@
 
 Subcommands: ``cafe`` (the café goals, Table 3), ``random`` (random test sets, cases 0-9),
 ``compaction`` (condition ticks against compaction depth), ``scaling`` (planning time
-against problem size), and ``intent`` (goal interpretation) when that module is installed.
-Every run uses a process pool, shows a progress bar on stderr, can resume from a results file,
-and prints a markdown table, or with ``--json`` one object ``{"rows": [...]}``.
+against problem size), ``pddl`` (PDDL benchmark folders, optionally against Fast Downward),
+and ``intent`` (goal interpretation) when that module is installed.
+Every run uses a process pool (or a dask cluster), shows a progress bar on stderr, can resume
+from a results file, and prints a markdown table, or with ``--json`` one object ``{"rows": [...]}``.
 """
 
 from __future__ import annotations
@@ -15,9 +16,10 @@ import importlib.util
 import sys
 from typing import Any, Callable
 
-from ..bench import cafe_bench, compaction_bench, plots, random_bench, scaling_bench
+from ..bench import cafe_bench, compaction_bench, pddl_bench, plots, random_bench, scaling_bench
+from ..bench.pddl_pairs import find_pairs
 from ..bench.random_problems import CASES
-from ..bench.runner import default_jobs, run_jobs
+from ..bench.runner import EXECUTORS, default_jobs, run_jobs
 from ..domain.cafe import CAFE_DOMAINS
 from ..planning import ASSEMBLIES
 from ..errors import ObteaError
@@ -38,7 +40,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
             "  obtea bench cafe --lists 2\n"
             "  obtea bench random --case 0 --runs 100 --results case0.jsonl\n"
             "  obtea bench compaction --plot compaction.png\n"
-            "  obtea bench scaling --runs 5 --plot scaling.png"
+            "  obtea bench scaling --runs 5 --plot scaling.png\n"
+            "  obtea bench pddl benchmarks/gripper --check fd --results gripper.jsonl"
         ),
     )
     parser.set_defaults(bench_parser=parser)
@@ -47,6 +50,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     _register_random(benches)
     _register_compaction(benches)
     _register_scaling(benches)
+    _register_pddl(benches)
     if importlib.util.find_spec(f"{__package__}.bench_intent") is not None:
         from .bench_intent import register as register_intent
 
@@ -58,7 +62,7 @@ def _handle_help(args: argparse.Namespace) -> int:
     return 0
 
 
-def _add_run_options(parser: argparse.ArgumentParser, *, plot: bool) -> None:
+def _add_run_options(parser: argparse.ArgumentParser, *, plot: bool, time_limit: float | None = None) -> None:
     parser.add_argument("--jobs", type=int, default=default_jobs(), metavar="N",
                         help="worker processes (default: all cores, here %(default)s)")
     parser.add_argument("--results", metavar="FILE",
@@ -66,7 +70,11 @@ def _add_run_options(parser: argparse.ArgumentParser, *, plot: bool) -> None:
                              "a rerun skips the problems already in it")
     parser.add_argument("--json", action="store_true", help='print one JSON object {"rows": [...]}')
     parser.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
-    add_limit_arguments(parser, time_limit=None)
+    add_limit_arguments(parser, time_limit=time_limit)
+    parser.add_argument("--executor", choices=EXECUTORS, default="local",
+                        help="local: worker processes here (default); dask: the workers of a "
+                             "dask.distributed cluster (with --scheduler), same results file and resume")
+    parser.add_argument("--scheduler", metavar="ADDRESS", help="the dask scheduler, e.g. tcp://10.0.0.5:8786")
     if plot:
         parser.add_argument("--plot", metavar="PATH", help="also write the figure as PNG")
 
@@ -244,6 +252,75 @@ def _handle_scaling(args: argparse.Namespace) -> int:
     return 0
 
 
+def _register_pddl(benches: argparse._SubParsersAction) -> None:
+    parser = add_command(
+        benches, "pddl", _handle_pddl,
+        help="obtea on PDDL benchmark folders, optionally against Fast Downward's optimum",
+        description=(
+            "Plan every domain/problem pair of the given folders (searched recursively) and files.\n"
+            "A problem goes with the domain file named after it (p01-domain.pddl, domain_p01.pddl,\n"
+            "d01.pddl), else domain.pddl beside it, else the domain file beside it or above it\n"
+            "that declares the domain the problem names. Each problem runs in its own process\n"
+            "under a CPU-time limit (--time-limit, on CPU time here) and a memory limit\n"
+            "(--memory-limit) and is killed at the limit; obtea's plan is\n"
+            "replayed on the PDDL files (VAL-style) and counts only when valid, with its IPC cost.\n"
+            "--check fd also runs Fast Downward (A* with LM-cut, optimal) under the same limits.\n\n"
+            "examples:\n"
+            "  obtea bench pddl suite/ --check fd --jobs 2 --results suite.jsonl\n"
+            "  obtea bench pddl gripper/domain.pddl gripper/prob01.pddl --time-limit 10 --json"
+        ),
+    )
+    parser.add_argument("paths", nargs="+", metavar="DIR|FILE", help="benchmark folders or PDDL files")
+    parser.add_argument("--check", choices=("fd",), help="fd: also solve every problem with Fast Downward")
+    parser.add_argument("--check-only", action="store_true",
+                        help="run only the --check solver (fills a results file that a later run reuses)")
+    _add_run_options(parser, plot=False, time_limit=pddl_bench.DEFAULT_TIME_LIMIT)
+
+
+def _handle_pddl(args: argparse.Namespace) -> int:
+    if args.time_limit is not None and args.time_limit < 0:
+        raise ObteaError(f"--time-limit must be 0 or more seconds, not {args.time_limit:g}")
+    if args.memory_limit is not None and args.memory_limit < 64:
+        raise ObteaError("--memory-limit must be at least 64 MB per problem")
+    if args.max_conditions < 0:
+        raise ObteaError(f"--max-conditions must be 0 or more, not {args.max_conditions}")
+    if args.check_only and not args.check:
+        raise ObteaError("--check-only needs --check fd")
+    if args.check == "fd":
+        from ..domain.pddl.fast_downward import fast_downward_available
+
+        if not fast_downward_available():
+            raise ObteaError("--check fd needs the up-fast-downward package")
+    pairs = find_pairs(args.paths)
+    solvers = (["obtea"] if not args.check_only else []) + ([args.check] if args.check else [])
+    seconds = args.time_limit or None
+    memory = None if args.memory_limit is None else int(args.memory_limit)
+    jobs = pddl_bench.pddl_jobs(pairs, solvers, seconds, memory)
+    # the limits apply to each problem's own process, not to this one
+    rows = run_jobs(jobs, workers=args.jobs, results=args.results, progress=not args.no_progress,
+                    description="pddl", total=len(pairs) * len(solvers), executor=args.executor,
+                    scheduler=args.scheduler)
+    merged = pddl_bench.merge(rows)
+    if args.json:
+        print_json({"rows": merged, "totals": pddl_bench.totals(merged)})
+        return 0
+    root = _common_folder(args.paths)
+    limits = [f"{seconds:g} s CPU time" if seconds else "no time limit",
+              f"{memory} MB" if memory else "no memory limit"]
+    sys.stdout.write(f"PDDL problems, {' and '.join(limits)} per problem and solver\n\n")
+    sys.stdout.write(pddl_bench.table(merged, root))
+    return 0
+
+
+def _common_folder(paths: list[str]) -> str | None:
+    """The folder the table's problem names are shown relative to (the one folder given)."""
+    import os
+
+    folders = [p if os.path.isdir(p) else os.path.dirname(p) for p in paths]
+    common = os.path.commonpath([os.path.abspath(f) for f in folders]) if folders else None
+    return common if common and all(os.path.abspath(p).startswith(common) for p in paths) else None
+
+
 def _check_plot(args: argparse.Namespace) -> None:
     """Refuse a figure name that cannot be written, before any work is done."""
     if args.plot and not args.plot.lower().endswith(".png"):
@@ -259,7 +336,8 @@ def _run(args: argparse.Namespace, jobs, total: int, description: str) -> list[d
     """Run the jobs with the limits of the options applying to each problem."""
     with limits_as_default(apply_limits(args)):
         rows = run_jobs(jobs, workers=args.jobs, results=args.results, progress=not args.no_progress,
-                        description=description, total=total)
+                        description=description, total=total, executor=args.executor,
+                        scheduler=args.scheduler)
     stopped = [row for row in rows if row.get("stopped")]
     if stopped:
         log.warning("%d problem(s) stopped by a limit, counted as not reached; the first: %s",

@@ -1,0 +1,224 @@
+"""``bench pddl``: obtea (and optionally Fast Downward) on PDDL benchmark problems.
+
+Each problem is one job per solver. obtea's job runs :mod:`obtea.bench.pddl_worker` in its own
+process under a CPU-time and a memory limit (:func:`~obtea.processes.run_limited`), killed at
+the limit; its plan is then replayed on the PDDL files (:mod:`obtea.domain.pddl.replay`), so a
+plan counts as solved only when it is valid; ``cost`` is the cost obtea reports, ``plan_cost``
+the plan's cost under the IPC semantics, and both must equal Fast Downward's optimum for
+``same_cost``. Fast
+Downward's job (``--check fd``) runs its optimal configuration on the same files under the same
+limits. Rows of the two solvers are merged per problem for the table.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import sys
+from collections.abc import Iterable, Iterator, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from ..processes import run_limited
+from .pddl_pairs import PddlPair
+from .report import format_seconds, markdown_table
+
+log = logging.getLogger(__name__)
+
+Row = dict[str, Any]
+SOLVERS = ("obtea", "fd")
+DEFAULT_TIME_LIMIT = 60.0
+DEFAULT_MEMORY_MB = 4096
+
+
+@dataclass(frozen=True)
+class PddlJob:
+    """One solver on one problem, under the limits."""
+
+    solver: str
+    domain: str | None
+    problem: str
+    time_limit: float = DEFAULT_TIME_LIMIT
+    memory_mb: int | None = DEFAULT_MEMORY_MB
+
+    @property
+    def key(self) -> tuple:
+        return ("pddl", self.solver, self.problem)
+
+    def run(self) -> list[Row]:
+        row: Row = {"solver": self.solver, "domain": self.domain, "problem": self.problem,
+                    "time_limit": self.time_limit, "memory_mb": self.memory_mb}
+        if self.domain is None:
+            row.update(parsed=False, solved=False, cost=None, error="no domain file found for this problem")
+            return [row]
+        if self.solver == "fd":
+            row.update(self._run_fast_downward())
+        else:
+            row.update(self._run_obtea())
+        return [row]
+
+    def _run_obtea(self) -> Row:
+        command = [sys.executable, "-m", "obtea.bench.pddl_worker", self.domain, self.problem]
+        done = run_limited(command, time_limit=self.time_limit, memory_mb=self.memory_mb)
+        events = {}
+        for line in done.stdout.splitlines():
+            try:
+                event = json.loads(line)
+                events[event["stage"]] = event
+            except (json.JSONDecodeError, KeyError, TypeError):
+                continue
+        grounded, planned, failed = events.get("grounded"), events.get("planned"), events.get("error")
+        row: Row = {"parsed": grounded is not None, "solved": False, "cost": None, "seconds": done.cpu_seconds,
+                    "wall_seconds": done.wall_seconds}
+        if grounded:
+            row.update(atoms=grounded["atoms"], actions=grounded["actions"],
+                       ground_seconds=grounded["ground_seconds"])
+        if planned:
+            row.update(plan_seconds=planned["plan_seconds"], expanded=planned["expanded"],
+                       explored=planned["explored"], tree_nodes=planned["tree_nodes"],
+                       plan_length=len(planned["plan"]), cost=planned["cost"])
+            row.update(self._replay(planned["plan"]))
+        elif failed:
+            row["error"] = failed["error"]
+            row["unreachable"] = failed["unreachable"]
+        elif done.timed_out:
+            row["error"] = f"time limit ({self.time_limit:g} s)"
+        elif done.returncode < 0:
+            row["error"] = f"killed by signal {-done.returncode}"
+        else:
+            tail = done.stderr.strip().splitlines()[-1:] or [f"exit code {done.returncode}"]
+            row["error"] = "memory limit" if "MemoryError" in done.stderr else tail[0]
+        return row
+
+    def _replay(self, steps: list[str]) -> Row:
+        """Check the plan on the PDDL files: a plan that does not replay is not a solution;
+        ``plan_cost`` is its cost under the IPC semantics (``valid`` is None when the checker
+        cannot replay the files)."""
+        from ..domain.pddl.plan_file import parse_ipc_plan
+        from ..domain.pddl.replay import ReplayError, replay_files
+
+        try:
+            result = replay_files(self.domain, self.problem, parse_ipc_plan("\n".join(steps)))
+        except ReplayError as err:
+            return {"solved": True, "valid": None, "plan_cost": None, "replay_error": str(err)}
+        if not result.valid:
+            return {"solved": False, "valid": False, "plan_cost": None, "error": f"invalid plan: {result.error}"}
+        return {"solved": True, "valid": True, "plan_cost": result.cost}
+
+    def _run_fast_downward(self) -> Row:
+        from ..domain.pddl.fast_downward import solve_pddl_files
+
+        result = solve_pddl_files(self.domain, self.problem, time_limit=self.time_limit, memory_mb=self.memory_mb)
+        solved = result.status == "SOLVED_OPTIMALLY"
+        row: Row = {"parsed": result.status != "ERROR", "solved": solved, "cost": result.cost, "status": result.status}
+        if solved:
+            row["plan_length"] = len(result.plan)
+        if result.error:
+            row["error"] = result.error
+        elif not solved:
+            row["error"] = {"TIMEOUT": f"time limit ({self.time_limit:g} s)", "OUT_OF_MEMORY": "memory limit",
+                            "UNSOLVABLE_PROVEN": "unsolvable"}.get(result.status, result.status)
+        return row
+
+
+def pddl_jobs(pairs: Sequence[PddlPair], solvers: Sequence[str], time_limit: float,
+              memory_mb: int | None) -> Iterator[PddlJob]:
+    """The jobs of every pair and solver, problem by problem."""
+    for pair in pairs:
+        for solver in solvers:
+            yield PddlJob(solver, None if pair.domain is None else str(pair.domain), str(pair.problem),
+                          time_limit, memory_mb)
+
+
+def merge(rows: Iterable[Row]) -> list[Row]:
+    """One row per problem: obtea's fields, Fast Downward's under ``fd_``, and the comparison."""
+    merged: dict[str, Row] = {}
+    for row in rows:
+        target = merged.setdefault(row["problem"], {"problem": row["problem"], "domain": row["domain"]})
+        fields = {k: v for k, v in row.items() if k not in ("problem", "domain", "solver", "job")}
+        if row["solver"] == "fd":
+            target.update({f"fd_{k}": v for k, v in fields.items() if k not in ("time_limit", "memory_mb")})
+        else:
+            target.update(fields)
+    for row in merged.values():
+        if row.get("solved") and row.get("fd_solved"):
+            costs = [c for c in (row.get("cost"), row.get("plan_cost")) if c is not None]
+            row["same_cost"] = all(abs(c - row["fd_cost"]) < 1e-6 for c in costs)
+    return list(merged.values())
+
+
+def totals(rows: Sequence[Row]) -> Row:
+    """The counts of the summary: instances, parsed, solved, same/different cost, refused, timeouts."""
+    obtea = [r for r in rows if "parsed" in r]
+    fd = [r for r in rows if "fd_parsed" in r]
+    result: Row = {"instances": len(rows)}
+    if obtea:
+        result.update(
+            obtea_parsed=sum(bool(r["parsed"]) for r in obtea),
+            obtea_solved=sum(bool(r["solved"]) for r in obtea),
+            obtea_refused=sum(not r["parsed"] and not str(r.get("error", "")).startswith("time limit")
+                              for r in obtea),
+            obtea_timeouts=sum(str(r.get("error", "")).startswith("time limit") for r in obtea),
+            obtea_invalid_plans=sum(r.get("valid") is False for r in obtea),
+        )
+    if fd:
+        result["fd_solved"] = sum(bool(r["fd_solved"]) for r in fd)
+    if obtea and fd:
+        result["both_solved"] = sum(bool(r.get("solved") and r.get("fd_solved")) for r in rows)
+        result["same_cost"] = sum(r.get("same_cost") is True for r in rows)
+        result["different_cost"] = sum(r.get("same_cost") is False for r in rows)
+    return result
+
+
+def table(rows: Sequence[Row], root: str | None = None) -> str:
+    """The per-problem markdown table and the totals below it."""
+    with_fd = any("fd_parsed" in r for r in rows)
+    with_obtea = any("parsed" in r for r in rows)
+    headers = ["problem"]
+    if with_obtea:
+        headers += ["parsed", "solved", "cost", "time", "expanded", "tree"]
+    if with_fd:
+        headers += ["FD cost", "FD"]
+    headers.append("note")
+    body = []
+    for row in rows:
+        cells: list[Any] = [_short(row["problem"], root)]
+        if with_obtea:
+            cells += [_yes(row.get("parsed")), _yes(row.get("solved")), _cost(row.get("cost")),
+                      format_seconds(row.get("seconds")), row.get("expanded"), row.get("tree_nodes")]
+        if with_fd:
+            cells += [_cost(row.get("fd_cost")), _yes(row.get("fd_solved"))]
+        note = row.get("error") or ""
+        if row.get("plan_cost") is not None and abs(row["plan_cost"] - row["cost"]) > 1e-6:
+            note = f"the plan's IPC cost is {_cost(row['plan_cost'])}"
+        if row.get("same_cost") is False:
+            note = f"{note + '; ' if note else ''}Fast Downward's optimum is {_cost(row['fd_cost'])}"
+        elif not note and with_fd and row.get("fd_error"):
+            note = f"FD: {row['fd_error']}"
+        if root:
+            note = note.replace(f"{root}/", "")
+        cells.append(note[:90])
+        body.append(cells)
+    summary = totals(rows)
+    lines = [f"- {name.replace('_', ' ')}: {value}" for name, value in summary.items()]
+    return markdown_table(headers, body) + "\n" + "\n".join(lines) + "\n"
+
+
+def _short(path: str, root: str | None) -> str:
+    if root:
+        try:
+            return str(Path(path).absolute().relative_to(root))
+        except ValueError:
+            pass
+    return path
+
+
+def _yes(value: Any) -> str:
+    return "–" if value is None else ("yes" if value else "no")
+
+
+def _cost(value: Any) -> str:
+    if value is None:
+        return "–"
+    return str(int(value)) if float(value).is_integer() else f"{value:g}"

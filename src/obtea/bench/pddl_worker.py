@@ -1,0 +1,72 @@
+"""The process that reads, grounds and plans one PDDL problem for ``obtea bench pddl``.
+
+``python -m obtea.bench.pddl_worker DOMAIN PROBLEM`` prints one JSON object per stage it
+finishes, so that the parent knows how far a problem got when it kills the worker at its
+limit:
+
+* ``{"stage": "grounded", "atoms": ..., "actions": ..., "ground_seconds": ...}``
+* ``{"stage": "planned", "cost": ..., "plan": ["(pick ball1 rooma left)", ...], "expanded": ...,
+  "explored": ..., "plan_seconds": ..., "tree_nodes": ...}``
+* ``{"stage": "error", "during": "reading"|"planning", "error": "...", "unreachable": bool}``
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+from typing import Any
+
+
+def _emit(event: dict[str, Any]) -> None:
+    sys.stdout.write(json.dumps(event) + "\n")
+    sys.stdout.flush()
+
+
+def solve(domain_file: str, problem_file: str) -> int:
+    """Run the stages, emitting their events; the exit code is 0 when a plan was found."""
+    from ..bt import tree_size
+    from ..domain import ground, load_domain
+    from ..domain.pddl.plan_file import ipc_step
+    from ..errors import ObteaError, UnreachableGoalError
+    from ..planning import plan
+
+    started = time.perf_counter()
+    try:
+        domain = load_domain(domain_file, problem_file)
+        task = ground(domain)
+    except ObteaError as err:
+        _emit({"stage": "error", "during": "reading", "error": str(err).splitlines()[0], "unreachable": False})
+        return 1
+    except MemoryError:
+        _emit({"stage": "error", "during": "reading", "error": "memory limit", "unreachable": False})
+        return 1
+    _emit({"stage": "grounded", "atoms": len(task.atoms), "actions": len(task.actions),
+           "ground_seconds": time.perf_counter() - started})
+    try:
+        result = plan(task)
+    except UnreachableGoalError as err:
+        _emit({"stage": "error", "during": "planning", "error": str(err).splitlines()[0], "unreachable": True})
+        return 2
+    except ObteaError as err:
+        _emit({"stage": "error", "during": "planning", "error": str(err).splitlines()[0], "unreachable": False})
+        return 1
+    except MemoryError:
+        _emit({"stage": "error", "during": "planning", "error": "memory limit", "unreachable": False})
+        return 1
+    _emit({"stage": "planned", "cost": result.cost, "plan": [ipc_step(name) for name in result.plan],
+           "expanded": result.stats["expanded"], "explored": result.stats["explored"],
+           "plan_seconds": result.stats["seconds"], "tree_nodes": tree_size(result.tree).nodes})
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = sys.argv[1:] if argv is None else argv
+    if len(args) != 2:
+        sys.stderr.write("usage: python -m obtea.bench.pddl_worker DOMAIN PROBLEM\n")
+        return 64
+    return solve(args[0], args[1])
+
+
+if __name__ == "__main__":
+    sys.exit(main())
