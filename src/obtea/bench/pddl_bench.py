@@ -111,7 +111,8 @@ class PddlJob:
 
         result = solve_pddl_files(self.domain, self.problem, time_limit=self.time_limit, memory_mb=self.memory_mb)
         solved = result.status == "SOLVED_OPTIMALLY"
-        row: Row = {"parsed": result.status != "ERROR", "solved": solved, "cost": result.cost, "status": result.status}
+        row: Row = {"parsed": result.status != "ERROR", "solved": solved, "cost": result.cost, "status": result.status,
+                    "search": result.search}
         if solved:
             row["plan_length"] = len(result.plan)
         if result.error:

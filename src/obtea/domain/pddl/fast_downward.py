@@ -32,6 +32,9 @@ from .writer import PddlNames, write_pddl
 log = logging.getLogger(__name__)
 
 SEARCH = "astar(lmcut())"  # what up-fast-downward's fast-downward-opt engine runs
+# Optimal too, for the tasks LM-cut refuses (conditional effects, axioms): blind A*.
+FALLBACK_SEARCH = "astar(blind())"
+_UNSUPPORTED = 34  # SEARCH_UNSUPPORTED: the heuristic does not support a feature of the task
 _UNSOLVABLE = {10, 11}  # Fast Downward's TRANSLATE_UNSOLVABLE, SEARCH_UNSOLVABLE
 _OUT_OF_MEMORY = {20, 22}  # TRANSLATE_OUT_OF_MEMORY, SEARCH_OUT_OF_MEMORY
 _OUT_OF_TIME = {21, 23, 24}  # TRANSLATE_OUT_OF_TIME, SEARCH_OUT_OF_TIME, SEARCH_OUT_OF_MEMORY_AND_TIME
@@ -47,6 +50,7 @@ class FastDownwardResult:
     cost: float | None
     plan: list[str]
     error: str | None = None
+    search: str = SEARCH
 
 
 def fast_downward_available() -> bool:
@@ -97,14 +101,27 @@ def _driver_script():
 
 
 def solve_pddl_files(domain_file: str | Path, problem_file: str | Path, *, time_limit: float = 300,
-                     memory_mb: int | None = None) -> FastDownwardResult:
+                     memory_mb: int | None = None, fallback: str | None = FALLBACK_SEARCH) -> FastDownwardResult:
     """Plan optimally on PDDL files as they are, read by Fast Downward's own translator.
 
     ``time_limit`` is Fast Downward's overall CPU-time limit (translation and search) and
     ``memory_mb`` its memory limit; ``status`` is ``SOLVED_OPTIMALLY`` (``plan`` holds the
     IPC steps, ``cost`` the plan file's cost), ``UNSOLVABLE_PROVEN``, ``TIMEOUT``,
-    ``OUT_OF_MEMORY`` or ``ERROR`` (the message in ``plan``'s place is in ``error``).
+    ``OUT_OF_MEMORY`` or ``ERROR`` (the message is in ``error``). When LM-cut does not support
+    the task (conditional effects, axioms), the ``fallback`` search runs instead (with a fresh
+    time limit); ``search`` says which one answered.
     """
+    result = _solve_files(domain_file, problem_file, SEARCH, time_limit, memory_mb)
+    if result.status == "UNSUPPORTED" and fallback:
+        log.info("%s: LM-cut does not support the task; running %s", problem_file, fallback)
+        result = _solve_files(domain_file, problem_file, fallback, time_limit, memory_mb)
+    if result.status == "UNSUPPORTED":
+        result.status = "ERROR"
+    return result
+
+
+def _solve_files(domain_file: str | Path, problem_file: str | Path, search: str, time_limit: float,
+                 memory_mb: int | None) -> FastDownwardResult:
     from ...processes import run_limited
 
     with tempfile.TemporaryDirectory(prefix="obtea-fd-") as folder, \
@@ -114,7 +131,7 @@ def solve_pddl_files(domain_file: str | Path, problem_file: str | Path, *, time_
                    "--overall-time-limit", f"{max(1, int(time_limit))}s"]
         if memory_mb is not None:
             command += ["--overall-memory-limit", f"{int(memory_mb)}M"]
-        command += [str(Path(domain_file).resolve()), str(Path(problem_file).resolve()), "--search", SEARCH]
+        command += [str(Path(domain_file).resolve()), str(Path(problem_file).resolve()), "--search", search]
         done = run_limited(command, time_limit=time_limit + 10, cwd=folder)
         code = done.returncode
         if code == 0 and plan_file.exists():
@@ -122,15 +139,13 @@ def solve_pddl_files(domain_file: str | Path, problem_file: str | Path, *, time_
             cost = _COST_LINE.search(text)
             steps = re.findall(r"^\(.+\)\s*$", text, re.MULTILINE)
             return FastDownwardResult("SOLVED_OPTIMALLY", float(cost.group(1)) if cost else float(len(steps)),
-                                      [s.strip() for s in steps])
-    if code in _UNSOLVABLE:
-        return FastDownwardResult("UNSOLVABLE_PROVEN", None, [])
-    if code in _OUT_OF_TIME or done.timed_out:
-        return FastDownwardResult("TIMEOUT", None, [])
-    if code in _OUT_OF_MEMORY:
-        return FastDownwardResult("OUT_OF_MEMORY", None, [])
+                                      [s.strip() for s in steps], search=search)
+    status = ("UNSOLVABLE_PROVEN" if code in _UNSOLVABLE else "TIMEOUT" if code in _OUT_OF_TIME or done.timed_out
+              else "OUT_OF_MEMORY" if code in _OUT_OF_MEMORY else "UNSUPPORTED" if code == _UNSUPPORTED else None)
+    if status is not None:
+        return FastDownwardResult(status, None, [], search=search)
     tail = (done.stdout + done.stderr).strip().splitlines()[-2:]
-    return FastDownwardResult("ERROR", None, [], error=f"exit code {code}: {' | '.join(tail)}")
+    return FastDownwardResult("ERROR", None, [], error=f"exit code {code}: {' | '.join(tail)}", search=search)
 
 
 def _run_driver(task: Task, names: PddlNames, domain_file: Path, problem_file: Path, folder: Path,

@@ -1,0 +1,8 @@
+(define (problem w-to-z-unit)
+  (:domain travel)
+  (:objects w x y z - city)
+  (:init (at w) (visited w) (airport w) (airport z)
+         (road w x) (road x y) (road y z)
+         (= (distance w x) 4) (= (distance x y) 5) (= (distance y z) 6)
+         (= (total-cost) 0))
+  (:goal (at z)))
