@@ -3,7 +3,7 @@ it runs over.
 
 The time limit is on CPU time (``RLIMIT_CPU``, inherited by every process the command starts),
 so a busy machine does not count against the command; a wall-clock deadline of
-``wall_factor`` times the limit (plus a few seconds) catches a command that sleeps or waits.
+``wall_factor`` times the limit plus ``grace`` seconds catches a command that sleeps or waits.
 The memory limit is on the address space (``RLIMIT_AS``). The command runs in its own process
 group, which is killed as a whole at the deadline. Linux and other POSIX systems only.
 """
@@ -40,7 +40,7 @@ class LimitedRun:
 
 
 def run_limited(command: Sequence[str], *, time_limit: float | None, memory_mb: int | None = None,
-                wall_factor: float = 3.0, cwd: str | None = None,
+                wall_factor: float = 3.0, grace: float = 5.0, cwd: str | None = None,
                 env: dict[str, str] | None = None) -> LimitedRun:
     """Run ``command`` to its end or its limit; never raises for the command's own failure."""
 
@@ -52,7 +52,7 @@ def run_limited(command: Sequence[str], *, time_limit: float | None, memory_mb: 
             size = int(memory_mb) * 1024 * 1024
             resource.setrlimit(resource.RLIMIT_AS, (size, size))
 
-    deadline = None if time_limit is None else time.monotonic() + wall_factor * time_limit + 5
+    deadline = None if time_limit is None else time.monotonic() + wall_factor * time_limit + grace
     with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
         started = time.monotonic()
         process = subprocess.Popen(list(command), stdout=out, stderr=err, stdin=subprocess.DEVNULL,

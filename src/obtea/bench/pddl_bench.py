@@ -30,6 +30,9 @@ Row = dict[str, Any]
 SOLVERS = ("obtea", "fd")
 DEFAULT_TIME_LIMIT = 60.0
 DEFAULT_MEMORY_MB = 4096
+# The limit is on CPU time; the wall-clock deadline only catches a worker that hangs, and is
+# generous because a shared machine gives a worker a fraction of a core.
+WALL_FACTOR = 10.0
 
 
 @dataclass(frozen=True)
@@ -60,7 +63,7 @@ class PddlJob:
 
     def _run_obtea(self) -> Row:
         command = [sys.executable, "-m", "obtea.bench.pddl_worker", self.domain, self.problem]
-        done = run_limited(command, time_limit=self.time_limit, memory_mb=self.memory_mb)
+        done = run_limited(command, time_limit=self.time_limit, memory_mb=self.memory_mb, wall_factor=WALL_FACTOR)
         events = {}
         for line in done.stdout.splitlines():
             try:

@@ -132,7 +132,7 @@ def _solve_files(domain_file: str | Path, problem_file: str | Path, search: str,
         if memory_mb is not None:
             command += ["--overall-memory-limit", f"{int(memory_mb)}M"]
         command += [str(Path(domain_file).resolve()), str(Path(problem_file).resolve()), "--search", search]
-        done = run_limited(command, time_limit=time_limit + 10, cwd=folder)
+        done = run_limited(command, time_limit=time_limit + 10, cwd=folder, wall_factor=10)
         code = done.returncode
         if code == 0 and plan_file.exists():
             text = plan_file.read_text()
