@@ -30,6 +30,7 @@ Row = dict[str, Any]
 SOLVERS = ("obtea", "fd")
 DEFAULT_TIME_LIMIT = 60.0
 DEFAULT_MEMORY_MB = 4096
+DEFAULT_MAX_CONDITIONS = 2_000_000  # conditions one sub-goal's search may store (about 1 KB each)
 # The limit is on CPU time; the wall-clock deadline only catches a worker that hangs, and is
 # generous because a shared machine gives a worker a fraction of a core.
 WALL_FACTOR = 10.0
@@ -44,6 +45,7 @@ class PddlJob:
     problem: str
     time_limit: float = DEFAULT_TIME_LIMIT
     memory_mb: int | None = DEFAULT_MEMORY_MB
+    max_conditions: int = DEFAULT_MAX_CONDITIONS
 
     @property
     def key(self) -> tuple:
@@ -62,7 +64,8 @@ class PddlJob:
         return [row]
 
     def _run_obtea(self) -> Row:
-        command = [sys.executable, "-m", "obtea.bench.pddl_worker", self.domain, self.problem]
+        command = [sys.executable, "-m", "obtea.bench.pddl_worker", self.domain, self.problem,
+                   str(self.max_conditions)]
         done = run_limited(command, time_limit=self.time_limit, memory_mb=self.memory_mb, wall_factor=WALL_FACTOR)
         events = {}
         for line in done.stdout.splitlines():
@@ -127,12 +130,12 @@ class PddlJob:
 
 
 def pddl_jobs(pairs: Sequence[PddlPair], solvers: Sequence[str], time_limit: float,
-              memory_mb: int | None) -> Iterator[PddlJob]:
+              memory_mb: int | None, max_conditions: int = DEFAULT_MAX_CONDITIONS) -> Iterator[PddlJob]:
     """The jobs of every pair and solver, problem by problem."""
     for pair in pairs:
         for solver in solvers:
             yield PddlJob(solver, None if pair.domain is None else str(pair.domain), str(pair.problem),
-                          time_limit, memory_mb)
+                          time_limit, memory_mb, max_conditions)
 
 
 def merge(rows: Iterable[Row]) -> list[Row]:

@@ -1,8 +1,10 @@
 """The process that reads, grounds and plans one PDDL problem for ``obtea bench pddl``.
 
-``python -m obtea.bench.pddl_worker DOMAIN PROBLEM`` prints one JSON object per stage it
-finishes, so that the parent knows how far a problem got when it kills the worker at its
-limit:
+``python -m obtea.bench.pddl_worker DOMAIN PROBLEM [MAX_CONDITIONS]`` prints one JSON object
+per stage it finishes, so that the parent knows how far a problem got when it kills the worker
+at its limit (time is limited from outside, on CPU time; ``MAX_CONDITIONS`` bounds each
+sub-goal's search from inside, :mod:`obtea.planning.limits`, so that it stops with a message
+before the memory limit kills it):
 
 * ``{"stage": "grounded", "atoms": ..., "actions": ..., "ground_seconds": ...}``
 * ``{"stage": "planned", "cost": ..., "plan": ["(pick ball1 rooma left)", ...], "expanded": ...,
@@ -23,13 +25,14 @@ def _emit(event: dict[str, Any]) -> None:
     sys.stdout.flush()
 
 
-def solve(domain_file: str, problem_file: str) -> int:
+def solve(domain_file: str, problem_file: str, max_conditions: int | None = None) -> int:
     """Run the stages, emitting their events; the exit code is 0 when a plan was found."""
     from ..bt import tree_size
     from ..domain import ground, load_domain
     from ..domain.pddl.plan_file import ipc_step
     from ..errors import ObteaError, UnreachableGoalError
     from ..planning import plan
+    from ..planning.limits import SearchLimits
 
     started = time.perf_counter()
     try:
@@ -44,7 +47,7 @@ def solve(domain_file: str, problem_file: str) -> int:
     _emit({"stage": "grounded", "atoms": len(task.atoms), "actions": len(task.actions),
            "ground_seconds": time.perf_counter() - started})
     try:
-        result = plan(task)
+        result = plan(task, limits=SearchLimits(None, max_conditions))
     except UnreachableGoalError as err:
         _emit({"stage": "error", "during": "planning", "error": str(err).splitlines()[0], "unreachable": True})
         return 2
@@ -62,10 +65,10 @@ def solve(domain_file: str, problem_file: str) -> int:
 
 def main(argv: list[str] | None = None) -> int:
     args = sys.argv[1:] if argv is None else argv
-    if len(args) != 2:
-        sys.stderr.write("usage: python -m obtea.bench.pddl_worker DOMAIN PROBLEM\n")
+    if len(args) not in (2, 3) or (len(args) == 3 and not args[2].isdigit()):
+        sys.stderr.write("usage: python -m obtea.bench.pddl_worker DOMAIN PROBLEM [MAX_CONDITIONS]\n")
         return 64
-    return solve(args[0], args[1])
+    return solve(args[0], args[1], int(args[2]) or None if len(args) == 3 else None)
 
 
 if __name__ == "__main__":

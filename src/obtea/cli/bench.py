@@ -295,7 +295,7 @@ def _handle_pddl(args: argparse.Namespace) -> int:
     solvers = (["obtea"] if not args.check_only else []) + ([args.check] if args.check else [])
     seconds = args.time_limit or None
     memory = None if args.memory_limit is None else int(args.memory_limit)
-    jobs = pddl_bench.pddl_jobs(pairs, solvers, seconds, memory)
+    jobs = pddl_bench.pddl_jobs(pairs, solvers, seconds, memory, args.max_conditions or None)
     # the limits apply to each problem's own process, not to this one
     rows = run_jobs(jobs, workers=args.jobs, results=args.results, progress=not args.no_progress,
                     description="pddl", total=len(pairs) * len(solvers), executor=args.executor,
