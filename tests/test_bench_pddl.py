@@ -145,6 +145,15 @@ def test_dask_executor_gives_the_local_rows_and_resumes_with_the_same_file(capsy
     assert len(results.read_text().splitlines()) == 2
 
 
+def test_search_limit_inside_the_worker_stops_a_problem(capsys) -> None:
+    code, out, _ = run(capsys, "bench", "pddl", str(GRIPPER / "prob02.pddl"), "--max-conditions", "50",
+                       "--memory-limit", "2000", "--no-progress", "--json")
+    assert code == 0
+    row = json.loads(out)["rows"][0]
+    assert row["parsed"] and not row["solved"] and row["memory_mb"] == 2000
+    assert row["error"].startswith("planning stopped:") and "more than the limit of 50" in row["error"]
+
+
 def test_bench_option_errors(capsys) -> None:
     code, _, err = run(capsys, "bench", "pddl", str(GRIPPER), "--check-only")
     assert code == 1 and err == "error: --check-only needs --check fd\n"

@@ -29,8 +29,6 @@ log = logging.getLogger(__name__)
 Row = dict[str, Any]
 SOLVERS = ("obtea", "fd")
 DEFAULT_TIME_LIMIT = 60.0
-DEFAULT_MEMORY_MB = 4096
-DEFAULT_MAX_CONDITIONS = 2_000_000  # conditions one sub-goal's search may store (about 1 KB each)
 # The limit is on CPU time; the wall-clock deadline only catches a worker that hangs, and is
 # generous because a shared machine gives a worker a fraction of a core.
 WALL_FACTOR = 10.0
@@ -43,9 +41,9 @@ class PddlJob:
     solver: str
     domain: str | None
     problem: str
-    time_limit: float = DEFAULT_TIME_LIMIT
-    memory_mb: int | None = DEFAULT_MEMORY_MB
-    max_conditions: int = DEFAULT_MAX_CONDITIONS
+    time_limit: float | None = DEFAULT_TIME_LIMIT
+    memory_mb: int | None = None
+    max_conditions: int | None = None
 
     @property
     def key(self) -> tuple:
@@ -65,7 +63,7 @@ class PddlJob:
 
     def _run_obtea(self) -> Row:
         command = [sys.executable, "-m", "obtea.bench.pddl_worker", self.domain, self.problem,
-                   str(self.max_conditions)]
+                   str(self.max_conditions or 0)]
         done = run_limited(command, time_limit=self.time_limit, memory_mb=self.memory_mb, wall_factor=WALL_FACTOR)
         events = {}
         for line in done.stdout.splitlines():
@@ -89,7 +87,7 @@ class PddlJob:
             row["error"] = failed["error"]
             row["unreachable"] = failed["unreachable"]
         elif done.timed_out:
-            row["error"] = f"time limit ({self.time_limit:g} s)"
+            row["error"] = f"time limit ({self.time_limit or 0:g} s)"
         elif done.returncode < 0:
             row["error"] = f"killed by signal {-done.returncode}"
         else:
@@ -124,14 +122,14 @@ class PddlJob:
         if result.error:
             row["error"] = result.error
         elif not solved:
-            row["error"] = {"TIMEOUT": f"time limit ({self.time_limit:g} s)", "OUT_OF_MEMORY": "memory limit",
+            row["error"] = {"TIMEOUT": f"time limit ({self.time_limit or 0:g} s)", "OUT_OF_MEMORY": "memory limit",
                             "UNSOLVABLE_PROVEN": "unsolvable"}.get(result.status, result.status)
         return row
 
 
-def pddl_jobs(pairs: Sequence[PddlPair], solvers: Sequence[str], time_limit: float,
-              memory_mb: int | None, max_conditions: int = DEFAULT_MAX_CONDITIONS) -> Iterator[PddlJob]:
-    """The jobs of every pair and solver, problem by problem."""
+def pddl_jobs(pairs: Sequence[PddlPair], solvers: Sequence[str], time_limit: float | None,
+              memory_mb: int | None, max_conditions: int | None = None) -> Iterator[PddlJob]:
+    """The jobs of every pair and solver, problem by problem (``None``: no such limit)."""
     for pair in pairs:
         for solver in solvers:
             yield PddlJob(solver, None if pair.domain is None else str(pair.domain), str(pair.problem),

@@ -100,7 +100,7 @@ def _driver_script():
         raise BackendError("Fast Downward cross-checks need the up-fast-downward package") from None
 
 
-def solve_pddl_files(domain_file: str | Path, problem_file: str | Path, *, time_limit: float = 300,
+def solve_pddl_files(domain_file: str | Path, problem_file: str | Path, *, time_limit: float | None = 300,
                      memory_mb: int | None = None, fallback: str | None = FALLBACK_SEARCH) -> FastDownwardResult:
     """Plan optimally on PDDL files as they are, read by Fast Downward's own translator.
 
@@ -120,19 +120,21 @@ def solve_pddl_files(domain_file: str | Path, problem_file: str | Path, *, time_
     return result
 
 
-def _solve_files(domain_file: str | Path, problem_file: str | Path, search: str, time_limit: float,
+def _solve_files(domain_file: str | Path, problem_file: str | Path, search: str, time_limit: float | None,
                  memory_mb: int | None) -> FastDownwardResult:
     from ...processes import run_limited
 
     with tempfile.TemporaryDirectory(prefix="obtea-fd-") as folder, \
             importlib.resources.as_file(_driver_script()) as script:
         plan_file = Path(folder, "plan")
-        command = [sys.executable, str(script), "--plan-file", str(plan_file),
-                   "--overall-time-limit", f"{max(1, int(time_limit))}s"]
+        command = [sys.executable, str(script), "--plan-file", str(plan_file)]
+        if time_limit is not None:
+            command += ["--overall-time-limit", f"{max(1, int(time_limit))}s"]
         if memory_mb is not None:
             command += ["--overall-memory-limit", f"{int(memory_mb)}M"]
         command += [str(Path(domain_file).resolve()), str(Path(problem_file).resolve()), "--search", search]
-        done = run_limited(command, time_limit=time_limit + 10, cwd=folder, wall_factor=10)
+        done = run_limited(command, time_limit=None if time_limit is None else time_limit + 10, cwd=folder,
+                           wall_factor=10)
         code = done.returncode
         if code == 0 and plan_file.exists():
             text = plan_file.read_text()
