@@ -45,12 +45,18 @@ _CONNECTIVES = {
     ("and",): AND, ("also",): AND, ("plus",): AND, ("then",): AND, ("but",): AND,
     ("as", "well", "as"): AND, ("along", "with"): AND, ("after", "that"): AND,
     ("afterwards",): AND, ("afterward",): AND, ("while",): AND, ("additionally",): AND,
+    ("though",): AND, ("although",): AND, ("however",): AND, ("yet",): AND, ("and", "then"): AND,
+    ("or", "else"): OR, ("or", "perhaps"): OR, ("or", "maybe"): OR, ("or", "instead"): OR,
     ("or",): OR, ("otherwise",): OR, ("alternatively",): OR, ("else",): OR, ("nor",): NOR,
     (",",): COMMA, (":",): COMMA,
 }
 _NEGATING_CONNECTIVES = {("without",), ("instead", "of"), ("rather", "than")}
 _NEGATORS = {"not", "never", "no", "avoid", "refrain", "stop", "nothing", "neither", "nor", "prevent"}
 _CANCEL_NEGATION = {"forget", "fail", "hesitate"}  # "don't forget to ..." asks for it
+#: "no matter what", "no problem": a "no" that negates nothing.
+_NOT_NEGATING_AFTER_NO = {"matter", "problem", "worries", "worry", "rush", "hurry", "doubt", "longer"}
+#: Words that stand for something named earlier ("put it down", "whip one up").
+_ANAPHORS = {"it", "them", "one", "those", "these", "both"}
 #: Words that wrap a request without changing it ("make sure", "please"): never phrase words.
 _WRAPPERS = {("make", "sure"), ("make", "certain"), ("see", "to")}
 _DETERMINERS = {"a", "an", "some", "the", "my", "any", "this", "that", "our", "your", "more"}
@@ -67,7 +73,7 @@ _COMMON = {
 }
 #: Words too common to make a phrase match on their own, unless every slot is bound.
 _WEAK_WORDS = {"is", "are", "be", "to", "at", "on", "for", "in", "of", "from", "with", "by", "off",
-               "over", "stays", "stay", "away", "up", "down", "the", "it", "there"}
+               "over", "stays", "stay", "away", "up", "down", "the", "it", "there", "out", "into", "onto"}
 MAX_GAP = 3  # tokens a phrase may skip between two of its elements
 MAX_CANDIDATES = 12
 
@@ -113,6 +119,7 @@ class _Unit:
     predicate: str | None = None
     negative: bool = False
     context: str | None = None  # "I am at table 3": a place, not a request
+    strong: bool = False  # joined by ", and" / ", or" / "otherwise": whole requests
 
 
 @dataclass
@@ -163,6 +170,9 @@ class _Analysis:
             name: [set(domain.objects_of_type(t)) for t in goal_parameter_types(domain, name)]
             for name in goal_predicates(domain)
         }
+        # where things can be: the last parameter of a relation ("On(item, place)")
+        relations = [d for d in self.param_domains.values() if len(d) >= 2]
+        self.places = set().union(*(d[-1] - d[0] for d in relations)) if relations else set()
 
     # -- driver ------------------------------------------------------------------------------
     def run(self) -> Reading:
@@ -170,24 +180,27 @@ class _Analysis:
         for mention in self.mentions:
             for obj in mention.objects if mention.exact or len(mention.objects) == 1 else ():
                 reading.mentioned.setdefault(obj, self.anchor(mention.first, mention.last))
-        units = self.units()
-        for unit in units:
-            self.read_unit(unit)
+        units: list[_Unit] = []
+        for unit in self.units():
+            units += self.read_unit(unit)
         context = next((u.context for u in units if u.context), None)
         units = [u for u in units if u.context is None]
         units = self.lend_triggers(units)
         self.inherit(units)
         self.share_arguments(units, context)
+        self.repair(units)
         units = [u for u in units if u.predicate is not None]
         requests = [u for u in units if not self.is_hint(u)]
         if requests:  # "It's so hot. Turn on the AC": the complaint explains the request
             units = requests
         self.report_ungrounded(units)
+        self.report_unused(units)
         alternatives = [self.unit_formulas(u) for u in units]
-        alternatives = [a for a in alternatives if a]
-        if not alternatives:
+        kept = [(u, a) for u, a in zip(units, alternatives) if a]
+        if not kept:
             return reading
-        for choice in itertools.islice(itertools.product(*alternatives), MAX_CANDIDATES):
+        units = [u for u, _ in kept]
+        for choice in itertools.islice(itertools.product(*(a for _, a in kept)), MAX_CANDIDATES):
             formula = self.combine(units, list(choice))
             if formula is not None and all(not _same(formula, c) for c in reading.candidates):
                 reading.candidates.append(formula)
@@ -195,6 +208,10 @@ class _Analysis:
 
     def anchor(self, first: int, last: int) -> Anchor:
         return Anchor(self.tokens[first].start, self.tokens[last].end, span_text(self.text, self.tokens, first, last))
+
+    def raw(self, index: int) -> str:
+        token = self.tokens[index]
+        return self.text[token.start : token.end].lower()
 
     # -- segmentation --------------------------------------------------------------------------
     def _wrapped(self) -> set[int]:
@@ -211,17 +228,17 @@ class _Analysis:
         """Cut the tokens into units at connectives and sentence ends."""
         tokens = self.tokens
         units: list[_Unit] = []
-        start, join, marker, negate, sentence = 0, None, None, False, 0
-        i = 0
+        state = {"start": 0, "join": None, "marker": None, "negate": False, "strong": False, "comma": False}
+        sentence = 0
 
         def close(end: int) -> None:
-            nonlocal join, marker, negate
-            if end >= start:
-                units.append(_Unit(start, end, join, marker, negate, sentence))
-                join, marker, negate = None, None, False
-            elif join is None and units:  # nothing between two connectives: keep the stronger
-                pass
+            if end >= state["start"]:
+                unit = _Unit(state["start"], end, state["join"], state["marker"], state["negate"], sentence)
+                unit.strong = state["strong"]
+                units.append(unit)
+                state.update(join=None, marker=None, negate=False, strong=False)
 
+        i = 0
         while i < len(tokens):
             word = tokens[i].text
             if i in self.in_mention:
@@ -229,24 +246,28 @@ class _Analysis:
                 continue
             if word in SENTENCE_END:
                 close(i - 1)
-                start, join, marker, negate = i + 1, None, None, False
+                state.update(start=i + 1, join=None, marker=None, negate=False, strong=False, comma=False)
                 sentence += 1
                 i += 1
                 continue
             matched = self._connective_at(i)
-            if matched is not None:
-                length, kind = matched
-                close(i - 1)
-                start = i + length
-                if kind in ("either", "neither"):
-                    marker = kind
-                elif kind == "negate":
-                    join, negate = _merge_join(join, AND), True
-                else:
-                    join = _merge_join(join, kind)
-                i += length
+            if matched is None:
+                state["comma"] = False
+                i += 1
                 continue
-            i += 1
+            length, kind = matched
+            close(i - 1)
+            state["start"] = i + length
+            if kind in ("either", "neither"):
+                state["marker"] = kind
+            elif kind == "negate":
+                state["join"], state["negate"] = _merge_join(state["join"], AND), True
+            else:
+                if kind != COMMA and (state["comma"] or kind == OR and tokens[i].text != "or"):
+                    state["strong"] = True  # ", or", ", and", "otherwise": joins whole requests
+                state["join"] = _merge_join(state["join"], kind)
+            state["comma"] = kind == COMMA
+            i += length
         close(len(tokens) - 1)
         return self._resolve_commas(units)
 
@@ -274,64 +295,112 @@ class _Analysis:
         return units
 
     # -- one unit ------------------------------------------------------------------------------
-    def read_unit(self, unit: _Unit) -> None:
+    def read_unit(self, unit: _Unit) -> list[_Unit]:
+        """Phrase, polarity and arguments of ``unit``; a second request in the same words
+        ("go to the exit with empty hands") comes back as a further unit."""
         unit.mentions = [m for m in self.mentions if unit.first <= m.first and m.last <= unit.last]
         words = [t.text for t in self.tokens[unit.first : unit.last + 1]]
+        best = self.best_phrase(unit, set(), set())
+        if best is not None:
+            unit.phrase, unit.bound, unit.cue = best
+        if self._speaker_place(unit, words):
+            return [unit]
+        negators = self._negators(unit)
+        unit.negated = bool(negators)
+        if unit.phrase is not None and unit.phrase.complaint and unit.phrase.text.startswith("too"):
+            unit.negated = False  # "not too cold" asks what "too cold" asks
+        unit.negated ^= unit.negated_by_connective
+        self.reading.negations += [self.anchor(i, i) for i in negators]
+        if unit.phrase is None:
+            return [unit]
+        self._adopt(unit, unit.phrase, unit.negated)
+        if unit.phrase.negative:
+            self.reading.negations.append(self.anchor(min(unit.cue), max(unit.cue)))
+        extra = self.second_request(unit)
+        return [unit] if extra is None else [unit, extra]
+
+    def _adopt(self, unit: _Unit, phrase: Phrase, negated: bool) -> None:
+        unit.phrase, unit.predicate, unit.negated = phrase, phrase.predicate, negated
+        unit.negative = phrase.negative ^ negated
+        self.reading.cued.add(phrase.predicate)
+        unit.values = {}
+        self.fill(unit)
+
+    def best_phrase(self, unit: _Unit, used: set, cue_taken: set) -> tuple[Phrase, dict, set] | None:
+        """The phrase that reads ``unit`` best: one that can fill its predicate, with the most
+        words matched, then the most arguments bound (the domain's own phrases before derived ones)."""
         best: tuple | None = None
+        real = [m for m in self.real_mentions(unit) if m not in used]
         for phrase in self.phrases:
-            found = self.match(phrase, unit)
+            found = self.match(phrase, unit, used, cue_taken)
             if found is None:
                 continue
             bound, cue = found
-            complete = self.fillable(phrase, unit, bound)
-            score = (complete, len(cue), len(bound), not phrase.derived)
+            domains = self.param_domains[phrase.predicate]
+            fits = not real or any(o in allowed for m in real for allowed in domains for o in m.objects)
+            complete = self.fillable(phrase, unit, bound, used)
+            score = (fits, complete, len(cue), len(bound), not phrase.derived)
             if best is None or score > best[0]:
                 best = (score, phrase, bound, cue)
-        if best is not None:
-            _, unit.phrase, unit.bound, unit.cue = best
-            self.reading.cued.add(unit.phrase.predicate)
-        if best is None or unit.phrase.predicate in self._location_predicates():
-            if self._speaker_place(unit, words):
-                return
-        negators = [i for i in range(unit.first, unit.last + 1)
-                    if self.tokens[i].text in _NEGATORS and i not in self.in_mention]
-        cancelled = any(t.text in _CANCEL_NEGATION for t in self.tokens[unit.first : unit.last + 1])
-        unit.negated = bool(negators) and not cancelled
-        if unit.phrase is not None and unit.phrase.complaint:
-            unit.negated = False
-        unit.negated ^= unit.negated_by_connective
-        self.reading.negations += [self.anchor(i, i) for i in negators if not cancelled]
-        if unit.phrase is not None and unit.phrase.negative:
-            self.reading.negations.append(self.anchor(min(unit.cue), max(unit.cue)))
-        if unit.phrase is not None:
-            unit.predicate = unit.phrase.predicate
-            unit.negative = unit.phrase.negative ^ unit.negated
-            self.fill(unit)
+        if best is None or not best[0][0]:
+            return None  # "get the floor": no phrase of the unit takes what it names
+        return best[1], best[2], best[3]
 
-    def _location_predicates(self) -> set[str]:
-        return {"On"} | {p for p in self.param_domains if len(self.param_domains[p]) == 2}
+    def second_request(self, unit: _Unit) -> _Unit | None:
+        """A further phrase in the unit over mentions the first left unused."""
+        used = {v.mention for v in unit.values.values() if v.mention is not None}
+        spare = [m for m in self.real_mentions(unit) if m not in used]
+        found = self.best_phrase(unit, used, unit.cue)
+        if found is None:
+            return None
+        phrase, bound, cue = found
+        if not (set(bound.values()) & set(spare)) and len(cue) < 2:
+            return None
+        extra = _Unit(unit.first, unit.last, AND, None, False, unit.sentence)
+        extra.mentions = [m for m in unit.mentions if m not in used]
+        extra.bound, extra.cue = bound, cue
+        self._adopt(extra, phrase, unit.negated)
+        if not self._complete(extra):
+            return None
+        if phrase.negative:
+            self.reading.negations.append(self.anchor(min(cue), max(cue)))
+        return extra
+
+    def _negators(self, unit: _Unit) -> list[int]:
+        """Positions of the unit's negating words, unless they cancel ("don't forget")."""
+        found = []
+        for i in range(unit.first, unit.last + 1):
+            word = self.tokens[i].text
+            if word not in _NEGATORS or i in self.in_mention:
+                continue
+            following = self.tokens[i + 1].text if i + 1 < len(self.tokens) else ""
+            if word == "no" and following in _NOT_NEGATING_AFTER_NO:
+                continue
+            found.append(i)
+        if any(t.text in _CANCEL_NEGATION for t in self.tokens[unit.first : unit.last + 1]):
+            return []
+        return found
 
     def _speaker_place(self, unit: _Unit, words: list[str]) -> bool:
         """"I am at table 3", "we're by the window table 6": remember the place."""
+        if unit.phrase is not None and len(self.param_domains[unit.phrase.predicate]) < 2:
+            return False
         for start in range(min(len(words), 3)):
             for pattern in _SPEAKER:
                 if tuple(words[start : start + len(pattern)]) == pattern:
                     places = [m for m in unit.mentions if m.exact and len(m.objects) == 1]
-                    if places and not any(self._is_item(m.objects[0]) for m in places):
+                    if places and all(m.objects[0] in self.places for m in places):
                         unit.context = places[-1].objects[0]
                         return True
         return False
 
-    def _is_item(self, obj: str) -> bool:
-        on = self.param_domains.get("On")
-        return bool(on) and obj in on[0] and obj not in on[-1]
-
-    def match(self, phrase: Phrase, unit: _Unit) -> tuple[dict[int, Mention], set[int]] | None:
+    def match(self, phrase: Phrase, unit: _Unit, used: set = frozenset(), cue_taken: set = frozenset()
+              ) -> tuple[dict[int, Mention], set[int]] | None:
         """Match ``phrase`` inside ``unit``: its words in order (gaps of at most
         :data:`MAX_GAP` tokens), slots bound to well-typed mentions where there are some. A
         word before a later slot may be missing with its slot ("bring {item} to {place}"
         matches "bring a coffee"), to be filled from the unit's neighbours."""
-        starts = {m.first: m for m in unit.mentions}
+        starts = {m.first: m for m in unit.mentions if m not in used}
         domains = self.param_domains[phrase.predicate]
         elements = phrase.elements
         best: tuple | None = None
@@ -351,7 +420,7 @@ class _Analysis:
                     step(index + 2, pos, False, bound, cue)  # "bring {item} [to {place}]"
                 for j in range(pos, limit + 1):
                     token = self.tokens[j]
-                    if j in self.in_mention or j in self.wrapped:
+                    if j in self.in_mention or j in self.wrapped or j in cue_taken:
                         continue
                     if token.form in element.stems or token.text in element.stems:
                         step(index + 1, j + 1, False, bound, cue | {j})
@@ -378,18 +447,17 @@ class _Analysis:
             return None  # "the chips are tasty" is no "{item} are on {place}"
         return bound, cue
 
-    def fillable(self, phrase: Phrase, unit: _Unit, bound: dict[int, Mention]) -> bool:
+    def fillable(self, phrase: Phrase, unit: _Unit, bound: dict[int, Mention], used: set = frozenset()) -> bool:
         """Can every parameter of the phrase's predicate be filled within the unit?"""
         domains = self.param_domains[phrase.predicate]
-        used = set(bound.values())
+        taken = set(bound.values()) | set(used)
         for index, allowed in enumerate(domains):
             if index in bound:
                 continue
-            mention = next((m for m in unit.mentions if m not in used and any(o in allowed for o in m.objects)), None)
+            mention = next((m for m in unit.mentions if m not in taken and any(o in allowed for o in m.objects)), None)
             if mention is not None:
-                used.add(mention)
-                continue
-            if self._default(phrase, index) is None:
+                taken.add(mention)
+            elif self._default(phrase, index) is None and self.antecedent(unit, allowed) is None:
                 return False
         return True
 
@@ -404,8 +472,18 @@ class _Analysis:
                 return _Value(tuple(allowed))
         return None
 
+    def antecedent(self, unit: _Unit, allowed: set[str]) -> Mention | None:
+        """What "it", "them" or "one" of the unit stands for: the last earlier mention that fits."""
+        pronoun = any(self.raw(i) in _ANAPHORS for i in range(unit.first, unit.last + 1) if i not in self.in_mention)
+        if not pronoun:
+            return None
+        earlier = [m for m in self.mentions if m.last < unit.first and m.exact
+                   and self.tokens[m.first].text not in _PRONOUNS and any(o in allowed for o in m.objects)]
+        return earlier[-1] if earlier else None
+
     def fill(self, unit: _Unit) -> None:
-        """Parameters from the bound slots, then from the unit's other mentions by type."""
+        """Parameters from the bound slots, then from the unit's other mentions by type, then
+        from the phrase's defaults or what a pronoun stands for."""
         domains = self.param_domains[unit.predicate]
         for index, mention in list(unit.bound.items()):
             if self.tokens[mention.first].text in _PRONOUNS:  # "join me at the bar": the bar
@@ -424,16 +502,13 @@ class _Analysis:
             if candidates:
                 used.add(candidates[0])
                 unit.values[index] = self.value(candidates[0], allowed)
-            else:
-                default = self._default(unit.phrase, index)
-                if default is not None:
-                    unit.values[index] = default
-        for mention in unit.mentions:
-            if mention not in used and mention.exact and self.tokens[mention.first].text not in _PRONOUNS:
-                names = ", ".join(mention.objects)
-                self.reading.warnings.append(
-                    f"'{span_text(self.text, self.tokens, mention.first, mention.last)}' ({names}) is "
-                    "mentioned but not part of the goal")
+                continue
+            default = self._default(unit.phrase, index)
+            earlier = self.antecedent(unit, allowed)
+            if earlier is not None and (default is None or len(allowed) > 1):
+                unit.values[index] = _Value(self.value(earlier, allowed).objects, "and", None)
+            elif default is not None:
+                unit.values[index] = default
 
     def value(self, mention: Mention, allowed: set[str]) -> _Value:
         objects = tuple(o for o in mention.objects if o in allowed)
@@ -455,46 +530,29 @@ class _Analysis:
                 continue
             following = units[index + 1] if index + 1 < len(units) else None
             if unit.phrase is not None and following is not None and following.phrase is None \
-                    and self.real_mentions(following):
-                following.phrase, following.negated = unit.phrase, following.negated or unit.negated
-                following.predicate = unit.predicate
-                following.negative = unit.phrase.negative ^ following.negated
+                    and self.real_mentions(following) and self._fits(following, unit.predicate):
                 following.cue = set(unit.cue)
-                self.fill(following)
+                self._adopt(following, unit.phrase, following.negated or unit.negated)
             if following is not None:  # keep the connective and group marker of the dropped unit
                 following.join = following.join if unit.join is None else _merge_join(unit.join, following.join)
                 following.marker = following.marker or unit.marker
+                following.strong = following.strong or unit.strong
         return kept
 
     def is_hint(self, unit: _Unit) -> bool:
-        """A unit that names no object and takes every argument from its phrase's defaults
-        ("it is too dark"): a request only when nothing else in the instruction is one."""
-        return not self.real_mentions(unit) and all(v.mention is None for v in unit.values.values())
+        """A complaint that names nothing ("it is too dark"): a request only when nothing
+        else in the instruction is one."""
+        return (unit.phrase is not None and unit.phrase.complaint and not unit.negated
+                and not self.real_mentions(unit) and all(v.mention is None for v in unit.values.values()))
 
     def real_mentions(self, unit: _Unit) -> list[Mention]:
         """The unit's mentions other than pronouns ("me" names the customer)."""
-        return [m for m in unit.mentions if self.tokens[m.first].text not in _PRONOUNS]
+        return [m for m in unit.mentions if self.tokens[m.first].text not in _PRONOUNS and not m.weak]
 
     def _complete(self, unit: _Unit) -> bool:
         if unit.predicate is None:
             return False
         return all(i in unit.values for i in range(len(self.param_domains[unit.predicate])))
-
-    def inherit(self, units: list[_Unit]) -> None:
-        """A unit without a phrase continues the last request before it; with none before,
-        it takes the only predicate its mentions fit."""
-        previous: _Unit | None = None
-        for unit in units:
-            if unit.phrase is None and unit.mentions:
-                if previous is not None and self._fits(unit, previous.predicate):
-                    unit.phrase, unit.predicate, unit.inherited = previous.phrase, previous.predicate, True
-                    unit.negated = previous.negated or unit.negated
-                    unit.negative = previous.phrase.negative ^ unit.negated
-                    self.fill(unit)
-                else:
-                    self.by_types(unit)
-            if unit.phrase is not None:
-                previous = unit
 
     def _fits(self, unit: _Unit, predicate: str | None) -> bool:
         """Does some mention of the unit fit a parameter of ``predicate``?"""
@@ -503,8 +561,41 @@ class _Analysis:
         domains = self.param_domains[predicate]
         return any(o in allowed for m in self.real_mentions(unit) for allowed in domains for o in m.objects)
 
+    def inherit(self, units: list[_Unit]) -> None:
+        """A unit without a phrase continues the request before it ("clean the floor and the
+        chairs"), or else shares the phrase after it ("the chips and the cake to table 2",
+        "neither the tube light nor the hall light should be on"); with neither, it takes the
+        only relation its mentions fit."""
+        previous: _Unit | None = None
+        for index, unit in enumerate(units):
+            if unit.phrase is None and self.real_mentions(unit):
+                later = self._next_phrase(units, index)
+                if previous is not None and self._fits(unit, previous.predicate):
+                    unit.inherited = True
+                    self._adopt(unit, previous.phrase, previous.negated or unit.negated)
+                elif later is not None:
+                    unit.inherited = True
+                    self._adopt(unit, later.phrase, unit.negated or later.negated)
+                    if unit.negated and not later.negated and later.join == OR:
+                        # "I don't want the hall light or the tube light on": neither
+                        later.join = AND
+                        self._adopt(later, later.phrase, True)
+                else:
+                    self.by_types(unit)
+            if unit.phrase is not None:
+                previous = unit
+
+    def _next_phrase(self, units: list[_Unit], index: int) -> _Unit | None:
+        unit = units[index]
+        for other in units[index + 1 :]:
+            if other.sentence != unit.sentence:
+                return None
+            if other.phrase is not None:
+                return other if self._fits(unit, other.predicate) else None
+        return None
+
     def by_types(self, unit: _Unit) -> None:
-        """The one goal predicate whose parameters the unit's mentions fill exactly."""
+        """The one goal relation whose parameters the unit's mentions fill exactly."""
         fits = []
         mentions = self.real_mentions(unit)
         for name, domains in self.param_domains.items():
@@ -515,16 +606,11 @@ class _Analysis:
             if all(any(o in allowed for o in m.objects) for m, allowed in zip(mentions, domains)):
                 fits.append(name)
         if len(fits) != 1:
-            for mention in self.real_mentions(unit):
-                self.reading.warnings.append(
-                    f"'{span_text(self.text, self.tokens, mention.first, mention.last)}' "
-                    f"({', '.join(mention.objects)}) is mentioned but not part of the goal")
             return
-        if len(fits) == 1:
-            unit.predicate = fits[0]
-            unit.negative = unit.negated
-            for index, (mention, allowed) in enumerate(zip(mentions, self.param_domains[fits[0]])):
-                unit.values[index] = self.value(mention, allowed)
+        unit.predicate = fits[0]
+        unit.negative = unit.negated
+        for index, (mention, allowed) in enumerate(zip(mentions, self.param_domains[fits[0]])):
+            unit.values[index] = self.value(mention, allowed)
 
     def share_arguments(self, units: list[_Unit], context: str | None) -> None:
         """Open parameters from the neighbours that ask for the same predicate (the nearest
@@ -540,11 +626,11 @@ class _Analysis:
                     value = _Value((context,))
                 if value is not None:
                     unit.values[param] = value
-                else:
-                    unit.values.pop(param, None)
 
-    def _neighbour_value(self, units: list[_Unit], index: int, param: int) -> _Value | None:
+    def _neighbour_value(self, units: list[_Unit], index: int, param: int,
+                         predicate: str | None = None) -> _Value | None:
         unit = units[index]
+        predicate = predicate or unit.predicate
         after = []
         for other in units[index + 1 :]:
             if other.phrase is not None and not other.inherited and not other.phrase.bare \
@@ -552,13 +638,50 @@ class _Analysis:
                 break
             after.append(other)
         for other in [*after, *reversed(units[:index])]:
-            if other.predicate == unit.predicate and param in other.values:
+            if other.predicate == predicate and param in other.values:
                 return other.values[param]
         return None
 
+    def repair(self, units: list[_Unit]) -> None:
+        """A request left incomplete takes the predicate of a neighbour its mentions complete
+        ("get a coffee and a dessert made": both are to be made)."""
+        for index, unit in enumerate(units):
+            if unit.predicate is None or self._complete(unit):
+                continue
+            neighbours = [u for u in [*units[index + 1 :], *reversed(units[:index])]
+                          if u.sentence == unit.sentence and u.predicate not in (None, unit.predicate)
+                          and u.phrase is not None and self._complete(u)]
+            for other in neighbours:
+                if not self._fits(unit, other.predicate):
+                    continue
+                saved = (unit.phrase, unit.predicate, unit.negated, unit.negative, unit.values, unit.bound)
+                unit.bound = {}
+                self._adopt(unit, other.phrase, unit.negated)
+                for param in range(len(self.param_domains[unit.predicate])):
+                    if param not in unit.values:
+                        value = self._neighbour_value(units, index, param)
+                        if value is not None:
+                            unit.values[param] = value
+                if self._complete(unit):
+                    break
+                unit.phrase, unit.predicate, unit.negated, unit.negative, unit.values, unit.bound = saved
+
+    def report_unused(self, units: list[_Unit]) -> None:
+        """Objects the instruction names that no literal uses."""
+        used = {v.mention for u in units for v in u.values.values() if v.mention is not None}
+        used_objects = {o for u in units for v in u.values.values() for o in v.objects}
+        for mention in self.mentions:
+            if mention in used or not mention.exact or self.tokens[mention.first].text in _PRONOUNS:
+                continue
+            if set(mention.objects) & used_objects:
+                continue
+            self.reading.warnings.append(
+                f"'{span_text(self.text, self.tokens, mention.first, mention.last)}' "
+                f"({', '.join(mention.objects)}) is mentioned but not part of the goal")
+
     def report_ungrounded(self, units: list[_Unit]) -> None:
         """Requests with an open parameter: name the unknown noun and the closest objects."""
-        reported = set()
+        reported: set[str] = set()
         for unknown in self.unknowns:
             self._ungrounded(unknown.phrase, unknown.closest, reported)
         for unit in units:
@@ -609,10 +732,7 @@ class _Analysis:
                 options.append([((o,), "one") for o in value.objects])
             else:
                 options.append([(value.objects, value.mode)])
-        formulas = []
-        for choice in itertools.product(*options):
-            formulas.append(self.literals(unit, choice, anchor))
-        return formulas
+        return [self.literals(unit, choice, anchor) for choice in itertools.product(*options)]
 
     def literals(self, unit: _Unit, choice, anchor: Anchor) -> Formula:
         """The literals of one reading: several objects joined as their mention joins them; a
@@ -634,7 +754,7 @@ class _Analysis:
         return Or(tuple(parts)) if joiner == "or" else And(tuple(parts))
 
     def combine(self, units: list[_Unit], formulas: list[Formula]) -> Formula | None:
-        """Join the unit formulas: groups ("either/neither"), then ``|`` inside ``&`` parts."""
+        """Join the unit formulas, sentence by sentence (sentences are joined by ``&``)."""
         sentences: dict[int, list[tuple[_Unit, Formula]]] = {}
         for unit, formula in zip(units, formulas):
             sentences.setdefault(unit.sentence, []).append((unit, formula))
@@ -642,12 +762,15 @@ class _Analysis:
         return _join(And, [p for p in parts if p is not None])
 
     def _sentence(self, items: list[tuple[_Unit, Formula]]) -> Formula | None:
-        # 1. either/neither groups
-        joined: list[tuple[str | None, Formula]] = []
+        """Either/neither groups first; then strong joins between whole requests (", or else
+        bring ...") split the sentence; inside, ``&`` binds looser than ``|``."""
+        joined: list[tuple[str | None, bool, Formula]] = []
         index = 0
         while index < len(items):
             unit, formula = items[index]
             join = unit.join if joined else None
+            strong = bool(joined) and unit.strong and unit.phrase is not None and not unit.inherited \
+                and not unit.phrase.bare
             if unit.inherited and unit.negated and join == OR:
                 join = AND  # "not on the bar or bar 2": on neither
             if unit.marker in ("either", "neither"):
@@ -657,22 +780,42 @@ class _Analysis:
                     group.append(items[index][1])
                     index += 1
                 if unit.marker == "neither":
-                    joined.append((join, And(tuple(_negate(f) for f in group)) if len(group) > 1 else _negate(group[0])))
+                    value = And(tuple(_negate(f) for f in group)) if len(group) > 1 else _negate(group[0])
                 else:
-                    joined.append((join, _join(Or, group)))
+                    value = _join(Or, group)
+                joined.append((join, strong, value))
                 continue
             if join == NOR:
                 formula, join = _negate(formula), AND
-            joined.append((join, formula))
+            joined.append((join, strong, formula))
             index += 1
-        # 2. "&" binds looser than "|"
-        conjuncts: list[list[Formula]] = []
-        for join, formula in joined:
-            if join == OR and conjuncts:
-                conjuncts[-1].append(formula)
+        segments: list[tuple[str | None, list[tuple[str | None, Formula]]]] = []
+        for join, strong, formula in joined:
+            if strong or not segments:
+                segments.append((join if strong else None, [(join, formula)]))
             else:
-                conjuncts.append([formula])
-        return _join(And, [_join(Or, group) for group in conjuncts])
+                segments[-1][1].append((join, formula))
+        alternatives: list[list[Formula]] = []
+        for join, parts in segments:
+            value = _weak(parts)
+            if join == OR and alternatives:
+                alternatives.append([value])
+            elif alternatives:
+                alternatives[-1].append(value)
+            else:
+                alternatives.append([value])
+        return _join(Or, [_join(And, group) for group in alternatives])
+
+
+def _weak(parts: list[tuple[str | None, Formula]]) -> Formula | None:
+    """Unit formulas joined by plain connectives: ``&`` binds looser than ``|``."""
+    conjuncts: list[list[Formula]] = []
+    for position, (join, formula) in enumerate(parts):
+        if join == OR and position and conjuncts:
+            conjuncts[-1].append(formula)
+        else:
+            conjuncts.append([formula])
+    return _join(And, [_join(Or, group) for group in conjuncts])
 
 
 def _negate(formula: Formula) -> Formula:

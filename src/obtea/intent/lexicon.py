@@ -10,8 +10,10 @@ phrase is a sequence of
   (``{item}``), optionally with default objects used when the instruction names none
   (``{a=TubeLight|HallLight}``: "it is too dark" asks for one of the lights).
 
-A phrase whose first word is ``too`` is a complaint ("too cold") and keeps its polarity under
-a negator ("not too cold" asks for the same thing).
+A phrase of complaint words with default objects ("too dark {a=TubeLight|HallLight}") is a
+*complaint*: the reason for a request, and a request only when the instruction makes no other.
+One that starts with ``too`` keeps its polarity under a negator ("not too cold" asks for what
+"too cold" asks).
 
 Predicates without lexicon entries get phrases derived from names (for PDDL domains): the
 predicate's own words (``is-open`` -> "{0} is open", "open {0}"; ``at`` -> "{0} at {1}") and
@@ -31,6 +33,12 @@ from .text import normal_word, stem
 
 _SLOT = re.compile(r"^\{([^}=]*)(?:=([^}]*))?\}$")
 _NAME_WORDS = re.compile(r"[A-Z]+(?=[A-Z][a-z])|[A-Z]?[a-z]+|[A-Z]+|\d+")
+#: Words of a complaint ("it is too dark", "so hot in here"): a reason for a request, and a
+#: request only when the instruction makes no other.
+_COMPLAINT_WORDS = {stem(w) for w in (
+    "too", "so", "really", "very", "bit", "quite", "rather", "pitch", "hot", "warm", "cold", "chilly",
+    "cool", "dark", "bright", "stuffy", "muggy", "humid", "freezing", "boiling", "roasting", "sunny",
+    "gloomy", "dim", "black", "sweating", "shivering", "glaring", "blinding", "warmer", "colder")}
 #: Everyday alternatives of words in derived phrases ("close" is also said "shut").
 _ALTERNATIVES = {
     "close": "close|shut", "shut": "shut|close", "switch": "switch|turn", "turn": "turn|switch",
@@ -111,8 +119,9 @@ def compile_phrase(text: str, predicate: str, negative: bool, domain: Domain, de
             elements.append(Slot(_slot_index(slot.group(1).strip(), predicate, domain), defaults))
         else:
             elements.append(Word(frozenset(stem(normal_word(w)) for w in piece.lower().split("|") if w)))
-    first = elements[0] if elements else None
-    complaint = isinstance(first, Word) and "too" in first.stems
+    words = [w for e in elements if isinstance(e, Word) for w in e.stems]
+    defaults = any(isinstance(e, Slot) and e.defaults for e in elements)
+    complaint = defaults and bool(words) and all(w in _COMPLAINT_WORDS for w in words)
     return Phrase(predicate, negative, tuple(elements), text, complaint, derived)
 
 

@@ -5,7 +5,8 @@ changes and digits, numbers in any spelling before or after the noun, plurals, m
 long words, the domain's synonyms), but with token spans, so that every literal built from a
 mention can point at the words that ask for it. Lists of numbers after one noun ("tables 1
 and 3") are one mention of several objects, joined by the list's connective. A bare head noun
-("the lights", "the table") is a mention of every object it heads, marked inexact.
+("the lights", "the table") is a mention of every object it heads, and a distinctive modifier
+("the hall") of the few objects it qualifies, both marked inexact.
 
 Names of things the domain does not have (``Domain.related``: "cappuccino" -> closest
 ``Coffee``) are found as :class:`Unknown` spans.
@@ -34,6 +35,7 @@ class Mention:
     joiner: str = "and"
     exact: bool = True
     plural: bool = False
+    weak: bool = False  # a modifier ("the lunch rush" is no lunch box): fills a slot, starts no request
 
 
 @dataclass(frozen=True)
@@ -84,6 +86,9 @@ def find_mentions(tokens: list[Token], domain: Domain) -> list[Mention]:
         length, names = found
         end = start + length
         objects = list(_ordered(names, domain))
+        if len(objects) > 1:  # "mug" names Mug, not also Mugs
+            said = "".join(tokens[positions[k]].text for k in range(start, end))
+            objects = [o for o in objects if o.lower() == said] or objects
         joiner = "and"
         span = words[start:end]
         # "tables 1 and 3": the same phrase with each further number
@@ -102,11 +107,12 @@ def find_mentions(tokens: list[Token], domain: Domain) -> list[Mention]:
     for k, word in enumerate(words):
         if covered[k]:
             continue
-        heads = index.heads.get(word)
-        if heads:
+        heads = index.heads.get(word)  # "the lights"
+        modifiers = None if heads else index.modifiers.get(word)  # "the hall"
+        if heads or modifiers:
             raw = tokens[positions[k]].text
-            mentions.append(Mention(positions[k], positions[k], tuple(_ordered(heads, domain)),
-                                    exact=False, plural=raw != singular(raw)))
+            mentions.append(Mention(positions[k], positions[k], tuple(_ordered(heads or modifiers, domain)),
+                                    exact=False, plural=raw != singular(raw), weak=bool(modifiers)))
     return sorted(mentions, key=lambda m: m.first)
 
 
