@@ -56,7 +56,7 @@ _CANCEL_NEGATION = {"forget", "fail", "hesitate"}  # "don't forget to ..." asks 
 #: "no matter what", "no problem": a "no" that negates nothing.
 _NOT_NEGATING_AFTER_NO = {"matter", "problem", "worries", "worry", "rush", "hurry", "doubt", "longer"}
 #: Words that stand for something named earlier ("put it down", "whip one up").
-_ANAPHORS = {"it", "them", "one", "those", "these", "both"}
+_ANAPHORS = {"it", "them", "one", "those", "these", "both", "there"}
 #: Words that wrap a request without changing it ("make sure", "please"): never phrase words.
 _WRAPPERS = {("make", "sure"), ("make", "certain"), ("see", "to")}
 _DETERMINERS = {"a", "an", "some", "the", "my", "any", "this", "that", "our", "your", "more"}
@@ -173,6 +173,7 @@ class _Analysis:
         # where things can be: the last parameter of a relation ("On(item, place)")
         relations = [d for d in self.param_domains.values() if len(d) >= 2]
         self.places = set().union(*(d[-1] - d[0] for d in relations)) if relations else set()
+        self.context: str | None = None  # where the speaker is ("I'm at table 3")
 
     # -- driver ------------------------------------------------------------------------------
     def run(self) -> Reading:
@@ -180,11 +181,16 @@ class _Analysis:
         for mention in self.mentions:
             for obj in mention.objects if mention.exact or len(mention.objects) == 1 else ():
                 reading.mentioned.setdefault(obj, self.anchor(mention.first, mention.last))
+        raw_units = self.units()
+        for unit in raw_units:  # "I am at table 3" first: requests without a place go there
+            unit.mentions = [m for m in self.mentions if unit.first <= m.first and m.last <= unit.last]
+            if self._speaker_place(unit, [t.text for t in self.tokens[unit.first : unit.last + 1]]):
+                self.context = self.context or unit.context
         units: list[_Unit] = []
-        for unit in self.units():
-            units += self.read_unit(unit)
-        context = next((u.context for u in units if u.context), None)
-        units = [u for u in units if u.context is None]
+        for unit in raw_units:
+            if unit.context is None:
+                units += self.read_unit(unit)
+        context = self.context
         units = self.lend_triggers(units)
         self.inherit(units)
         self.share_arguments(units, context)
@@ -195,6 +201,9 @@ class _Analysis:
             units = requests
         self.report_ungrounded(units)
         self.report_unused(units)
+        units = self.drop_steps(units)
+        for unit in units:
+            self.settle(unit)
         alternatives = [self.unit_formulas(u) for u in units]
         kept = [(u, a) for u, a in zip(units, alternatives) if a]
         if not kept:
@@ -298,13 +307,9 @@ class _Analysis:
     def read_unit(self, unit: _Unit) -> list[_Unit]:
         """Phrase, polarity and arguments of ``unit``; a second request in the same words
         ("go to the exit with empty hands") comes back as a further unit."""
-        unit.mentions = [m for m in self.mentions if unit.first <= m.first and m.last <= unit.last]
-        words = [t.text for t in self.tokens[unit.first : unit.last + 1]]
         best = self.best_phrase(unit, set(), set())
         if best is not None:
             unit.phrase, unit.bound, unit.cue = best
-        if self._speaker_place(unit, words):
-            return [unit]
         negators = self._negators(unit)
         unit.negated = bool(negators)
         if unit.phrase is not None and unit.phrase.complaint and unit.phrase.text.startswith("too"):
@@ -337,8 +342,9 @@ class _Analysis:
                 continue
             bound, cue = found
             domains = self.param_domains[phrase.predicate]
-            fits = not real or any(o in allowed for m in real for allowed in domains for o in m.objects)
             complete = self.fillable(phrase, unit, bound, used)
+            fits = not real or any(o in allowed for m in real for allowed in domains for o in m.objects) \
+                or all(self._default(phrase, i) is not None for i in range(len(domains)))  # "turn the AC down"
             score = (fits, complete, len(cue), len(bound), not phrase.derived)
             if best is None or score > best[0]:
                 best = (score, phrase, bound, cue)
@@ -383,8 +389,6 @@ class _Analysis:
 
     def _speaker_place(self, unit: _Unit, words: list[str]) -> bool:
         """"I am at table 3", "we're by the window table 6": remember the place."""
-        if unit.phrase is not None and len(self.param_domains[unit.phrase.predicate]) < 2:
-            return False
         for start in range(min(len(words), 3)):
             for pattern in _SPEAKER:
                 if tuple(words[start : start + len(pattern)]) == pattern:
@@ -457,7 +461,8 @@ class _Analysis:
             mention = next((m for m in unit.mentions if m not in taken and any(o in allowed for o in m.objects)), None)
             if mention is not None:
                 taken.add(mention)
-            elif self._default(phrase, index) is None and self.antecedent(unit, allowed) is None:
+            elif self._default(phrase, index) is None and self.antecedent(unit, allowed) is None \
+                    and self.context not in allowed:
                 return False
         return True
 
@@ -474,9 +479,11 @@ class _Analysis:
 
     def antecedent(self, unit: _Unit, allowed: set[str]) -> Mention | None:
         """What "it", "them" or "one" of the unit stands for: the last earlier mention that fits."""
-        pronoun = any(self.raw(i) in _ANAPHORS for i in range(unit.first, unit.last + 1) if i not in self.in_mention)
-        if not pronoun:
+        said = {self.raw(i) for i in range(unit.first, unit.last + 1) if i not in self.in_mention}
+        if not said & _ANAPHORS:
             return None
+        if said & _ANAPHORS == {"there"}:  # "bring a yogurt there": a place named before
+            allowed = allowed & self.places
         earlier = [m for m in self.mentions if m.last < unit.first and m.exact
                    and self.tokens[m.first].text not in _PRONOUNS and any(o in allowed for o in m.objects)]
         return earlier[-1] if earlier else None
@@ -517,6 +524,13 @@ class _Analysis:
         if mention.exact:
             return _Value(objects, mention.joiner, mention)
         return _Value(objects, "and" if mention.plural else "ambiguous", mention)
+
+    def settle(self, unit: _Unit) -> None:
+        """Under a negating word "the light" means any light: "without turning on the light"."""
+        if unit.negated:
+            for value in unit.values.values():
+                if value.mode == "ambiguous":
+                    value.mode = "and"
 
     # -- across units --------------------------------------------------------------------------
     def lend_triggers(self, units: list[_Unit]) -> list[_Unit]:
@@ -648,7 +662,7 @@ class _Analysis:
         for index, unit in enumerate(units):
             if unit.predicate is None or self._complete(unit):
                 continue
-            neighbours = [u for u in [*units[index + 1 :], *reversed(units[:index])]
+            neighbours = [u for u in [*units[index + 1 : index + 2], *units[max(index - 1, 0) : index]]
                           if u.sentence == unit.sentence and u.predicate not in (None, unit.predicate)
                           and u.phrase is not None and self._complete(u)]
             for other in neighbours:
@@ -665,6 +679,26 @@ class _Analysis:
                 if self._complete(unit):
                     break
                 unit.phrase, unit.predicate, unit.negated, unit.negative, unit.values, unit.bound = saved
+
+    def drop_steps(self, units: list[_Unit]) -> list[_Unit]:
+        """"Grab the yogurt and bring it to table 3": holding the yogurt is a step, undone by
+        the delivery (an action adding the later literal deletes the earlier one over the same
+        object), so only the delivery is the goal."""
+        consumed = _consumed_pairs(self.domain)
+        kept = []
+        for index, unit in enumerate(units):
+            objects = {o for v in unit.values.values() for o in v.objects}
+            later = units[index + 1 :]
+            step = not unit.negative and any(
+                other.sentence == unit.sentence and not other.negative and other.join != OR
+                and (unit.predicate, other.predicate) in consumed
+                and objects & {o for v in other.values.values() for o in v.objects}
+                for other in later)
+            if step:
+                log.debug("dropped %s: a step of a later request", unit.predicate)
+            else:
+                kept.append(unit)
+        return kept
 
     def report_unused(self, units: list[_Unit]) -> None:
         """Objects the instruction names that no literal uses."""
@@ -816,6 +850,19 @@ def _weak(parts: list[tuple[str | None, Formula]]) -> Formula | None:
         else:
             conjuncts.append([formula])
     return _join(And, [_join(Or, group) for group in conjuncts])
+
+
+def _consumed_pairs(domain: Domain) -> set[tuple[str, str]]:
+    """(earlier, later): some action adds a ``later`` atom and deletes an ``earlier`` atom
+    that shares a parameter with it (PutDown adds ``On(?o,?p)``, deletes ``Holding(?o)``)."""
+    pairs = set()
+    for schema in domain.actions:
+        deletes = [*schema.delete, *(d for f in schema.foralls for d in f.delete)]
+        for added in schema.add:
+            for deleted in deletes:
+                if deleted.predicate != added.predicate and set(deleted.args) & set(added.args):
+                    pairs.add((deleted.predicate, added.predicate))
+    return pairs
 
 
 def _negate(formula: Formula) -> Formula:

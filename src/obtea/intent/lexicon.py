@@ -15,7 +15,8 @@ A phrase of complaint words with default objects ("too dark {a=TubeLight|HallLig
 One that starts with ``too`` keeps its polarity under a negator ("not too cold" asks for what
 "too cold" asks).
 
-Predicates without lexicon entries get phrases derived from names (for PDDL domains): the
+Every phrase of verb words before one final slot is also read in the passive order ("turn off
+{appliance}" matches "the lights turned off"). Predicates without lexicon entries get phrases derived from names (for PDDL domains): the
 predicate's own words (``is-open`` -> "{0} is open", "open {0}"; ``at`` -> "{0} at {1}") and
 the action schemas that change it (``switch-on`` adds ``lit(?l)`` -> "switch on {l}" asks for
 ``lit``; ``close-door ?d - door`` deletes ``open(?d)`` -> "close {d}" asks for its negation;
@@ -37,8 +38,8 @@ _NAME_WORDS = re.compile(r"[A-Z]+(?=[A-Z][a-z])|[A-Z]?[a-z]+|[A-Z]+|\d+")
 #: request only when the instruction makes no other.
 _COMPLAINT_WORDS = {stem(w) for w in (
     "too", "so", "really", "very", "bit", "quite", "rather", "pitch", "hot", "warm", "cold", "chilly",
-    "cool", "dark", "bright", "stuffy", "muggy", "humid", "freezing", "boiling", "roasting", "sunny",
-    "gloomy", "dim", "black", "sweating", "shivering", "glaring", "blinding", "warmer", "colder")}
+    "dark", "bright", "stuffy", "muggy", "humid", "freezing", "boiling", "roasting", "sunny",
+    "gloomy", "dim", "black", "sweating", "shivering", "glaring", "blinding")}
 #: Everyday alternatives of words in derived phrases ("close" is also said "shut").
 _ALTERNATIVES = {
     "close": "close|shut", "shut": "shut|close", "switch": "switch|turn", "turn": "turn|switch",
@@ -157,6 +158,19 @@ def _derived(domain: Domain, predicate: str) -> PredicatePhrases:
 _cache: dict[tuple, tuple[Domain, tuple[Phrase, ...]]] = {}
 
 
+def _passive(phrase: Phrase) -> Phrase | None:
+    """"turn off {appliance}" also as "{appliance} turned off", "draw back {furnishing}" as
+    "{furnishing} drawn back": verb words before one final slot, said after it (stems match
+    the participle). Counted as derived, so a written phrase wins a tie."""
+    *words, last = phrase.elements
+    if not isinstance(last, Slot) or not words or not all(isinstance(w, Word) for w in words):
+        return None
+    if phrase.complaint or any(isinstance(e, Slot) for e in words):
+        return None
+    return Phrase(phrase.predicate, phrase.negative, (last, *words), f"{phrase.text} (passive)",
+                  phrase.complaint, derived=True)
+
+
 def domain_phrases(domain: Domain) -> tuple[Phrase, ...]:
     """Every phrase of ``domain``'s goal predicates: its lexicon, else phrases derived from names."""
     key = (id(domain), tuple(sorted(domain.lexicon)), len(domain.objects))
@@ -171,7 +185,11 @@ def domain_phrases(domain: Domain) -> tuple[Phrase, ...]:
             entry = _derived(domain, predicate)
         for negative, texts in ((False, entry.positive), (True, entry.negative)):
             for text in texts:
-                phrases.append(compile_phrase(text, predicate, negative, domain, derived))
+                phrase = compile_phrase(text, predicate, negative, domain, derived)
+                phrases.append(phrase)
+                passive = _passive(phrase)
+                if passive is not None:
+                    phrases.append(passive)
     result = tuple(phrases)
     if len(_cache) > 16:
         _cache.clear()

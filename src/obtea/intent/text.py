@@ -71,9 +71,23 @@ def singular(word: str) -> str:
     return word
 
 
+#: Irregular verb forms and their base form ("drawn back" compares with "draw back").
+IRREGULAR = {
+    "brought": "bring", "taken": "take", "took": "take", "left": "leave", "kept": "keep",
+    "held": "hold", "made": "make", "done": "do", "did": "do", "swept": "sweep", "drawn": "draw",
+    "drew": "draw", "thrown": "throw", "threw": "throw", "gone": "go", "went": "go", "given": "give",
+    "gave": "give", "got": "get", "gotten": "get", "sent": "send", "lit": "light", "shut": "shut",
+    "set": "set", "put": "put", "brewed": "brew", "came": "come", "stood": "stand", "wiped": "wipe",
+    "mopped": "mop", "ran": "run", "caught": "catch", "fed": "feed", "laid": "lay", "hung": "hang",
+    "washed": "wash", "dried": "dry", "carried": "carry", "emptied": "empty", "tidied": "tidy",
+}
+
+
 def stem(word: str) -> str:
     """Compare words by this: plural and verb endings removed ("bringing" -> "bring",
-    "closed" -> "clos", "close" -> "clos", "cleaned" -> "clean", "switches" -> "switch")."""
+    "closed" -> "clos", "close" -> "clos", "cleaned" -> "clean", "switches" -> "switch",
+    "brought" -> "bring")."""
+    word = IRREGULAR.get(word, word)
     if word.isdigit() or len(word) <= 3:
         return word
     base = singular(word)
