@@ -147,3 +147,35 @@ def test_the_embedded_model_gives_a_valid_goal(capsys):
     data = json.loads(out)
     assert data["valid"] and data["attempts"] and data["dnf"]
     assert parse_goal(data["goal"]) is not None
+
+
+def test_bench_intent_ablation_runs_one_setting_per_pipeline():
+    import argparse
+
+    from obtea.cli import bench
+    from obtea.cli.bench_intent import ABLATION, settings_from_args
+    from obtea.intent.interpreter import DEFAULT_SHOTS
+
+    parser = argparse.ArgumentParser(prog="obtea")
+    bench.register(parser.add_subparsers(dest="command"))
+    settings, levels = settings_from_args(parser.parse_args(["bench", "intent", "--ablation"]))
+    assert [s.pipeline for s in settings] == list(ABLATION) == ["structure", "ranked", "full", "legacy"]
+    assert {(s.shots, s.mixed, s.retrieve) for s in settings} == {(DEFAULT_SHOTS, True, False)}
+    assert levels == [0, 1, 5]
+    settings, _ = settings_from_args(parser.parse_args(["bench", "intent", "--ablation", "--shots", "5",
+                                                        "--retrieve"]))
+    assert {(s.shots, s.mixed, s.retrieve) for s in settings} == {(5, False, True)}
+    settings, _ = settings_from_args(parser.parse_args(["bench", "intent", "--pipeline", "structure"]))
+    assert [(s.pipeline, s.shots) for s in settings] == [("structure", 0), ("structure", 1), ("structure", 5)]
+
+
+def test_bench_intent_on_the_kitchen_set_without_a_model(capsys, tmp_path):
+    code, out, _ = run(capsys, "bench", "intent", "--set", "pddl-dev", "--pipeline", "structure", "--shots", "0",
+                       "--json", "--failures", "--no-progress", "--jsonl", str(tmp_path / "k.jsonl"))
+    assert code == 0
+    data = json.loads(out)
+    overall = data["rows"][-1]
+    assert overall["difficulty"] == "all" and overall["items"] == 20
+    wrong = {failure["id"] for failure in data["failures"]}
+    assert len(wrong) == round(20 * (100 - overall["IA-5F"]) / 100)
+    assert all(failure["id"].startswith("kitchen-") for failure in data["failures"])

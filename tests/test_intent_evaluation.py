@@ -20,6 +20,7 @@ from intent_support import ScriptedBackend
 
 CAFE = load_cafe_domain()
 SETTING = Setting(5)
+MODEL = "legacy"  # the pipeline in which the (scripted) model writes every goal
 PREDICATES = CAFE.predicate_names()
 
 
@@ -101,7 +102,7 @@ def test_evaluate_scores_and_records_each_item(tmp_path):
         "~Active_AC & On_Water_Table1 | On_Water_Table1 & ~Active_AC",  # hard-1: equivalent
     ])
     results_file = ResultsFile(tmp_path / "r.jsonl")
-    setting = Setting(0, grammar=False, pipeline="legacy")  # the scripted model answers every item
+    setting = Setting(0, grammar=False, pipeline=MODEL)
     seen = []
     results = evaluate(items(), CAFE, backend, [setting], results_file=results_file, on_result=seen.append)
     assert [r.first_valid for r in results] == [0, 1, 0]
@@ -115,7 +116,7 @@ def test_evaluate_scores_and_records_each_item(tmp_path):
 
 def test_evaluate_resumes_from_the_results_file(tmp_path):
     path = tmp_path / "r.jsonl"
-    setting = Setting(0, grammar=False, pipeline="legacy")
+    setting = Setting(0, grammar=False, pipeline=MODEL)
     evaluate(items()[:2], CAFE, ScriptedBackend(["Exists_Coffee", "Active_TubeLight"]), [setting],
              results_file=ResultsFile(path))
     with path.open("a") as handle:
@@ -130,12 +131,12 @@ def test_evaluate_resumes_from_the_results_file(tmp_path):
 
 def test_results_of_another_backend_are_not_mixed(tmp_path):
     path = tmp_path / "r.jsonl"
-    evaluate(items()[:1], CAFE, ScriptedBackend(["Exists_Coffee"]), [Setting(0, grammar=False, pipeline="legacy")],
+    evaluate(items()[:1], CAFE, ScriptedBackend(["Exists_Coffee"]), [Setting(0, grammar=False, pipeline=MODEL)],
              results_file=ResultsFile(path))
     other = ScriptedBackend(["Exists_Coffee"])
     other.name = "replay"
     with pytest.raises(ObteaError, match="holds results of backend scripted"):
-        evaluate(items()[:1], CAFE, other, [Setting(0, grammar=False, pipeline="legacy")], results_file=ResultsFile(path))
+        evaluate(items()[:1], CAFE, other, [Setting(0, grammar=False, pipeline=MODEL)], results_file=ResultsFile(path))
 
 
 def test_a_corrupt_results_file_is_an_error(tmp_path):
@@ -149,6 +150,8 @@ def test_setting_keys_and_labels():
     assert Setting(5, retrieve=True).key == "shots=5,retrieve=1,grammar=1,narrow=1,feedback=5"
     assert Setting(5, retrieve=True).label == "5-shot retrieved, grammar, narrowed"
     assert Setting(0, grammar=False).label == "0-shot, no grammar"
+    assert Setting(1, pipeline="structure").key.endswith(",feedback=5,pipeline=structure")
+    assert Setting(1, pipeline="structure").label == "structure, 1-shot, grammar, narrowed"
     assert Setting(1, narrow=False).label == "1-shot, grammar, all objects"
 
 
@@ -157,7 +160,8 @@ def test_mixed_fixed_demonstrations_ignore_the_item_difficulty():
     assert Setting(5, mixed=True).label == "5-shot mixed, grammar, narrowed"
     hard = items()[2]
     backend = ScriptedBackend(["On_Water_Table1 & ~Active_AC", "On_Water_Table1 & ~Active_AC"])
-    evaluate([hard], CAFE, backend, [Setting(1, grammar=False, pipeline="legacy"), Setting(1, grammar=False, mixed=True, pipeline="legacy")])
+    evaluate([hard], CAFE, backend,
+             [Setting(1, grammar=False, pipeline=MODEL), Setting(1, grammar=False, mixed=True, pipeline=MODEL)])
     per_difficulty, mixed = (messages[0]["content"] for messages, _ in backend.calls)
     assert "Instruction: Please bring a sandwich or some bread to table three" in per_difficulty
     assert "Instruction: Could you bring a banana over to the reading nook?" in mixed
@@ -181,13 +185,13 @@ def test_results_record_their_demonstrations_and_old_lines_still_load():
     del line["demonstrations"]
     assert ItemResult.from_json(line).demonstrations == ()
     backend = ScriptedBackend(["Exists_Coffee"])
-    (scored,) = evaluate(items()[:1], CAFE, backend, [Setting(1, grammar=False, pipeline="legacy")])
+    (scored,) = evaluate(items()[:1], CAFE, backend, [Setting(1, grammar=False, pipeline=MODEL)])
     assert scored.demonstrations == ("demo-easy-1",)
 
 
 def test_a_recorded_result_for_other_words_is_redone(tmp_path):
     path = tmp_path / "r.jsonl"
-    setting = Setting(0, grammar=False, pipeline="legacy")
+    setting = Setting(0, grammar=False, pipeline=MODEL)
     evaluate(items()[:1], CAFE, ScriptedBackend(["Active_AC"]), [setting], results_file=ResultsFile(path))
     edited = [Example("easy-1", "easy", "Please brew some coffee.", "Exists_Coffee")]
     backend = ScriptedBackend(["Exists_Coffee"])
@@ -197,8 +201,28 @@ def test_a_recorded_result_for_other_words_is_redone(tmp_path):
 
 def test_the_failures_table_lists_what_was_wrong():
     backend = ScriptedBackend(["Exists_Coffee", "Active_TubeLight", "On_Water_Table1 | Active_AC"])
-    results = evaluate(items(), CAFE, backend, [Setting(0, grammar=False)])
-    table = failures_table(results, [Setting(0, grammar=False)], 5)
+    results = evaluate(items(), CAFE, backend, [Setting(0, grammar=False, pipeline=MODEL)])
+    table = failures_table(results, [Setting(0, grammar=False, pipeline=MODEL)], 5)
     assert table.splitlines()[2:] == [
-        "| 0-shot, no grammar | hard-1 | Bring water to table one and keep the AC off. | "
+        "| legacy, 0-shot, no grammar | hard-1 | Bring water to table one and keep the AC off. | "
         "On(Water,Table1) & ~Active(AC) | On(Water,Table1) \\| Active(AC) |"]
+
+
+def test_asks_and_silent_errors_are_counted():
+    right = result(0, equivalent=True, id="easy-1")
+    asked = ItemResult(**{**result(0, id="easy-2").__dict__, "goal": "Active(AC)", "asks": True})
+    silent = ItemResult(**{**result(0, id="easy-3").__dict__, "goal": "Active(AC)"})
+    no_goal = result(None, id="easy-4")
+    assert [r.silent_error for r in (right, asked, silent, no_goal)] == [False, False, True, False]
+    (row, _overall) = summarize([right, asked, silent, no_goal], [SETTING])
+    assert (row["asks"], row["silent-errors"]) == (25.0, 25.0)
+    assert "| asks | silent errors |" in markdown_table([row]).splitlines()[0]
+
+
+def test_the_structure_pipeline_is_scored_without_a_model():
+    backend = ScriptedBackend([])  # never asked
+    (scored,) = evaluate(items()[:1], CAFE, backend, [Setting(1, pipeline="structure")])
+    assert scored.equivalent and scored.first_valid == 0 and backend.calls == []
+    assert scored.source == "structure" and scored.confidence is not None and not scored.asks
+    again = ItemResult.from_json(json.loads(json.dumps(scored.to_json())))
+    assert (again.source, again.confidence, again.asks) == (scored.source, scored.confidence, scored.asks)

@@ -63,8 +63,8 @@ def test_a_demonstration_with_the_items_goal_is_refused():
     """Enforced on what the interpreter used, not only on the pool it was given."""
     item, same_goal = items()[0], items()[1]
     with pytest.raises(ProtocolError, match="leave-one-goal-out broken: item easy-1 .* demonstration easy-2"):
-        evaluate_item(item, CAFE, ScriptedBackend(["Active_AC"]), Setting(1, retrieve=True, grammar=False, pipeline="legacy"),
-                      pool=[same_goal])
+        evaluate_item(item, CAFE, ScriptedBackend(["Active_AC"]),
+                      Setting(1, retrieve=True, grammar=False, pipeline="legacy"), pool=[same_goal])
     assert issubclass(ProtocolError, ObteaError)  # a one-line error on the command line
 
 

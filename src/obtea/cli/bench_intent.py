@@ -18,6 +18,7 @@ from tqdm import tqdm
 
 from ..domain import Domain, load_domain
 from ..domain.cafe import load_cafe_domain
+from ..domain.native import read_lexicon
 from ..errors import ObteaError
 from ..fileio import atomic_write_text
 from ..intent.dataset import (
@@ -26,10 +27,13 @@ from ..intent.dataset import (
 from ..intent.evaluation import (
     DEFAULT_LEVELS, ResultsFile, Setting, evaluate, failures_table, markdown_table, summarize,
 )
+from ..intent.interpreter import DEFAULT_SHOTS, Pipeline
 from .common import add_command, print_json
 from .interpret import add_backend_arguments, add_domain_arguments, add_prompt_arguments, backend_from_args
 
 SETS = ("test", "dev", "pddl-dev")
+#: The pipelines of the ablation: structure alone, + model ranking, + feedback, the paper's.
+ABLATION = (Pipeline.STRUCTURE.value, Pipeline.RANKED.value, Pipeline.FULL.value, Pipeline.LEGACY.value)
 #: The kitchen example of a source checkout (the pddl-dev set); not part of an installed package.
 KITCHEN = Path(__file__).resolve().parents[3] / "examples" / "pddl" / "kitchen"
 
@@ -59,14 +63,19 @@ def register(benches: argparse._SubParsersAction) -> None:
     add_domain_arguments(parser)
     add_backend_arguments(parser)
     add_prompt_arguments(parser, single=False)
-    parser.add_argument("--shots", default="0,1,5", metavar="LIST",
-                        help="comma-separated demonstration counts, one setting each (default 0,1,5)")
+    parser.add_argument("--shots", metavar="LIST",
+                        help="comma-separated demonstration counts, one setting each (default 0,1,5; "
+                             f"with --ablation {DEFAULT_SHOTS}, as obtea interpret)")
     parser.add_argument("--feedback", default=",".join(map(str, DEFAULT_LEVELS)), metavar="LIST",
                         help="feedback levels f reported as GA-fF/IA-fF (default 0,1,5); the "
                              "interpreter runs up to the largest")
     parser.add_argument("--mixed", action="store_true",
                         help="fixed demonstrations alternate easy, medium, hard (as obtea interpret "
                              "does) instead of being those of the item's difficulty (the paper's)")
+    parser.add_argument("--ablation", action="store_true",
+                        help=f"one setting per pipeline ({', '.join(ABLATION)}) instead of --pipeline, "
+                             "with the demonstrations of obtea interpret (alternating fixed ones, "
+                             "never chosen by the item's difficulty) unless --retrieve")
     parser.add_argument("--runs", type=int, default=1, metavar="N",
                         help="repetitions of every setting, averaged (default 1: the embedded model "
                              "is deterministic; the paper used 5 with a sampling model)")
@@ -125,13 +134,16 @@ def evaluation_set(name: str, domain_spec: str = "cafe", problem: str | None = N
 
 
 def settings_from_args(args: argparse.Namespace) -> tuple[list[Setting], list[int]]:
-    """The settings to run (one per shot count) and the feedback levels to report."""
-    shots = _int_list(args.shots, "--shots")
+    """The settings to run (one per pipeline and shot count) and the feedback levels to report."""
+    default_shots = str(DEFAULT_SHOTS) if args.ablation else "0,1,5"
+    shots = _int_list(args.shots or default_shots, "--shots")
     levels = sorted(_int_list(args.feedback, "--feedback"))
+    pipelines = ABLATION if args.ablation else (args.pipeline,)
+    mixed = (args.mixed or args.ablation) and not args.retrieve
     settings = [
         Setting(k, retrieve=args.retrieve and k > 0, grammar=not args.no_grammar,
-                narrow=not args.no_narrow, max_feedback=levels[-1],
-                mixed=args.mixed and not args.retrieve and k > 0, pipeline=args.pipeline)
+                narrow=not args.no_narrow, max_feedback=levels[-1], mixed=mixed and k > 0, pipeline=pipeline)
+        for pipeline in pipelines
         for k in shots
     ]
     return settings, levels
@@ -144,6 +156,8 @@ def handle(args: argparse.Namespace) -> int:
     if args.limit is not None and args.limit < 1:
         raise ObteaError("--limit must be at least 1")
     domain, everything = evaluation_set(args.item_set, args.domain, args.problem)
+    if args.lexicon:
+        read_lexicon(args.lexicon, domain)
     chosen = _difficulties(args.difficulty)
     items = []
     for difficulty in chosen:

@@ -7,7 +7,11 @@ keeps the index ``t`` of the first grammatical answer (REFERENCE §5.5):
 * **IA-fF** (interpretation accuracy) is 1 when ``t <= f`` and that answer is *logically
   equivalent* to the ground truth (:func:`obtea.logic.equivalent`);
 * **IA-lenient** is the reference's "literal inclusion": every literal of the ground truth's DNF
-  occurs somewhere in the answer's DNF, whatever the ``&``/``|`` structure and extra literals.
+  occurs somewhere in the answer's DNF, whatever the ``&``/``|`` structure and extra literals;
+* **asks** is the share of items for which ``obtea "..."`` would ask before planning (low
+  confidence or a word naming nothing in the domain), **silent errors** the share given a wrong
+  goal *without* that question — the mistakes a user would not be warned of (no goal at all is
+  an error message, not silent).
 
 A table row is the mean over items of one difficulty (and over all items), averaged over
 runs (the mean of the per-run means), with the median and mean seconds per item. Results are
@@ -96,6 +100,15 @@ class ItemResult:
     backend: str = ""
     seconds: float = 0.0
     demonstrations: tuple[str, ...] = ()
+    source: str = ""  # which stage wrote the goal: structure, ranked or model
+    confidence: float | None = None
+    asks: bool = False  # obtea "..." would ask before planning this goal
+
+    @property
+    def silent_error(self) -> bool:
+        """A goal that is wrong, given without a question about it (no goal at all is an error
+        the user sees)."""
+        return self.goal is not None and not self.equivalent and not self.asks
 
     def grammatical_at(self, feedback: int) -> bool:
         """GA-fF of this item: a grammatical answer within ``feedback`` feedback rounds."""
@@ -121,7 +134,8 @@ class ItemResult:
             goal=data["goal"], equivalent=bool(data["equivalent"]),
             literal_inclusion=bool(data["literal_inclusion"]), backend=data.get("backend", ""),
             seconds=float(data.get("seconds", 0.0)),
-            demonstrations=tuple(data.get("demonstrations", ())),
+            demonstrations=tuple(data.get("demonstrations", ())), source=data.get("source", ""),
+            confidence=data.get("confidence"), asks=bool(data.get("asks", False)),
         )
 
 
@@ -220,6 +234,9 @@ def evaluate_item(
         backend=getattr(backend, "name", type(backend).__name__),
         seconds=round(seconds, 3),
         demonstrations=tuple(example.id for example in result.demonstrations),
+        source=result.source,
+        confidence=None if result.confidence is None else round(result.confidence, 3),
+        asks=result.needs_confirmation,
     )
 
 
@@ -346,8 +363,8 @@ def summarize(
     levels: Sequence[int] = DEFAULT_LEVELS,
 ) -> list[dict]:
     """Table rows: for each setting and difficulty (then ``all``), GA-fF and IA-fF for every
-    level f and the lenient IA at the highest level, in percent, and the median and mean
-    seconds per item."""
+    level f, the lenient IA at the highest level, the asks and silent errors, in percent, and
+    the median and mean seconds per item."""
     results = list(results)
     top = max(levels)
     rows = []
@@ -375,6 +392,8 @@ def summarize(
             for level in levels:
                 row[f"IA-{level}F"] = mean_over_runs(lambda r, f=level: r.correct_at(f))
             row[f"IA-lenient-{top}F"] = mean_over_runs(lambda r: r.correct_at(top, lenient=True))
+            row["asks"] = mean_over_runs(lambda r: r.asks)
+            row["silent-errors"] = mean_over_runs(lambda r: r.silent_error)
             row.update(latency(chosen))
             rows.append(row)
     return rows
@@ -382,15 +401,17 @@ def summarize(
 
 def markdown_table(rows: Sequence[dict], levels: Sequence[int] = DEFAULT_LEVELS) -> str:
     """The rows as the paper's table: GA after each feedback level, strict IA, lenient IA, and
-    the seconds per item (median, mean)."""
+    the questions asked, the silent errors and the seconds per item (median, mean)."""
     top = max(levels)
     headers = ["setting", "difficulty", "items", *(f"GA-{f}F" for f in levels),
-               f"IA-{top}F (equivalent)", f"IA-{top}F (literal inclusion)", "s/item median", "s/item mean"]
+               f"IA-{top}F (equivalent)", f"IA-{top}F (literal inclusion)", "asks", "silent errors",
+               "s/item median", "s/item mean"]
     lines = ["| " + " | ".join(headers) + " |", "|" + "|".join("---" for _ in headers) + "|"]
     for row in rows:
         cells = [row["label"], row["difficulty"], str(row["items"])]
         cells += [f"{row[f'GA-{f}F']:.1f}" for f in levels]
         cells += [f"{row[f'IA-{top}F']:.1f}", f"{row[f'IA-lenient-{top}F']:.1f}"]
+        cells += [f"{row['asks']:.1f}", f"{row['silent-errors']:.1f}"]
         cells += [f"{row['seconds-median']:.2f}", f"{row['seconds-mean']:.2f}"]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
