@@ -109,7 +109,7 @@ def test_check_fd_compares_with_the_optimum_and_resumes(capsys, tmp_path) -> Non
     assert all("parsed" not in r for r in json.loads(out)["rows"])  # obtea did not run
     code, out, _ = run(capsys, *argv)
     assert code == 0
-    assert "| prob01.pddl | yes    | yes    |   11 |" in out
+    assert "| prob01.pddl | yes    | yes    |   11 |" in out and "FD time" in out
     assert "- same cost: 2\n- different cost: 0\n" in out
     # a rerun takes every row from the results file: change one and see it come back
     lines = [json.loads(line) for line in results.read_text().splitlines()]

@@ -116,7 +116,7 @@ class PddlJob:
         result = solve_pddl_files(self.domain, self.problem, time_limit=self.time_limit, memory_mb=self.memory_mb)
         solved = result.status == "SOLVED_OPTIMALLY"
         row: Row = {"parsed": result.status != "ERROR", "solved": solved, "cost": result.cost, "status": result.status,
-                    "search": result.search}
+                    "search": result.search, "seconds": result.seconds}
         if solved:
             row["plan_length"] = len(result.plan)
         if result.error:
@@ -184,7 +184,7 @@ def table(rows: Sequence[Row], root: str | None = None) -> str:
     if with_obtea:
         headers += ["parsed", "solved", "cost", "time", "expanded", "tree"]
     if with_fd:
-        headers += ["FD cost", "FD"]
+        headers += ["FD cost", "FD", "FD time"]
     headers.append("note")
     body = []
     for row in rows:
@@ -193,7 +193,7 @@ def table(rows: Sequence[Row], root: str | None = None) -> str:
             cells += [_yes(row.get("parsed")), _yes(row.get("solved")), _cost(row.get("cost")),
                       format_seconds(row.get("seconds")), row.get("expanded"), row.get("tree_nodes")]
         if with_fd:
-            cells += [_cost(row.get("fd_cost")), _yes(row.get("fd_solved"))]
+            cells += [_cost(row.get("fd_cost")), _yes(row.get("fd_solved")), format_seconds(row.get("fd_seconds"))]
         note = row.get("error") or ""
         if row.get("plan_cost") is not None and abs(row["plan_cost"] - row["cost"]) > 1e-6:
             note = f"the plan's IPC cost is {_cost(row['plan_cost'])}"

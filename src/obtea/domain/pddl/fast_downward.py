@@ -51,6 +51,7 @@ class FastDownwardResult:
     plan: list[str]
     error: str | None = None
     search: str = SEARCH
+    seconds: float | None = None  # CPU seconds (solve_pddl_files)
 
 
 def fast_downward_available() -> bool:
@@ -114,7 +115,9 @@ def solve_pddl_files(domain_file: str | Path, problem_file: str | Path, *, time_
     result = _solve_files(domain_file, problem_file, SEARCH, time_limit, memory_mb)
     if result.status == "UNSUPPORTED" and fallback:
         log.info("%s: LM-cut does not support the task; running %s", problem_file, fallback)
+        refused = result.seconds or 0.0
         result = _solve_files(domain_file, problem_file, fallback, time_limit, memory_mb)
+        result.seconds = (result.seconds or 0.0) + refused
     if result.status == "UNSUPPORTED":
         result.status = "ERROR"
     return result
@@ -141,13 +144,14 @@ def _solve_files(domain_file: str | Path, problem_file: str | Path, search: str,
             cost = _COST_LINE.search(text)
             steps = re.findall(r"^\(.+\)\s*$", text, re.MULTILINE)
             return FastDownwardResult("SOLVED_OPTIMALLY", float(cost.group(1)) if cost else float(len(steps)),
-                                      [s.strip() for s in steps], search=search)
+                                      [s.strip() for s in steps], search=search, seconds=done.cpu_seconds)
     status = ("UNSOLVABLE_PROVEN" if code in _UNSOLVABLE else "TIMEOUT" if code in _OUT_OF_TIME or done.timed_out
               else "OUT_OF_MEMORY" if code in _OUT_OF_MEMORY else "UNSUPPORTED" if code == _UNSUPPORTED else None)
     if status is not None:
-        return FastDownwardResult(status, None, [], search=search)
+        return FastDownwardResult(status, None, [], search=search, seconds=done.cpu_seconds)
     tail = (done.stdout + done.stderr).strip().splitlines()[-2:]
-    return FastDownwardResult("ERROR", None, [], error=f"exit code {code}: {' | '.join(tail)}", search=search)
+    return FastDownwardResult("ERROR", None, [], error=f"exit code {code}: {' | '.join(tail)}", search=search,
+                              seconds=done.cpu_seconds)
 
 
 def _run_driver(task: Task, names: PddlNames, domain_file: Path, problem_file: Path, folder: Path,
