@@ -129,14 +129,14 @@ def load_task(args: argparse.Namespace) -> Task:
     domain = load_domain(domain_spec, args.problem)
     if domain.goal is None and args.goal is None:
         raise ObteaError(f"{domain.source}: the domain has no goal; give --goal FORMULA")
-    task = ground(domain, goal=args.goal)
+    task = apply_init(ground(domain, goal=args.goal), atoms, domain)
     if args.costs == "paper":
         if args.copies < 0:
             raise ObteaError("--copies must be 0 or more")
         actions = paper_cost_action_lists(task, args.seed, 1, args.copies)[0]
         task = task.with_actions(actions)
     args.domain_model = domain
-    return apply_init(task, atoms, domain)
+    return task
 
 
 def add_limit_arguments(parser: argparse.ArgumentParser, *, time_limit: float | None = DEFAULT_TIME_LIMIT) -> None:

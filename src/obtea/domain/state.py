@@ -23,6 +23,7 @@ from ..errors import DomainError, StateError
 from ..logic import Atom
 from ..strips import Task
 from ..suggest import closest_names
+from .grounding import ground
 from .model import Domain
 from .mutex import describe_group, violated_groups
 from .validation import check_ground_atoms
@@ -96,15 +97,18 @@ def _parse_line(line: str, where: str) -> list[StateAtom]:
 
 
 def state_from_domain(domain: Domain, task: Task, atoms: Sequence[StateAtom]) -> Task:
-    """``task`` (ground from ``domain``) starting in the written state instead.
+    """The task of ``domain`` with ``task``'s goal, ground again from the written state.
 
     Names are matched case-insensitively when the exact spelling is unknown (PDDL names are
-    case-insensitive); each atom is checked against the domain's predicates, objects and types.
+    case-insensitive); each atom is checked against the domain's predicates, objects and types,
+    and the state against ``task``'s mutex groups (those of the problem as written). The task is
+    ground again from the new state because a grounder may drop what the problem's own initial
+    state cannot reach (Fast Downward's translator does), which the new state may need.
     """
     static = set(domain.static_predicates())
-    static_facts = {str(Atom.from_text(text)) for text in domain.init}
+    static_facts = [text for text in domain.init if Atom.from_text(text).predicate in static]
     resolver = _NameResolver(domain)
-    names: list[StateAtom] = []
+    fluent: list[StateAtom] = []
     for item in atoms:
         name = resolver.resolve(Atom.from_text(item.text))
         try:
@@ -112,16 +116,29 @@ def state_from_domain(domain: Domain, task: Task, atoms: Sequence[StateAtom]) ->
         except DomainError as err:
             raise StateError(str(err)) from None
         predicate = Atom.from_text(name).predicate
-        if predicate in static and name not in static_facts:
+        if predicate not in static:
+            fluent.append(StateAtom(name, item.where))
+        elif name not in {str(Atom.from_text(text)) for text in static_facts}:
             raise StateError(
                 f"{item.where}: {name} is a static fact (no action changes {predicate}) and it is false "
                 "in the problem; the state gives the atoms actions change, static facts come from the problem"
             )
-        names.append(StateAtom(name, item.where))
-    fluent = [item for item in names if Atom.from_text(item.text).predicate not in static]
-    for item in fluent:  # a well-typed atom no action mentions is still an atom of the state
-        task.atoms.intern(item.text)
-    return state_from_task(task, fluent)
+    known = [(task.atoms.id(item.text), item.where) for item in fluent]
+    _check_mutexes(task, {ident: where for ident, where in known if ident is not None})
+    return ground(domain, init=[item.text for item in fluent] + static_facts, goal=task.goal)
+
+
+def _check_mutexes(task: Task, where: dict[int, str]) -> None:
+    """Refuse a state holding two atoms of one of the task's mutex groups (``where``: the
+    state's atoms, with where each was written)."""
+    state = set(where)
+    for group in violated_groups(task, state):
+        holding = sorted(group & state, key=task.atoms.name)
+        raise StateError(
+            f"{where[holding[-1]]}: the state breaks an invariant of the task: at most one of "
+            f"{describe_group(task, group)} holds in any reachable state, but "
+            f"{' and '.join(task.atoms.name(a) for a in holding)} do"
+        )
 
 
 def state_from_task(task: Task, atoms: Sequence[StateAtom]) -> Task:
@@ -147,14 +164,9 @@ def state_from_task(task: Task, atoms: Sequence[StateAtom]) -> Task:
                              "problem; the state gives the atoms actions change")
         state.add(ident)
         where[ident] = item.where
+    _check_mutexes(task, where)
     state |= {atom for atom in task.init if atom not in changing}
     new_task = dataclasses.replace(task, init=frozenset(state))
-    for group in violated_groups(new_task, state):
-        holding = sorted(group & state, key=table.name)
-        raise StateError(
-            f"{where.get(holding[-1], 'state')}: the state breaks an invariant of the task: at most one of "
-            f"{describe_group(task, group)} holds in any reachable state, but {' and '.join(table.name(a) for a in holding)} do"
-        )
     log.info("initial state replaced: %d atoms hold", len(state))
     return new_task
 
