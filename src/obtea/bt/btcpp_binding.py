@@ -131,10 +131,9 @@ class _ActionJob:
 class NodeRegistry:
     """Python node types for the ports form: conditions are functions, actions classes.
 
-    >>> nodes = NodeRegistry()
-    >>> nodes.condition("On", lambda o, p: (o, p) in world.placed)      # doctest: +SKIP
-    >>> nodes.action("PickUp", PickUp)  # class PickUp(Action): on_start/on_running/on_halted
-    >>> tree = nodes.load(xml_text)  # a behaviortreepy tree; tree.tick_while_running()
+    ``nodes.condition("On", lambda o, p: ...)`` and ``nodes.action("PickUp", PickUp)`` (a
+    subclass of :class:`Action`) register node types by ID; ``nodes.load(xml_text)`` returns
+    the ``behaviortreepy`` tree, to tick with ``tick_while_running()`` (docs/EXPORTS.md).
     """
 
     def __init__(self) -> None:
