@@ -135,3 +135,17 @@ def test_a_py_trees_xml_tree_is_built_by_py_trees(capsys, tmp_path):
     report = check_tree(read_btcpp_file(bad, "auto"), read_problem(COFFEE, goal=GOAL), samples=0)
     assert report.dialect == "pytrees" and not report.valid
     assert report.problems == [f"{bad}:2: SuccessIsRunning must have exactly one child"]
+
+
+def test_a_model_before_the_trees_and_builtin_nodes(tmp_path):
+    """Groot2 may write the TreeNodesModel first; BehaviorTree.CPP's own leaves pass through."""
+    path = tmp_path / "tree.xml"
+    path.write_text(
+        '<root BTCPP_format="4" main_tree_to_execute="Main">\n'
+        '<TreeNodesModel><Action ID="MoveTo"><input_port name="to"/></Action></TreeNodesModel>\n'
+        '<BehaviorTree ID="Main"><Sequence>\n'
+        '<Script code="x := 1"/><MoveTo to="CoffeeStation"/><AlwaysSuccess/><MakeCoffee/>\n'
+        '</Sequence></BehaviorTree>\n</root>\n')
+    report = check_tree(read_btcpp_file(path), read_problem(COFFEE, goal="Exists(Coffee)"), samples=0)
+    assert report.valid and report.grounded and report.reaches_goal
+    assert report.initial.actions == ["MoveTo(CoffeeStation)", "MakeCoffee"]

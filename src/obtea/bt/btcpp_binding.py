@@ -58,9 +58,9 @@ def load_tree(document: BtcppDocument | str, condition_for: ConditionFor, action
               Status.RUNNING: bt.NodeStatus.RUNNING}
     factory = bt.BehaviorTreeFactory()
     root = copy.deepcopy(document.root)
+    copies = {id(original): twin for original, twin in zip(document.root.iter(), root.iter())}
     for models in root.findall("TreeNodesModel"):
         root.remove(models)
-    copies = {id(original): twin for original, twin in zip(document.root.iter(), root.iter())}
     for number, leaf in enumerate(document.leaves):
         element = copies[id(leaf.element)]
         node_id = f"obtea_leaf_{number}"
