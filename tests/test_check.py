@@ -116,6 +116,12 @@ def test_bad_files_are_one_line_errors(tmp_path, capsys):
     other.write_text("<svg/>")
     assert main(["check", str(other), "--problem", COFFEE]) == 1
     assert "not a BehaviorTree.CPP file: the root element is <svg>" in capsys.readouterr().err
+    no_goal = tmp_path / "nogoal.json"
+    no_goal.write_text(json.dumps({k: v for k, v in json.loads(Path(COFFEE).read_text()).items() if k != "goal"}))
+    assert main(["check", str(TREES / "coffee_sequence.xml"), "--problem", str(no_goal)]) == 1
+    assert capsys.readouterr().err == f"error: {no_goal}: the problem has no 'goal'; give --goal FORMULA\n"
+    assert main(["check", str(TREES / "coffee_sequence.xml"), "--problem", COFFEE, "--tick-limit", "0"]) == 1
+    assert capsys.readouterr().err == "error: --tick-limit must be at least 1 and --samples at least 0\n"
 
 
 def test_a_py_trees_xml_tree_is_built_by_py_trees(capsys, tmp_path):

@@ -7,6 +7,7 @@ import sys
 
 from ..bt.btcpp_xml import read_btcpp_file
 from ..check import CheckReport, check_tree
+from ..errors import ObteaError
 from .common import add_command, add_problem_arguments, load_task, print_json
 
 
@@ -44,10 +45,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def handle(args: argparse.Namespace) -> int:
+    if args.tick_limit < 1 or args.samples < 0:
+        raise ObteaError("--tick-limit must be at least 1 and --samples at least 0")
     document = read_btcpp_file(args.tree, args.dialect)
     task = load_task(args)
     report = check_tree(document, task, getattr(args, "domain_model", None),
-                        samples=max(0, args.samples), seed=args.sample_seed, tick_limit=args.tick_limit)
+                        samples=args.samples, seed=args.sample_seed, tick_limit=args.tick_limit)
     report.source = args.tree
     if args.json:
         print_json(report.to_json())
