@@ -105,3 +105,28 @@ def test_cafe_hard_goals_export_one_subtree_per_alternative(domain):
             continue
         assert len(references) == len(reachable), goal
         assert [e.get("name") for e in references] == [" & ".join(task.condition_text(s.term)) for s in reachable]
+
+
+def test_large_sub_goal_branches_get_their_own_subtrees(domain):
+    """A 1000-node café tree: every large sub-goal branch is a sub-tree named after its condition,
+    no level stays large, and BehaviorTree.CPP still runs it like obtea."""
+    from obtea.bt import tree_size
+    from obtea.bt.export.btcpp import SUBGOAL_NODES
+
+    task = cafe_task(goal="(On(Coffee,Bar) | On(Coffee,Bar2)) & ~RobotNear(Bar)")
+    result = plan(task)
+    assert tree_size(result.tree).nodes > 10 * SUBGOAL_NODES
+    xml_text = to_btcpp_xml(result.tree, task, domain)
+    assert btcpp_problems(xml_text) == []
+    root = ET.fromstring(xml_text)
+    trees = {t.get("ID"): t for t in root.findall("BehaviorTree")}
+    sub_goals = [i for i in trees if i.count("_") >= 1 and i.startswith("Alternative")]
+    assert len(sub_goals) >= 4
+    names = {e.get("ID"): e.get("name") for t in trees.values() for e in t.iter("SubTree")}
+    texts = {text for atom in task.atoms.names() for text in (atom, f"~{atom}")}
+    assert all(set(names[i].split(" & ")) <= texts for i in sub_goals)  # named after a condition
+    inlined = len(list(ET.fromstring(to_btcpp_xml(result.tree, task, domain, subtrees=False)).iter()))
+    assert max(len(list(t.iter())) for t in trees.values()) < inlined / 3
+    flat = to_btcpp_xml(result.tree, task, domain, flat=True)
+    got = run_flat_btcpp(flat, task, halt=False)
+    assert (got.status, got.actions, got.cost) == ("SUCCESS", result.plan, result.cost)

@@ -33,9 +33,11 @@ Ticking, two forms:
   (DESIGN §6) for a driver that halts the tree after every RUNNING tick.
 
 Structure: a planned tree's DNF alternatives (the sub-goal trees under the root fallback)
-each become a ``<BehaviorTree>`` referenced by ``<SubTree ID="Alternative1" .../>``, and the
-goal guard's condition is the ``Goal`` sub-tree, so Groot2 opens the main tree with the
-alternatives folded. ``subtrees=False`` inlines everything into ``MainTree``.
+each become a ``<BehaviorTree>`` referenced by ``<SubTree ID="Alternative1" .../>``, the
+goal guard's condition is the ``Goal`` sub-tree, and every large sub-goal branch of a
+fallback (``Sequence(Condition(c), ...)``, at least :data:`SUBGOAL_NODES` nodes) is a
+sub-tree named after ``c``, so Groot2 opens the main tree with the alternatives folded and
+each level stays small. ``subtrees=False`` inlines everything into ``MainTree``.
 """
 
 from __future__ import annotations
@@ -47,7 +49,7 @@ from typing import TYPE_CHECKING
 
 from ...strips import Task
 from ..btcpp_xml import BUILTINS
-from ..nodes import ActionNode, Condition, Fallback, Inverter, Node, Sequence
+from ..nodes import ActionNode, Condition, Fallback, Inverter, Node, Sequence, tree_size
 from .names import identifier, split_ground_name, unique
 
 if TYPE_CHECKING:
@@ -163,6 +165,8 @@ def _port_names(parameters: list[str | None], arity: int) -> tuple[str, ...]:
 GOAL_TREE = "Goal"
 #: Prefix of the sub-trees of the DNF alternatives: ``Alternative1``, ``Alternative2``, ...
 ALTERNATIVE_TREE = "Alternative"
+#: A sub-goal branch of at least this many nodes (obtea's count) gets a sub-tree of its own.
+SUBGOAL_NODES = 40
 
 
 def to_btcpp_xml(
@@ -182,25 +186,16 @@ def to_btcpp_xml(
     plan is written unguarded.
     """
     types = NodeTypes(domain, flat)
-    writer = _Writer(task, types, reactive=not plain)
     root = ET.Element("root", {"BTCPP_format": "4", "main_tree_to_execute": MAIN_TREE})
     main = ET.SubElement(root, "BehaviorTree", {"ID": MAIN_TREE})
-    declared_trees: list[str] = []
-
-    def subtree(parent: ET.Element, node_id: str, name: str) -> ET.Element:
-        """A ``<SubTree>`` reference under ``parent`` and the ``<BehaviorTree>`` it opens."""
-        node_id = unique(node_id, types.taken)
-        ET.SubElement(parent, "SubTree", {"ID": node_id, "name": name})
-        declared_trees.append(node_id)
-        return ET.SubElement(root, "BehaviorTree", {"ID": node_id})
-
+    writer = _Writer(task, types, reactive=not plain, root=root if subtrees else None)
     parent = main
     if not plain and task.goal is not None:
         terms = task.goal_terms()
         guard = ET.SubElement(main, "ReactiveFallback", {"name": "goal guard"})
         goal = Fallback([Condition(term) for term in terms]) if len(terms) > 1 else Condition(terms[0])
         goal_name = " | ".join(" & ".join(task.condition_text(term)) for term in terms) or "true"
-        writer.write(goal, subtree(guard, GOAL_TREE, goal_name) if subtrees else guard)
+        writer.write(goal, writer.subtree(guard, GOAL_TREE, goal_name) if subtrees else guard)
         parent = ET.SubElement(guard, "ForceFailure", {"name": "no success without the goal"})
     alternatives = _alternatives(tree) if subtrees else None
     if alternatives is None:
@@ -211,13 +206,13 @@ def to_btcpp_xml(
                                    {"name": "alternatives"})
         for number, (term, node) in enumerate(alternatives, 1):
             name = " & ".join(task.condition_text(term.literals)) or "true"
-            writer.write(node, subtree(parent, f"{ALTERNATIVE_TREE}{number}", name))
+            writer.write(node, writer.subtree(parent, f"{ALTERNATIVE_TREE}{number}", name))
     model = ET.SubElement(root, "TreeNodesModel")
     for node_type in types.all():
         declared = ET.SubElement(model, node_type.kind, {"ID": node_type.id})
         for port in node_type.ports:
             ET.SubElement(declared, "input_port", {"name": port, "type": "std::string"})
-    for node_id in declared_trees:
+    for node_id in writer.trees:
         ET.SubElement(model, "SubTree", {"ID": node_id})
     ET.indent(root)
     return ET.tostring(root, encoding="unicode", xml_declaration=True) + "\n"
@@ -258,12 +253,43 @@ def _alternatives(tree: Node) -> list[tuple[Condition, Node]] | None:
 
 
 class _Writer:
-    """Turns obtea nodes into XML elements under a parent element."""
+    """Turns obtea nodes into XML elements under a parent element.
 
-    def __init__(self, task: Task, types: NodeTypes, reactive: bool):
+    With a ``root`` element it writes sub-trees: :meth:`subtree` opens one, and a branch of a
+    fallback that is a sub-goal — ``Sequence(Condition(c), ...)`` of at least
+    :data:`SUBGOAL_NODES` nodes — becomes its own ``<BehaviorTree>``, named after ``c``
+    (``Alternative1_2`` for the second such branch in ``Alternative1``).
+    """
+
+    def __init__(self, task: Task, types: NodeTypes, reactive: bool, root: ET.Element | None = None):
         self.task = task
         self.types = types
         self.reactive = reactive
+        self.root = root
+        self.trees: list[str] = []
+        self.current = MAIN_TREE
+        self.branches: dict[str, int] = {}
+
+    def subtree(self, parent: ET.Element, node_id: str, name: str) -> ET.Element:
+        """A ``<SubTree>`` reference under ``parent`` and the ``<BehaviorTree>`` it opens."""
+        assert self.root is not None
+        node_id = unique(node_id, self.types.taken)
+        ET.SubElement(parent, "SubTree", {"ID": node_id, "name": name})
+        self.trees.append(node_id)
+        self.current = node_id
+        return ET.SubElement(self.root, "BehaviorTree", {"ID": node_id})
+
+    def _branch(self, node: Node, parent: ET.Element) -> None:
+        """A fallback's child: a large sub-goal branch goes into a sub-tree of its own."""
+        if (self.root is None or not isinstance(node, Sequence) or len(node.children) < 2
+                or not isinstance(node.children[0], Condition) or tree_size(node).nodes < SUBGOAL_NODES):
+            self.write(node, parent)
+            return
+        outer = self.current
+        number = self.branches[outer] = self.branches.get(outer, 0) + 1
+        name = " & ".join(self.task.condition_text(node.children[0].literals)) or "true"
+        self.write(node, self.subtree(parent, f"{outer}_{number}", name))
+        self.current = outer
 
     def write(self, node: Node, parent: ET.Element) -> None:
         if isinstance(node, Condition):
@@ -282,7 +308,10 @@ class _Writer:
             tag = ("Reactive" if self.reactive else "") + ("Fallback" if fallback else "Sequence")
             element = ET.SubElement(parent, tag)
             for child in node.children:
-                self.write(child, element)
+                if fallback:
+                    self._branch(child, element)
+                else:
+                    self.write(child, element)
         else:
             raise TypeError(f"not a behavior-tree node: {node!r}")
 
