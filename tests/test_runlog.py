@@ -204,3 +204,10 @@ def test_a_tree_that_succeeds_without_the_goal_is_logged_in_the_plain_form(tmp_p
     assert "logging the plain form" in caplog.text
     nodes = read_btlog(path).nodes()
     assert [el.tag for el in nodes.values()] == ["HandEmpty"]
+
+
+def test_a_log_header_without_its_tree_is_reported(tmp_path: Path) -> None:
+    path = tmp_path / "run.jsonl"
+    path.write_text('{"type":"header","format":"obtea-runlog","version":1,"init":[]}\n')
+    with pytest.raises(ObteaError, match=r"run.jsonl:1: the header has no tree"):
+        read_jsonl(path)

@@ -71,14 +71,14 @@ def runtime_xml(xml_text: str) -> tuple[ET.Element, BtNode]:
     kinds = {el.get("ID"): el.tag for el in model} if model is not None else {}
     out = ET.Element("root", {"BTCPP_format": "4"})
     counter = iter(range(1, 1 << 16))
-    instances: list[tuple[ET.Element, list[tuple[ET.Element, BtNode]]]] = []
+    instances: list[ET.Element] = []  # one <BehaviorTree> per tree instance, in creation order
 
     def instance(tree_id: str, path: str) -> BtNode:
         tree = trees.get(tree_id)
         if tree is None or len(tree) != 1:
             raise ObteaError(f"the BehaviorTree.CPP XML has no tree {tree_id!r} with exactly one root node")
         holder = ET.Element("BehaviorTree", {"ID": tree_id, "_fullpath": path})
-        instances.append((holder, []))
+        instances.append(holder)
         return node(tree[0], holder, path)
 
     def node(element: ET.Element, parent: ET.Element, tree_path: str) -> BtNode:
@@ -110,8 +110,7 @@ def runtime_xml(xml_text: str) -> tuple[ET.Element, BtNode]:
         return result
 
     root = instance(main_id, "")
-    for holder, _ in instances:
-        out.append(holder)
+    out.extend(instances)
     if model is not None:
         out.append(model)
     ET.indent(out, space="    ")

@@ -82,6 +82,8 @@ def tree_nodes(tree: dict[str, Any]) -> list[tuple[str, str, str]]:
     stack: list[tuple[dict[str, Any], str]] = [(tree, "0")]
     while stack:
         item, path = stack.pop()
+        if not isinstance(item, dict):
+            raise ObteaError(f"the log's tree has a node at {path} that is not a JSON object")
         kind = item.get("type", "")
         if kind == "condition":
             label = " & ".join(item.get("literals", [])) or "true"
@@ -125,6 +127,8 @@ def read_jsonl(path: str | Path) -> RunLog:
                 raise ObteaError(f"{where}: not an obtea run log (the first line must be its header)")
             if item.get("version") != VERSION:
                 raise ObteaError(f"{where}: log version {item.get('version')!r} is not supported (expected {VERSION})")
+            if not isinstance(item.get("tree"), dict) or not isinstance(item.get("init"), list):
+                raise ObteaError(f"{where}: the header has no tree or no initial state")
             log = RunLog(item)
             continue
         try:
