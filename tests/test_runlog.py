@@ -17,7 +17,9 @@ from obtea.bt.runlog import (
     BtStatus, btlog_from_trace, decode_btlog, encode_btlog, read_btlog, read_jsonl, record_run, write_log,
 )
 from obtea.cli.main import main
+from obtea.domain.cafe import cafe_task
 from obtea.errors import ObteaError
+from obtea.planning import plan
 from obtea.viewer import view_from_btlog
 
 
@@ -166,17 +168,22 @@ def _subtree_variant(xml_text: str) -> str:
     return ET.tostring(root, encoding="unicode")
 
 
-@pytest.mark.parametrize("form", ["plain", "retry-subtrees", "contract"])
+@pytest.mark.parametrize("form", ["plain", "retry-subtrees", "contract", "cafe-contract"])
 def test_btlog_equals_behaviortree_cpp_filelogger2(tmp_path: Path, form: str) -> None:
     """BehaviorTree.CPP, halted after every RUNNING tick as obtea's runtime is, logs exactly
     the transitions and the XML obtea writes — for the plain form, for named and unnamed
-    sub-trees under a retry, and for the execution contract's guard and decorators."""
+    sub-trees under a retry, and for the execution contract's guard and decorators (on the
+    coffee tree, and on a planned café tree with one sub-tree per DNF alternative)."""
     pytest.importorskip("behaviortreepy")
     from export_helpers import run_flat_btcpp
 
-    task = coffee_task()
-    tree = coffee_tree(task)
-    xml_text = to_btcpp_xml(tree, task, flat=True, plain=form != "contract")
+    if form == "cafe-contract":
+        task = cafe_task(goal="On(Coffee,Table1) & (Active(AC) | Closed(Curtain))")
+        tree = plan(task).tree
+    else:
+        task = coffee_task()
+        tree = coffee_tree(task)
+    xml_text = to_btcpp_xml(tree, task, flat=True, plain=form in ("plain", "retry-subtrees"))
     if form == "retry-subtrees":
         xml_text = _subtree_variant(to_btcpp_xml(tree, task, flat=True, plain=True, subtrees=False))
     real_path = tmp_path / "real.btlog"
