@@ -169,7 +169,7 @@
     $("total-cost").textContent = tick && tick.tc !== null ? tick.tc : (k === 0 && D.init ? 0 : "\u2014");
     const list = $("state");
     list.textContent = "";
-    if (!D.init) { $("state-note").textContent = "(not in this log)"; return; }
+    if (!D.init) { $("state-note").textContent = "(not in this log)"; $("state-filter").hidden = true; return; }
     const atoms = stateAt(k);
     const added = new Set(tick ? tick.add : []);
     const removed = tick ? tick.del : [];
