@@ -129,18 +129,26 @@ def view_from_btlog(log: BtLog, title: str | None = None) -> dict[str, Any]:
 
 def _hints(kinds: list[str], labels: list[str], parents: list[int]) -> list[str]:
     """What a folded composite is about: a fallback's first condition (what it makes hold), a
-    sequence's last action (what it ends with); empty for other nodes."""
-    first: dict[int, int] = {}
-    last: dict[int, int] = {}
+    sequence's last action (what it ends with), looking through one-child decorators such as
+    ``KeepRunningUntilFailure``; empty for other nodes."""
+    children: dict[int, list[int]] = {}
     for i, parent in enumerate(parents):
         if parent >= 0:
-            first.setdefault(parent, i)
-            last[parent] = i
+            children.setdefault(parent, []).append(i)
+
+    def through(i: int) -> int:
+        while kinds[i] in ("decorator", "inverter") and len(children.get(i, ())) == 1:
+            i = children[i][0]
+        return i
+
     hints = []
     for i, kind in enumerate(kinds):
-        child = first.get(i) if kind == "fallback" else last.get(i) if kind == "sequence" else None
-        wanted = "condition" if kind == "fallback" else "action"
-        hints.append(labels[child] if child is not None and kinds[child] == wanted else "")
+        hint = ""
+        if kind in ("fallback", "sequence") and i in children:
+            child = through(children[i][0] if kind == "fallback" else children[i][-1])
+            if kinds[child] == ("condition" if kind == "fallback" else "action"):
+                hint = labels[child]
+        hints.append(hint)
     return hints
 
 
