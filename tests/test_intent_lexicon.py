@@ -139,15 +139,17 @@ def test_the_structure_answers_without_the_model_and_ranks_ambiguity():
     class Ranking(ScriptedBackend):
         def score(self, messages, answers):
             self.scored = answers
-            return [-5.0 if "Table2" in a else -9.0 for a in answers]
+            return [-5.0 if "HallLight" in a else -9.0 for a in answers]
 
     backend = Ranking([])
     result = interpret("Bring me a coffee at table one", CAFE, backend)
     assert result.source == "structure" and result.confidence >= 0.6 and backend.calls == []
     assert result.anchors["On(Coffee,Table1)"].text == "Bring me a coffee at table one"
-    ranked = interpret("Please put the newspaper on the table", CAFE, backend)
-    assert ranked.source == "ranked" and to_text(ranked.goal) == "On(Newspaper,Table2)"
-    assert any("Table1" in a for a in backend.scored)
+    ranked = interpret("Please switch on the light", CAFE, backend)
+    assert ranked.source == "ranked" and to_text(ranked.goal) == "Active(HallLight)"
+    assert backend.scored == ["Active_TubeLight", "Active_HallLight"] and ranked.confidence > 0.5
+    many = interpret("Please put the newspaper on the table", CAFE, backend)  # nine tables: ask
+    assert many.source == "structure" and many.needs_confirmation
     only = interpret("Please put the newspaper on the table", CAFE, backend, pipeline="structure")
     assert only.source == "structure" and only.needs_confirmation
 

@@ -120,6 +120,7 @@ class _Unit:
     negative: bool = False
     context: str | None = None  # "I am at table 3": a place, not a request
     strong: bool = False  # joined by ", and" / ", or" / "otherwise": whole requests
+    rejected: Phrase | None = None  # a phrase that matched but cannot take the unit's objects
 
 
 @dataclass
@@ -348,8 +349,12 @@ class _Analysis:
             score = (fits, complete, len(cue), len(bound), not phrase.derived)
             if best is None or score > best[0]:
                 best = (score, phrase, bound, cue)
-        if best is None or not best[0][0]:
-            return None  # "get the floor": no phrase of the unit takes what it names
+        if best is None:
+            return None
+        if not best[0][0]:  # "wipe the bar": the phrase does not take what the unit names
+            if not used:
+                unit.rejected = best[1]
+            return None
         return best[1], best[2], best[3]
 
     def second_request(self, unit: _Unit) -> _Unit | None:
@@ -582,9 +587,17 @@ class _Analysis:
         only relation its mentions fit."""
         previous: _Unit | None = None
         for index, unit in enumerate(units):
-            if unit.phrase is None and self.real_mentions(unit):
-                later = self._next_phrase(units, index)
-                if previous is not None and self._fits(unit, previous.predicate):
+            later = self._next_phrase(units, index) if unit.phrase is None else None
+            if unit.rejected is not None and later is not None and not self._first_role(unit, later.predicate):
+                later = None  # "wipe the bar and put the cake on the table": the bar is no cake
+            if unit.phrase is None and unit.rejected is not None and later is None:
+                names = ", ".join(o for m in self.real_mentions(unit) for o in m.objects)
+                self.reading.warnings.append(
+                    f"'{span_text(self.text, self.tokens, unit.first, unit.last)}' reads as "
+                    f"{unit.rejected.predicate}, which does not apply to {names}")
+                self.reading.complete = False
+            elif unit.phrase is None and self.real_mentions(unit):
+                if previous is not None and unit.rejected is None and self._fits(unit, previous.predicate):
                     unit.inherited = True
                     self._adopt(unit, previous.phrase, previous.negated or unit.negated)
                 elif later is not None:
@@ -598,6 +611,11 @@ class _Analysis:
                     self.by_types(unit)
             if unit.phrase is not None:
                 previous = unit
+
+    def _first_role(self, unit: _Unit, predicate: str | None) -> bool:
+        """Does the unit's first mention fit the first parameter of ``predicate``?"""
+        real = self.real_mentions(unit)
+        return predicate is not None and bool(real) and bool(set(real[0].objects) & self.param_domains[predicate][0])
 
     def _next_phrase(self, units: list[_Unit], index: int) -> _Unit | None:
         unit = units[index]

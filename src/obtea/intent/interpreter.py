@@ -48,7 +48,7 @@ from .backends import Backend
 from .checker import Problem, check_goal
 from .dataset import Example, demonstration_pool, retrieval_pool
 from .feedback import Blacklists, feedback_message
-from .grammar import goal_grammar
+from .grammar import goal_grammar, goal_predicates
 from .grounding import candidate_objects
 from .prompt import Message, build_messages, fixed_demonstrations
 from .retrieval import TfidfRetriever
@@ -59,6 +59,8 @@ DEFAULT_SHOTS = 1  # measured: with the embedded model 1 fixed demonstration bea
 DEFAULT_MAX_FEEDBACK = 5
 #: Below this confidence ``obtea "..."`` asks before planning.
 LOW_CONFIDENCE = 0.6
+#: The model ranks at most this many readings (more is a question for the user, not the model).
+MAX_RANKED = 3
 
 
 class Pipeline(str, Enum):
@@ -210,8 +212,12 @@ def interpret(
     messages = build_messages(instruction, domain, demonstrations)
     if reading is not None and pipeline.uses_structure and reading.candidates:
         return _from_structure(instruction, domain, backend, reading, messages, demonstrations, pipeline)
-    if pipeline is Pipeline.STRUCTURE or (reading is not None and pipeline.uses_structure and reading.ungrounded):
-        # no request the structure can read, or one naming what the domain lacks: no guess
+    if pipeline is Pipeline.STRUCTURE or (reading is not None and pipeline.uses_structure and (
+            reading.ungrounded or not reading.mentioned and _needs_objects(domain))):
+        # no request the structure can read, one naming what the domain lacks, or no object
+        # named at all (no literal the model writes could be anchored): no guess
+        if reading is not None and not reading.mentioned and not reading.ungrounded:
+            reading.warnings.append("the instruction names no object of the domain")
         result = Interpretation(instruction, None, [], messages, demonstrations, pipeline=pipeline, source="structure")
         return _report(result, reading)
     if pipeline is Pipeline.RANKED:
@@ -237,12 +243,15 @@ def interpret(
             break
         log.info("attempt %d %r: %s", round_index, answer, "; ".join(p.message for p in problems))
         feedback = None
-        if round_index < max_feedback:
+        repeated = pipeline.anchors and any(a.answer == answer for a in attempts)
+        if round_index < max_feedback and not repeated:
             blacklists.add(checked.text, problems)
             feedback = feedback_message(problems, blacklists)
             messages = [*messages, {"role": "assistant", "content": answer},
                         {"role": "user", "content": feedback}]
         attempts.append(Attempt(answer, checked.text, problems, feedback))
+        if repeated:  # the model gives the same answer again: more feedback will not help
+            break
     conversation = [*messages, {"role": "assistant", "content": attempts[-1].answer}]
     result = Interpretation(instruction, goal, attempts, conversation, demonstrations, objects, pipeline=pipeline)
     return _report(result, reading)
@@ -256,7 +265,7 @@ def _from_structure(
     texts = [to_text(c, style="dataset") for c in reading.candidates]
     probabilities = [1.0 / len(texts)] * len(texts)
     source = "structure"
-    if len(texts) > 1 and pipeline is not Pipeline.STRUCTURE:
+    if 1 < len(texts) <= MAX_RANKED and pipeline is not Pipeline.STRUCTURE:
         scores = rank_scores(backend, messages, texts)
         if scores is not None:
             top = max(scores)
@@ -272,6 +281,11 @@ def _from_structure(
                             pipeline=pipeline, source=source)
     result.confidence = probabilities[best]
     return _report(result, reading)
+
+
+def _needs_objects(domain: Domain) -> bool:
+    """Does every goal predicate take arguments (so that a goal must name objects)?"""
+    return all(domain.predicates[name].arity for name in goal_predicates(domain))
 
 
 def rank_scores(backend: Backend, messages: list[Message], answers: list[str]) -> list[float] | None:
