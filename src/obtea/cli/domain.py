@@ -75,6 +75,9 @@ def domain_summary(domain: Domain) -> dict[str, Any]:
         "init": list(domain.init),
         "goal": None if domain.goal is None else _goal_text(domain),
         "synonyms": dict(domain.synonyms),
+        "lexicon": {name: {"says": list(p.positive), "negated": list(p.negative)}
+                    for name, p in domain.lexicon.items()},
+        "related": dict(domain.related),
     }
 
 
@@ -147,6 +150,10 @@ def domain_text(summary: dict[str, Any]) -> str:
     lines.append(f"mutex groups ({len(groups)}): {shown or 'none'}")
     if summary["synonyms"]:
         lines.append(f"synonyms: {len(summary['synonyms'])} phrases")
+    if summary["lexicon"]:
+        count = sum(len(p["says"]) + len(p["negated"]) for p in summary["lexicon"].values())
+        lines.append(f"lexicon: {count} phrases for {len(summary['lexicon'])} predicates, "
+                     f"{len(summary['related'])} related names")
     return "\n".join(lines) + "\n"
 
 

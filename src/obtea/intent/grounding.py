@@ -10,7 +10,8 @@ object's name and from the domain's synonym table:
   "second table", "2nd table", "table number 2" all mean ``Table2``);
 * simple plurals ("curtains", "coffees", "candies");
 * near-misses of one long word ("yoghurt" -> ``Yogurt``);
-* the domain's synonyms (``Domain.synonyms``: "air conditioner" -> ``AC``);
+* the domain's synonyms (``Domain.synonyms``: "air conditioner" -> ``AC``), also inside longer
+  names (a synonym "larder" of ``pantry`` names ``pantry-door`` as "larder door");
 * a bare head noun mentions every object named by it ("the lights" -> ``TubeLight``,
   ``HallLight``) unless a longer phrase covers that word ("the tube light");
 * a predicate named in the instruction ("clean", "activate", "close") keeps every object of its
@@ -140,10 +141,16 @@ def _index_cached(objects: tuple[str, ...], synonyms: tuple, predicates: tuple) 
             heads.setdefault(words[-1], set()).add(name)
             for word in words[:-1]:
                 modifiers.setdefault(word, set()).add(name)
+    named = {name: tuple(name_words(name)) for name in objects}
     for phrase, name in synonyms:
         words = tuple(normalize(phrase))
         if words:
             phrases.setdefault(words, set()).add(name)
+            # "larder" = pantry also names pantry-door as "larder door"
+            for other, other_words in named.items():
+                prefix = named[name]
+                if other != name and len(other_words) > len(prefix) and other_words[: len(prefix)] == prefix:
+                    phrases.setdefault(words + other_words[len(prefix):], set()).add(other)
     whole_names = {p[0] for p in phrases if len(p) == 1}
     keywords: dict[str, set[str]] = {}
     small_types = []
