@@ -280,7 +280,12 @@ def _from_structure(
     result = Interpretation(instruction, goal, [attempt], conversation, demonstrations,
                             pipeline=pipeline, source=source)
     result.confidence = probabilities[best]
-    return _report(result, reading)
+    result = _report(result, reading)
+    if len(texts) > 1:
+        shown = ", ".join(to_text(c) for c in reading.candidates[:3]) + (", ..." if len(texts) > 3 else "")
+        how = f"the model chose {to_text(result.goal)}" if source == "ranked" else "name the one meant"
+        result.warnings.insert(0, f"{len(texts)} readings ({shown}); {how}")
+    return result
 
 
 def _needs_objects(domain: Domain) -> bool:
