@@ -409,7 +409,7 @@ class _Analysis:
         :data:`MAX_GAP` tokens), slots bound to well-typed mentions where there are some. A
         word before a later slot may be missing with its slot ("bring {item} to {place}"
         matches "bring a coffee"), to be filled from the unit's neighbours."""
-        starts = {m.first: m for m in unit.mentions if m not in used}
+        starts = {m.first: m for m in unit.mentions if m not in used and not m.weak}
         domains = self.param_domains[phrase.predicate]
         elements = phrase.elements
         best: tuple | None = None
@@ -463,7 +463,8 @@ class _Analysis:
         for index, allowed in enumerate(domains):
             if index in bound:
                 continue
-            mention = next((m for m in unit.mentions if m not in taken and any(o in allowed for o in m.objects)), None)
+            mention = next((m for m in sorted(unit.mentions, key=lambda m: m.weak)
+                            if m not in taken and any(o in allowed for o in m.objects)), None)
             if mention is not None:
                 taken.add(mention)
             elif self._default(phrase, index) is None and self.antecedent(unit, allowed) is None \
@@ -505,15 +506,15 @@ class _Analysis:
                     unit.bound[index] = other[0]
         used = set(unit.bound.values())
         for index, mention in unit.bound.items():
-            unit.values[index] = self.value(mention, domains[index])
+            unit.values[index] = self.value(mention, domains[index], unit)
         for index, allowed in enumerate(domains):
             if index in unit.values:
                 continue
             candidates = [m for m in unit.mentions if m not in used and any(o in allowed for o in m.objects)]
-            candidates.sort(key=lambda m: self.tokens[m.first].text in _PRONOUNS)
+            candidates.sort(key=lambda m: (m.weak, self.tokens[m.first].text in _PRONOUNS))
             if candidates:
                 used.add(candidates[0])
-                unit.values[index] = self.value(candidates[0], allowed)
+                unit.values[index] = self.value(candidates[0], allowed, unit)
                 continue
             default = self._default(unit.phrase, index)
             earlier = self.antecedent(unit, allowed)
@@ -522,8 +523,14 @@ class _Analysis:
             elif default is not None:
                 unit.values[index] = default
 
-    def value(self, mention: Mention, allowed: set[str]) -> _Value:
+    def value(self, mention: Mention, allowed: set[str], unit: _Unit | None = None) -> _Value:
         objects = tuple(o for o in mention.objects if o in allowed)
+        if not mention.exact and unit is not None:  # "the light in the hall": the hall light
+            for other in unit.mentions:
+                narrowed = tuple(o for o in objects if o in other.objects)
+                if other.weak and other is not mention and narrowed:
+                    objects = narrowed
+                    break
         if len(objects) == 1:
             return _Value(objects, "one", mention)
         if mention.exact:
@@ -829,8 +836,14 @@ class _Analysis:
                 group = [formula]
                 index += 1
                 while index < len(items) and items[index][0].join in (OR, NOR, COMMA):
-                    group.append(items[index][1])
+                    alternative = [(None, items[index][1])]
                     index += 1
+                    if items[index - 1][0].strong:  # "either A, or B and C": B and C together
+                        while index < len(items) and items[index][0].join == AND and not items[index][0].strong:
+                            alternative.append((AND, items[index][1]))
+                            index += 1
+                    group.append(_weak(alternative))
+
                 if unit.marker == "neither":
                     value = And(tuple(_negate(f) for f in group)) if len(group) > 1 else _negate(group[0])
                 else:

@@ -46,7 +46,16 @@ _ALTERNATIVES = {
     "go": "go|move|walk|head|drive", "move": "move|go|walk", "pick": "pick|grab|take", "put": "put|place|set",
     "open": "open", "start": "start|activate", "stop": "stop|deactivate", "clean": "clean|wipe|tidy|wash",
     "fill": "fill|refill", "lock": "lock", "unlock": "unlock", "bring": "bring|take|carry|deliver",
+    "at": "at|in|on|inside|into", "in": "in|inside|into|at",
 }
+#: State words of predicate names and their opposites ("switched-on": "the light is off").
+_STATES = {"on": "off", "off": "on", "open": "closed|shut", "closed": "open", "clean": "dirty",
+           "dirty": "clean", "full": "empty", "empty": "full", "locked": "unlocked", "unlocked": "locked",
+           "lit": "dark|off", "running": "off|stopped", "active": "inactive|off"}
+#: Name words of a predicate saying where the agent is.
+_AGENTS = {"robot", "robby", "agent", "rover", "me", "self"}
+#: Name words of a relation of place.
+_PLACE_WORDS = {"at", "in", "on", "inside", "into"}
 #: Name words that carry no meaning of their own in a derived phrase.
 _NAME_FILLERS = {"is", "has", "robot", "the", "a"}
 
@@ -127,20 +136,41 @@ def compile_phrase(text: str, predicate: str, negative: bool, domain: Domain, de
 
 
 def _derived(domain: Domain, predicate: str) -> PredicatePhrases:
-    """Phrases from the predicate's name and from the names of actions that change it."""
+    """Phrases from the predicate's name and from the names of actions that change it, with
+    the everyday English around such names: an agent's place ("robot-at": "go to", "wait
+    in"), a state word ("switched-on": "{0} is on", "leave {0} on", negated "{0} is off"), a
+    relation of place ("at ?o ?r": "put {0} in {1}", "{0} ends up in {1}")."""
     pred = domain.predicates[predicate]
-    words = [w for w in name_words(predicate) if w not in _NAME_FILLERS] or name_words(predicate)
+    all_words = name_words(predicate)
+    words = [w for w in all_words if w not in _NAME_FILLERS] or all_words
     slots = [f"{{{i}}}" for i in range(pred.arity)]
-    said = " ".join(words)
-    positive = []
+    said = " ".join(_ALTERNATIVES.get(w, w) for w in words)
+    positive: list[str] = []
+    negative: list[str] = []
     if pred.arity == 0:
         positive.append(said)
     elif pred.arity == 1:
-        positive += [f"{slots[0]} {said}", f"{said} {slots[0]}", f"{slots[0]} is|are {said}"]
+        if not set(words) <= _PLACE_WORDS:  # a bare "in {0}" would read "a thing in the pantry"
+            positive += [f"{slots[0]} {said}", f"{said} {slots[0]}"]
+        positive.append(f"{slots[0]} is|are|be {said}")
+        state = words[-1]
+        if state in _STATES:
+            positive += [f"{slots[0]} is|are|be|stay|stays {state}", f"leave|keep {slots[0]} {state}"]
+            opposite = _STATES[state]
+            negative += [f"{slots[0]} is|are|be|stay|stays {opposite}", f"leave|keep {slots[0]} {opposite}",
+                         f"{slots[0]} {opposite}"]
+        if set(all_words) & _AGENTS:  # where the robot is
+            positive += [f"go|move|walk|head|come|get to|into|over {slots[0]}",
+                         f"wait|stay|stand|be|remain at|in|by|near {slots[0]}", f"go out into {slots[0]}"]
+            negative += [f"leave {slots[0]}", f"stay|keep|get away from {slots[0]}", f"out of {slots[0]}"]
     else:
         positive.append(" ".join([slots[0], said, *slots[1:]]))
         positive.append(" ".join([said, *slots]))
-    negative = []
+        if pred.arity == 2 and set(words) & _PLACE_WORDS:
+            positive += [f"bring|take|put|carry|move|deliver|place|leave|set {slots[0]} to|in|into|on|at {slots[1]}",
+                         f"{slots[0]} end|ends up in|at|on {slots[1]}", f"{slots[0]} belongs in|at|on {slots[1]}"]
+            negative += [f"remove {slots[0]} from {slots[1]}", f"take {slots[0]} out of|from|off {slots[1]}",
+                         f"keep {slots[0]} out of|off {slots[1]}"]
     for schema in domain.actions:
         kinds = {t for p in schema.parameters for t in p.types}  # "close-door ?d - door": "close {d}"
         verb = " ".join(_ALTERNATIVES.get(w, w) for w in name_words(schema.name)
@@ -152,6 +182,9 @@ def _derived(domain: Domain, predicate: str) -> PredicatePhrases:
                     continue
                 objects = [f"{{{atom.args.index(n)}}}" for n in names if n in atom.args]
                 sign.append(" ".join([verb, *objects]))
+                verb_words = verb.split()
+                if len(verb_words) == 2 and len(objects) == 1:  # "switch on {0}": "switch {0} on"
+                    sign.append(f"{verb_words[0]} {objects[0]} {verb_words[1]}")
     return PredicatePhrases(tuple(dict.fromkeys(positive)), tuple(dict.fromkeys(negative)))
 
 
