@@ -54,7 +54,11 @@ _NEGATING_CONNECTIVES = {("without",), ("instead", "of"), ("rather", "than")}
 _NEGATORS = {"not", "never", "no", "avoid", "refrain", "stop", "nothing", "neither", "nor", "prevent"}
 _CANCEL_NEGATION = {"forget", "fail", "hesitate"}  # "don't forget to ..." asks for it
 #: "no matter what", "no problem": a "no" that negates nothing.
-_NOT_NEGATING_AFTER_NO = {"matter", "problem", "worries", "worry", "rush", "hurry", "doubt", "longer"}
+_NOT_NEGATING_AFTER_NO = {"matter", "problem", "worries", "worry", "rush", "hurry", "doubt"}
+#: Prepositions before a place ("to the patio": a place the domain may not have).
+_PLACE_PREPOSITIONS = {"to", "at", "on", "onto", "into", "in", "inside"}
+#: Words that stand for several things named earlier.
+_PLURAL_ANAPHORS = {"them", "both", "those", "these"}
 #: Words that stand for something named earlier ("put it down", "whip one up").
 _ANAPHORS = {"it", "them", "one", "those", "these", "both", "there"}
 #: Words that wrap a request without changing it ("make sure", "please"): never phrase words.
@@ -70,7 +74,11 @@ _COMMON = {
     "bag", "piece", "plate", "bowl", "can", "box", "couple", "few", "pair", "quick", "look", "chance",
     "room", "here", "there", "now", "today", "again", "too", "very", "fresh", "hot", "cold", "new",
     "clean", "treat", "kind", "sort", "type", "delivery", "help", "favourite", "favorite",
+    "least", "most", "case", "all", "once", "end", "front", "back", "middle", "corner", "top", "general",
+    "addition", "particular", "fact", "mind", "future", "meantime", "morning", "evening", "afternoon",
 }
+_FUNCTION_WORDS = {w for key in _CONNECTIVES for w in key} | {"either", "neither", "without", "instead",
+                                                              "rather", "than", "then", "what", "which"}
 #: Words too common to make a phrase match on their own, unless every slot is bound.
 _WEAK_WORDS = {"is", "are", "be", "to", "at", "on", "for", "in", "of", "from", "with", "by", "off",
                "over", "stays", "stay", "away", "up", "down", "the", "it", "there", "out", "into", "onto"}
@@ -162,7 +170,8 @@ class _Analysis:
         self.domain = domain
         self.tokens = tokenize(instruction)
         self.mentions = find_mentions(self.tokens, domain)
-        self.unknowns = find_unknowns(self.tokens, domain)
+        self.unknowns = [u for u in find_unknowns(self.tokens, domain)
+                         if not any(m.first <= u.last and u.first <= m.last for m in self.mentions if m.exact)]
         self.in_mention = {i for m in self.mentions for i in range(m.first, m.last + 1)}
         self.wrapped = self._wrapped()
         self.phrases = [p for p in domain_phrases(domain) if p.words]
@@ -494,6 +503,21 @@ class _Analysis:
                    and self.tokens[m.first].text not in _PRONOUNS and any(o in allowed for o in m.objects)]
         return earlier[-1] if earlier else None
 
+    def antecedents(self, unit: _Unit, allowed: set[str]) -> tuple[str, ...]:
+        """The objects a pronoun of the unit stands for: "them" after "the coffee nor the
+        dessert" is both, "it" the last one."""
+        last = self.antecedent(unit, allowed)
+        if last is None:
+            return ()
+        said = {self.raw(i) for i in range(unit.first, unit.last + 1) if i not in self.in_mention}
+        if not said & _PLURAL_ANAPHORS:
+            return tuple(o for o in last.objects if o in allowed)
+        sentence = [t for t in self.tokens[: last.first] if t.text in SENTENCE_END]
+        start = self.tokens.index(sentence[-1]) if sentence else -1
+        group = [m for m in self.mentions if start < m.first and m.last < unit.first and m.exact
+                 and self.tokens[m.first].text not in _PRONOUNS and any(o in allowed for o in m.objects)]
+        return tuple(dict.fromkeys(o for m in group for o in m.objects if o in allowed))
+
     def fill(self, unit: _Unit) -> None:
         """Parameters from the bound slots, then from the unit's other mentions by type, then
         from the phrase's defaults or what a pronoun stands for."""
@@ -517,9 +541,9 @@ class _Analysis:
                 unit.values[index] = self.value(candidates[0], allowed, unit)
                 continue
             default = self._default(unit.phrase, index)
-            earlier = self.antecedent(unit, allowed)
-            if earlier is not None and (default is None or len(allowed) > 1):
-                unit.values[index] = _Value(self.value(earlier, allowed).objects, "and", None)
+            earlier = self.antecedents(unit, allowed)
+            if earlier and (default is None or len(allowed) > 1):
+                unit.values[index] = _Value(earlier, "and", None)
             elif default is not None:
                 unit.values[index] = default
 
@@ -743,6 +767,7 @@ class _Analysis:
         reported: set[str] = set()
         for unknown in self.unknowns:
             self._ungrounded(unknown.phrase, unknown.closest, reported)
+        self.report_unknown_places(reported)
         for unit in units:
             open_params = [p for p in range(len(self.param_domains[unit.predicate])) if p not in unit.values]
             if not open_params:
@@ -759,6 +784,26 @@ class _Analysis:
                 f"'{span_text(self.text, self.tokens, unit.first, unit.last)}' asks for {unit.predicate} "
                 f"but names no {missing}")
             self.reading.complete = False
+
+    def report_unknown_places(self, reported: set) -> None:
+        """"bring the mug to the patio": a noun after a place preposition that names nothing."""
+        vocabulary = {w for p in self.phrases for e in p.elements if isinstance(e, Word) for w in e.stems}
+        for i, token in enumerate(self.tokens):
+            if token.text not in _PLACE_PREPOSITIONS:
+                continue
+            j = i + 1
+            while j < len(self.tokens) and self.tokens[j].text in _DETERMINERS:
+                j += 1
+            if j >= len(self.tokens) or j in self.in_mention:
+                continue
+            noun = self.tokens[j]
+            if (noun.text.isalpha() and len(noun.text) >= 3 and noun.text not in _COMMON
+                    and noun.text not in _FUNCTION_WORDS
+                    and noun.text not in _PRONOUNS and noun.form not in vocabulary
+                    and noun.text not in _NEGATORS and not any(u.first <= j <= u.last for u in self.unknowns)):
+                pool = [*self.domain.objects, *self.domain.synonyms]
+                closest = tuple(dict.fromkeys(self.domain.synonyms.get(n, n) for n in closest_names(noun.text, pool)))
+                self._ungrounded(noun.text, closest, reported)
 
     def _ungrounded(self, word: str, closest: tuple[str, ...], reported: set) -> None:
         if word in reported:
