@@ -55,6 +55,18 @@ def reads(instruction: str) -> str | None:
     ("I'd love a sandwich at the reading nook", "On(Sandwiches,ReadingNook)"),
     ("I'm sitting at table 2, could you bring me a soda?", "On(Softdrink,Table2)"),
     ("It's really dark, please switch the hall light on", "Active(HallLight)"),
+    # pronouns, conditions, reports, steps
+    ("Clean table one, then bring a yogurt there", "IsClean(Table1) & On(Yogurt,Table1)"),
+    ("Neither the coffee nor the dessert should stay on the bar; bring them to table 2",
+     "~On(Coffee,Bar) & ~On(Dessert,Bar) & On(Coffee,Table2) & On(Dessert,Table2)"),
+    ("If the AC is running, switch it off", "~Active(AC)"),
+    ("I spilled my juice, could you wipe the floor?", "IsClean(Floor)"),
+    ("Grab a banana and take it over to the lounge", "On(Banana,LoungeArea)"),
+    ("Could you switch on the AC, or if not, open the curtains?", "Active(AC) | ~Closed(Curtain)"),
+    ("I no longer need the hall light on", "~Active(HallLight)"),
+    ("Don't turn the light on in the hall", "~Active(HallLight)"),
+    ("I'd like the curtains drawn back", "~Closed(Curtain)"),
+    ("Get me some crisps, I'm at window table 4", "On(Chips,WindowTable4)"),
     # three-part requests
     ("Lower the temperature, close the drapes and bring an apple to table 3",
      "Low(ACTemperature) & Closed(Curtain) & On(Apple,Table3)"),
@@ -91,6 +103,11 @@ def test_a_mentioned_object_left_out_of_the_goal_is_a_warning():
     reading = analyse("Turn on the AC, the chips are tasty", CAFE)
     assert to_text(reading.candidates[0]) == "Active(AC)"
     assert any("chips" in w and "not part of the goal" in w for w in reading.warnings)
+
+
+def test_a_place_the_domain_lacks_is_reported():
+    reading = analyse("Take the mug to the patio", CAFE)
+    assert [u["word"] for u in reading.ungrounded] == ["patio"]
 
 
 def test_an_instruction_without_a_request_gives_no_candidate():

@@ -55,6 +55,12 @@ _NEGATORS = {"not", "never", "no", "avoid", "refrain", "stop", "nothing", "neith
 _CANCEL_NEGATION = {"forget", "fail", "hesitate"}  # "don't forget to ..." asks for it
 #: "no matter what", "no problem": a "no" that negates nothing.
 _NOT_NEGATING_AFTER_NO = {"matter", "problem", "worries", "worry", "rush", "hurry", "doubt"}
+#: Words opening a clause that is no request: a condition, and subjects of a report.
+_CONDITIONS = {"if", "when", "whenever", "unless", "once", "since", "because", "as"}
+_SUBJECTS = {"i", "we", "someone", "somebody", "he", "she", "they", "you"}
+_PAST = {"dropped", "left", "spilled", "spilt", "forgot", "lost", "broke", "made", "got", "had", "was",
+         "were", "did", "put", "took", "brought", "came", "went", "saw", "finished", "already"}
+_OPENERS = {"oh", "so", "well", "hey", "hi", "hello", "um", "and", "ok", "okay", "also", "by"}
 #: Prepositions before a place ("to the patio": a place the domain may not have).
 _PLACE_PREPOSITIONS = {"to", "at", "on", "onto", "into", "in", "inside"}
 #: Words that stand for several things named earlier.
@@ -197,9 +203,14 @@ class _Analysis:
             if self._speaker_place(unit, [t.text for t in self.tokens[unit.first : unit.last + 1]]):
                 self.context = self.context or unit.context
         units: list[_Unit] = []
-        for unit in raw_units:
-            if unit.context is None:
+        for index, unit in enumerate(raw_units):
+            if unit.context is None and not self._not_a_request(unit):
                 units += self.read_unit(unit)
+                continue
+            following = raw_units[index + 1] if index + 1 < len(raw_units) else None
+            if following is not None and following.sentence == unit.sentence and unit.join is not None:
+                following.join = _merge_join(unit.join, following.join)  # "..., or if not, open ..."
+                following.strong = following.strong or unit.strong
         context = self.context
         units = self.lend_triggers(units)
         self.inherit(units)
@@ -211,7 +222,7 @@ class _Analysis:
             units = requests
         self.report_ungrounded(units)
         self.report_unused(units)
-        units = self.drop_steps(units)
+        units = self.drop_contradicted(self.drop_steps(units))
         for unit in units:
             self.settle(unit)
         alternatives = [self.unit_formulas(u) for u in units]
@@ -385,6 +396,21 @@ class _Analysis:
         if phrase.negative:
             self.reading.negations.append(self.anchor(min(cue), max(cue)))
         return extra
+
+    def _not_a_request(self, unit: _Unit) -> bool:
+        """A condition ("if you are holding chips") or a report of the past ("I dropped my
+        cup") asks for nothing; its objects stay for the pronouns after it."""
+        words = [t.text for t in self.tokens[unit.first : unit.last + 1]]
+        while words and words[0] in _OPENERS:
+            words = words[1:]
+        if not words:
+            return False
+        if words[0] in _CONDITIONS:
+            return True
+        if words[0] in _SUBJECTS and len(words) > 1:
+            verb = words[1]
+            return verb in _PAST or verb.endswith("ed") and verb not in ("need", "feed", "seed")
+        return False
 
     def _negators(self, unit: _Unit) -> list[int]:
         """Positions of the unit's negating words, unless they cancel ("don't forget")."""
@@ -745,6 +771,28 @@ class _Analysis:
                 for other in later)
             if step:
                 log.debug("dropped %s: a step of a later request", unit.predicate)
+            else:
+                kept.append(unit)
+        return kept
+
+    def drop_contradicted(self, units: list[_Unit]) -> list[_Unit]:
+        """A request undone by a later one over the same literal ("hold the mug ... put the
+        mug down") is dropped: the later words win, and the goal stays satisfiable."""
+        def signed(unit: _Unit) -> set[tuple[tuple, bool]]:
+            domains = len(self.param_domains[unit.predicate])
+            if any(i not in unit.values for i in range(domains)):
+                return set()
+            args = itertools.product(*(unit.values[i].objects for i in range(domains)))
+            return {((unit.predicate, a), not unit.negative) for a in args}
+
+        kept = []
+        for index, unit in enumerate(units):
+            mine = signed(unit)
+            later = set().union(*(signed(u) for u in units[index + 1 :] if u.join != OR)) if index + 1 < len(units) else set()
+            if any((atom, not sign) in later for atom, sign in mine):
+                self.reading.warnings.append(
+                    f"'{span_text(self.text, self.tokens, unit.first, unit.last)}' is undone by a later request; "
+                    "the later one is kept")
             else:
                 kept.append(unit)
         return kept
