@@ -50,10 +50,13 @@ def test_groups_that_do_not_hold_are_not_inferred(cafe):
 
 
 def test_the_pddl_examples_get_their_invariants():
-    blocks = group_texts(example("blocksworld", "p01"))
-    assert "ontable(a) | holding(a) | on(a,*)" in blocks and "on(*,a) | clear(a) | holding(a)" in blocks
-    gripper = group_texts(example("gripper", "p01"))
-    assert {"at-robby(*)", "at(ball1,*) | carry(ball1,*)", "free(left) | carry(*,left)"} <= set(gripper)
+    def parts(texts):  # the order of a group's parts follows the atom ids, which the grounder picks
+        return {frozenset(text.split(" | ")) for text in texts}
+
+    blocks = parts(group_texts(example("blocksworld", "p01")))
+    assert parts(["ontable(a) | holding(a) | on(a,*)", "on(*,a) | clear(a) | holding(a)"]) <= blocks
+    gripper = parts(group_texts(example("gripper", "p01")))
+    assert parts(["at-robby(*)", "at(ball1,*) | carry(ball1,*)", "free(left) | carry(*,left)"]) <= gripper
 
 
 def random_walk_states(task, seed: int, steps: int):

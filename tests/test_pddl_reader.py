@@ -48,7 +48,7 @@ def test_a_typed_domain_with_constants_conditional_effects_and_costs():
     assert domain.init == ["in(Desk,Cook)", "in(Main,Hall)", "powered(Cook)", "powered(Hall)"]
     assert domain.goal == parse_goal("(on(Desk) & ~on(Main)) | on(Main)")
     switch, only = domain.actions
-    assert switch.cost == 4 and only.cost == 1
+    assert switch.cost == 4 and only.cost == 0  # IPC: no increase under a total-cost metric costs 0
     assert only.distinct == (("?l", "Main"),)
     (forall,) = only.foralls
     assert forall.distinct == (("?x", "?l"),) and [str(a) for a in forall.delete] == ["on(?x)"]
@@ -74,15 +74,18 @@ def line(text: str, needle: str) -> int:
 @pytest.mark.parametrize(
     "old, new, message, needle",
     [
-        ("(not (on ?l)))\n", "(not (on ?l))\n", "PDDL syntax error: ", None),
+        ("(not (on ?l)))\n", "(not (on ?l))\n", "a ')' is missing before this line", "(:action only"),
         ("(powered ?r - room))", "(powered ?r - rom))", "rom", "(powered ?r - rom))"),
         ("(in ?l ?r) (powered ?r)", "(in ?l ?r) (poweredd ?r)", "unknown predicate 'poweredd'", "poweredd"),
         ("(and (on ?l) (increase", "(and (on ?l ?r) (increase", "on takes 1 argument", "(on ?l ?r)"),
         ("(in ?l ?r) (powered ?r)", "(in ?l ?r) (powered ?l)", "is of type lamp but powered expects type room",
          "(powered ?l)"),
-        ("(increase (total-cost) 4)", "(increase (total-cost) (cost ?l))", "(increase (total-cost) k)",
+        ("(increase (total-cost) 4)", "(increase (total-cost) (cost ?l))", "unknown function 'cost'",
          "(cost ?l)"),
-        ("(when (not (= ?x ?l))", "(when (on ?l)", "depends on on, which actions change", "(when (on ?l)"),
+        ("(increase (total-cost) 4)", "(increase (fuel) 4)", "not supported: action switch-on: effect: numeric "
+         "effect (increase (fuel) 4)", "(fuel)"),
+        ("(in ?l ?r) (powered ?r)", "(in ?l ?r) (> (total-cost) 3)", "not supported: action switch-on: "
+         "precondition: numeric condition", "(> (total-cost"),
     ],
 )
 def test_domain_errors_name_file_line_and_construct(old, new, message, needle):
@@ -92,15 +95,16 @@ def test_domain_errors_name_file_line_and_construct(old, new, message, needle):
         parse_pddl(text, PROBLEM, "lights.pddl", "p.pddl")
     error = str(caught.value)
     assert message in error
-    expected_line = line(text, needle) if needle else line(DOMAIN, old.strip()) + 1
+    expected_line = line(text, needle)
     assert error.startswith(f"lights.pddl:{expected_line}"), error
 
 
-def test_unsupported_constructs_are_named():
-    text = DOMAIN.replace(":equality", ":equality :disjunctive-preconditions")
-    text = text.replace("(not (on ?l)))", "(or (on ?l) (powered ?r)))")
-    with pytest.raises(DomainError, match=r"lights.pddl:9: action switch-on: precondition \(or .* is not supported"):
-        parse_pddl(text, PROBLEM, "lights.pddl", "p.pddl")
+def test_adl_conditions_are_read_and_marked_for_the_translator():
+    text = DOMAIN.replace("(not (on ?l)))", "(or (on ?l) (powered ?r)))")
+    text = text.replace("(when (not (= ?x ?l))", "(when (on ?l)")
+    switch, only = parse_pddl(text, PROBLEM, "lights.pddl", "p.pddl").actions
+    assert switch.needs_translator == "(or (on ?l) (powered ?r)) (line 9)"
+    assert only.needs_translator == "a conditional effect on the fluent on(?l)"
 
 
 def test_problem_errors_name_the_problem_file():
@@ -110,10 +114,9 @@ def test_problem_errors_name_the_problem_file():
         parse_pddl(DOMAIN, PROBLEM.replace("(on Main)))", "(of Main)))"), "lights.pddl", "p.pddl")
     with pytest.raises(DomainError, match="the problem is for domain other, not lights"):
         parse_pddl(DOMAIN, PROBLEM.replace("(:domain lights)", "(:domain other)"), "lights.pddl", "p.pddl")
-    with pytest.raises(DomainError, match=r"p.pddl:6: Missing PDDL requirement, :disjunctive-preconditions"):
-        parse_pddl(DOMAIN, PROBLEM.replace("(:requirements :disjunctive-preconditions)", ""), "d.pddl", "p.pddl")
-    with pytest.raises(DomainError, match=r"d.pddl:13: Missing PDDL requirement, :equality"):
-        parse_pddl(DOMAIN.replace(":equality ", ""), PROBLEM, "d.pddl", "p.pddl")
+    # requirements are not enforced (as Fast Downward does): a missing one is no error
+    parse_pddl(DOMAIN.replace(":equality ", ""), PROBLEM.replace("(:requirements :disjunctive-preconditions)", ""),
+               "d.pddl", "p.pddl")
 
 
 def test_errors_leave_the_traceback_limit_alone():

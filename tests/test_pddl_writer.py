@@ -29,7 +29,8 @@ def signature(task: Task, action: Action) -> tuple:
 
 def round_trip(task: Task):
     domain_text, problem_text, names = task_to_pddl(task)
-    again = ground(parse_pddl(domain_text, problem_text, "d.pddl", "p.pddl"), mutexes=False)
+    # obtea's own grounder: the translator would also prune what the first grounding kept
+    again = ground(parse_pddl(domain_text, problem_text, "d.pddl", "p.pddl"), mutexes=False, grounder="obtea")
     return again, names
 
 

@@ -15,12 +15,13 @@
 from __future__ import annotations
 
 import logging
+import re
 import time
 from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 
 from ..errors import DomainError
-from ..logic import Atom, Formula, atoms, parse_goal
+from ..logic import Atom, Formula, Not, atoms, parse_goal
 from ..strips import Action, AtomTable, Task, consistent
 from .goals import check_goal
 from .model import ActionSchema, AtomTemplate, Domain, ForallEffect, LiteralTemplate, Parameter
@@ -44,6 +45,10 @@ class GroundingReport:
     literals_by_predicate: dict[str, int] = field(default_factory=dict)
     dropped_inconsistent: int = 0
     seconds: float = 0.0
+    grounder: str = "obtea"  # or "translator" (Fast Downward's)
+
+
+GROUNDERS = ("auto", "obtea", "translator")
 
 
 def ground(
@@ -52,16 +57,22 @@ def ground(
     init: Iterable[str] | None = None,
     goal: str | Formula | None = None,
     mutexes: bool = True,
+    grounder: str = "auto",
 ) -> Task:
     """The ground task of ``domain`` (its ``init`` and ``goal`` unless given).
 
-    ``goal`` may be formula text in either syntax (dataset names are split by the domain's
-    predicates); it is validated against the domain (unknown names raise
-    :class:`~obtea.errors.UnknownNameError` with suggestions). With ``mutexes`` the task's
-    mutex groups are inferred (:mod:`obtea.domain.mutex`, unless the domain says not to) and
-    the declared ones added.
+    ``goal`` may be formula text in either syntax, or PDDL (``(and (at cup dining))``) for
+    a PDDL domain (dataset names are split by the domain's predicates); it is validated
+    against the domain (unknown names raise :class:`~obtea.errors.UnknownNameError` with
+    suggestions). With ``mutexes`` the task's mutex groups are inferred
+    (:mod:`obtea.domain.mutex`, unless the domain says not to) and the declared ones
+    added.
+
+    ``grounder``: ``obtea`` (this module), ``translator`` (Fast Downward's, for PDDL
+    domains: ADL, derived predicates, reachability pruning; :mod:`obtea.domain.pddl.fd_grounding`)
+    or ``auto``: the translator for PDDL domains when it is installed.
     """
-    return ground_with_report(domain, init=init, goal=goal, mutexes=mutexes)[0]
+    return ground_with_report(domain, init=init, goal=goal, mutexes=mutexes, grounder=grounder)[0]
 
 
 def ground_with_report(
@@ -70,26 +81,65 @@ def ground_with_report(
     init: Iterable[str] | None = None,
     goal: str | Formula | None = None,
     mutexes: bool = True,
+    grounder: str = "auto",
 ) -> tuple[Task, GroundingReport]:
     """:func:`ground`, also returning the :class:`GroundingReport` (counts and time)."""
     started = time.perf_counter()
     formula = resolve_goal(domain, goal)
-    grounder = _Grounder(domain)
     init_atoms = list(domain.init if init is None else init)
     if init is not None:
         check_ground_atoms(domain, init_atoms, "init")
-    state = grounder.set_init(init_atoms)
-    actions = grounder.ground_actions()
-    if formula is not None:
-        state |= grounder.intern_goal_atoms(formula)
-    task = Task(grounder.table, actions, frozenset(state), formula, (), name=domain.name,
-                negations=dict(domain.negations))
+    if _use_translator(domain, grounder):
+        from .pddl.fd_grounding import translator_ground
+
+        task, _ = translator_ground(domain, init_atoms, formula)
+        report = _translator_report(domain, task)
+    else:
+        task, report = _own_ground(domain, init_atoms, formula)
     if mutexes:
         from .mutex import declared_mutex_groups, infer_mutex_groups
 
         inferred = infer_mutex_groups(task) if domain.infer_mutexes else []
         declared = declared_mutex_groups(domain, task, inferred)
         task.mutex_groups = tuple(dict.fromkeys(declared + inferred))
+    report.seconds = time.perf_counter() - started
+    log.info("grounded %s (%s): %d literals, %d actions in %.3f s", domain.name, report.grounder,
+             report.literals, report.actions, report.seconds)
+    return task, report
+
+
+def _use_translator(domain: Domain, grounder: str) -> bool:
+    """Whether Fast Downward's translator grounds ``domain``; refuses what obtea's own
+    grounder cannot ground when the translator is not to be used."""
+    if grounder not in GROUNDERS:
+        raise ValueError(f"grounder must be one of {', '.join(GROUNDERS)}, not {grounder!r}")
+    from .pddl.fd_translator import translator_available
+
+    if grounder == "translator" or (grounder == "auto" and domain.pddl is not None and translator_available()):
+        if domain.pddl is None:
+            raise DomainError(f"{domain.source}: Fast Downward's translator grounds PDDL domains only")
+        return True
+    needs = next((s for s in domain.actions if s.needs_translator), None)
+    hint = ("; install up-fast-downward (Fast Downward's translator grounds it)" if grounder == "auto"
+            else "; ground it with Fast Downward's translator")
+    if needs is not None:
+        raise DomainError(f"{domain.source}: not supported by obtea's own grounder: action {needs.name} uses "
+                          f"{needs.needs_translator}{hint}")
+    if domain.derived:
+        name, line = next(iter(domain.derived.items()))
+        raise DomainError(f"{domain.source}: not supported by obtea's own grounder: the derived predicate "
+                          f"{name} (:derived, line {line}){hint}")
+    return False
+
+
+def _own_ground(domain: Domain, init_atoms: list[str], formula: Formula | None) -> tuple[Task, GroundingReport]:
+    grounder = _Grounder(domain)
+    state = grounder.set_init(init_atoms)
+    actions = grounder.ground_actions()
+    if formula is not None:
+        state |= grounder.intern_goal_atoms(formula)
+    task = Task(grounder.table, actions, frozenset(state), formula, (), name=domain.name,
+                negations=dict(domain.negations))
     report = GroundingReport(
         literals=len(grounder.table),
         actions=len(actions),
@@ -98,25 +148,71 @@ def ground_with_report(
         actions_by_schema=grounder.actions_by_schema,
         literals_by_predicate=grounder.literals_by_predicate(),
         dropped_inconsistent=grounder.dropped,
-        seconds=time.perf_counter() - started,
     )
-    log.info("grounded %s: %d literals, %d actions in %.3f s", domain.name, report.literals,
-             report.actions, report.seconds)
     return task, report
+
+
+def _translator_report(domain: Domain, task: Task) -> GroundingReport:
+    static = set(domain.static_predicates())
+    by_schema = {schema.name: 0 for schema in domain.actions}
+    for action in task.actions:
+        family = action.name.partition("(")[0]
+        by_schema[family] = by_schema.get(family, 0) + 1
+    by_predicate = {name: 0 for name in domain.predicates if name not in static}
+    for name in task.atoms.names():
+        predicate = name.partition("(")[0]
+        by_predicate[predicate] = by_predicate.get(predicate, 0) + 1
+    return GroundingReport(
+        literals=len(task.atoms),
+        actions=len(task.actions),
+        static_predicates=sorted(static),
+        static_atoms=sum(1 for text in domain.init if text.partition("(")[0] in static),
+        actions_by_schema=by_schema,
+        literals_by_predicate=by_predicate,
+        grounder="translator",
+    )
 
 
 def resolve_goal(domain: Domain, goal: str | Formula | None) -> Formula | None:
     """The goal as a validated formula: parsed from text (either syntax) or taken as given;
     the domain's own goal when ``goal`` is None."""
     if goal is None:
-        formula = domain.goal
+        return domain.goal  # checked by the domain's reader
+    if isinstance(goal, str) and domain.pddl is not None and _PDDL_GOAL.match(goal):
+        from .pddl import parse_pddl_goal
+
+        formula = parse_pddl_goal(goal, domain)
+        if isinstance(formula, bool):
+            raise DomainError(f"--goal {goal}: the goal is {'true' if formula else 'false'} in every state")
     elif isinstance(goal, str):
         formula = parse_goal(goal, domain.predicate_names())
     else:
         formula = goal
-    if formula is not None:
-        check_goal(domain, formula)
+    if domain.case_insensitive:
+        formula = canonical_names(domain, formula)
+    check_goal(domain, formula)
     return formula
+
+
+_PDDL_GOAL = re.compile(r"^\s*\(\s*(?:(?:and|or|not|imply|exists|forall)\s*\(|[^\s(),&|~!]+\s+[^\s(),&|~!])",
+                        re.IGNORECASE)  # (and (...)) or (pred arg ...), not (A & B) nor (P(a))
+
+
+def canonical_names(domain: Domain, formula: Formula) -> Formula:
+    """The formula with predicates and objects in the domain's spelling, matched without
+    regard to case (PDDL names are case-insensitive: ``At(Cup,Dining)`` is ``at(cup,dining)``)."""
+    predicates = {name.lower(): name for name in domain.predicates}
+    objects = {name.lower(): name for name in domain.objects}
+
+    def rename(node: Formula) -> Formula:
+        if isinstance(node, Atom):
+            return Atom(predicates.get(node.predicate.lower(), node.predicate),
+                        tuple(objects.get(arg.lower(), arg) for arg in node.args))
+        if isinstance(node, Not):
+            return Not(rename(node.operand))
+        return type(node)(tuple(rename(part) for part in node.operands))
+
+    return rename(formula)
 
 
 def true_static_goal_atoms(domain: Domain, formula: Formula) -> list[str]:
@@ -282,6 +378,7 @@ class _Grounder:
         static_pre = [lit for lit in schema.pre if lit.atom.predicate in self.static]
         fluent_pre = [lit for lit in schema.pre if lit.atom.predicate not in self.static]
         cost = int(schema.cost) if float(schema.cost).is_integer() else schema.cost
+        function = schema.cost_function
         outer_vars = {p.name for p in schema.parameters}
         foralls = [self.forall_plan(forall, outer_vars) for forall in schema.foralls]
         for binding in self.bindings(schema.parameters, static_pre, schema.distinct, {}):
@@ -298,7 +395,17 @@ class _Grounder:
                 self.dropped += 1
                 log.debug("dropping %s: its precondition contradicts itself", name)
                 continue
-            yield Action(name, pre, add, delete, cost)
+            yield Action(name, pre, add, delete, cost if function is None else self.function_cost(name, function,
+                                                                                                   binding))
+
+    def function_cost(self, action: str, function: AtomTemplate, binding: Mapping[str, str]) -> float:
+        """The value of a static cost function for one binding (``road-length(a,b)``)."""
+        args = [binding.get(a, a) for a in function.args]
+        text = f"{function.predicate}({','.join(args)})" if args else function.predicate
+        value = self.domain.functions.get(text)
+        if value is None:
+            raise DomainError(f"{self.domain.source}: action {action} costs {text}, which :init gives no value")
+        return int(value) if float(value).is_integer() else value
 
     def forall_plan(self, forall: ForallEffect, outer_vars: set[str]) -> "_ForallPlan":
         """The forall's own bindings, computed once from the constraints on its variables;

@@ -118,6 +118,8 @@ class ActionSchema:
     distinct: tuple[tuple[str, str], ...] = ()  # parameter pairs that must bind different objects
     label: str | None = None
     description: str = ""
+    cost_function: AtomTemplate | None = None  # a static function term whose value is the cost
+    needs_translator: str = ""  # why only Fast Downward's translator grounds it (an ADL construct)
 
     @property
     def family(self) -> str:
@@ -188,6 +190,10 @@ class Domain:
     description: str = ""
     negations: dict[str, str] = field(default_factory=dict)
     infer_mutexes: bool = True
+    functions: dict[str, float] = field(default_factory=dict)
+    derived: dict[str, int] = field(default_factory=dict)
+    pddl: object | None = None
+    case_insensitive: bool = False
 
     def is_subtype(self, child: str, ancestor: str) -> bool:
         """True when ``child`` is ``ancestor`` or one of its descendants (``ancestor`` may be
@@ -238,8 +244,9 @@ class Domain:
         return [t for t in self.types if self.is_subtype(t, type_name)]
 
     def static_predicates(self) -> list[str]:
-        """Predicates no action changes: their atoms are fixed by the initial state."""
-        changed = set()
+        """Predicates no action changes: their atoms are fixed by the initial state (derived
+        predicates are never static: their rules follow the state)."""
+        changed = set(self.derived)
         for schema in self.actions:
             changed.update(a.predicate for a in (*schema.add, *schema.delete))
             for forall in schema.foralls:

@@ -18,16 +18,21 @@ from .model import ROOT_TYPE, ActionSchema, AtomTemplate, Domain, Parameter, typ
 from .syntax import is_variable
 
 
-def validate_domain(domain: Domain, locator: SourceLocator | None = None) -> None:
+def validate_domain(domain: Domain, locator: SourceLocator | None = None, *, init_types: bool = True) -> None:
     """Raise :class:`DomainError` at the first inconsistency (unknown type, predicate or
-    object, wrong arity, ill-typed argument, fluent condition in a forall effect, ...)."""
-    _Checker(domain, locator or SourceLocator(domain.source, None)).run()
+    object, wrong arity, ill-typed argument, fluent condition in a forall effect, ...).
+
+    ``init_types=False`` accepts initial atoms whose objects lie outside the predicate's
+    parameter types, as PDDL planners do (the EAI VirtualHome problems have such atoms).
+    """
+    _Checker(domain, locator or SourceLocator(domain.source, None), init_types).run()
 
 
 class _Checker:
-    def __init__(self, domain: Domain, locator: SourceLocator):
+    def __init__(self, domain: Domain, locator: SourceLocator, init_types: bool = True):
         self.domain = domain
         self.at = locator
+        self.init_types = init_types
 
     def fail(self, message: str, *needles: str, after_line: int | None = None) -> None:
         raise DomainError(f"{self.at.where(*needles, after_line=after_line)}: {message}")
@@ -53,7 +58,7 @@ class _Checker:
             seen.add(schema.name)
             self.check_schema(schema, static)
         for text in self.domain.init:
-            self.check_ground_atom(Atom.from_text(text), "init", text)
+            self.check_ground_atom(Atom.from_text(text), "init", text, types=self.init_types)
         for phrase, obj in self.domain.synonyms.items():
             if obj not in self.domain.objects:
                 self.fail(f"synonym {phrase!r} names unknown object {obj!r}"
@@ -148,7 +153,7 @@ class _Checker:
                 self.check_param(var, inner, f"{where}: forall", line)
             for lit in forall.condition:
                 self.check_template(lit.atom, inner, f"{where}: forall condition {lit}", line)
-                if lit.atom.predicate not in static:
+                if lit.atom.predicate not in static and not schema.needs_translator:
                     self.fail(
                         f"{where}: the conditional effect depends on {lit.atom.predicate}, which "
                         "actions change; only static predicates and (in)equalities can be "
@@ -198,7 +203,7 @@ class _Checker:
                 self.fail(f"{where}: argument {index} ({arg}) is of type {kind} but {atom.predicate} "
                           f"expects type {param.type} there", str(atom), arg, atom.predicate, after_line=line)
 
-    def check_ground_atom(self, atom: Atom, where: str, needle: str) -> None:
+    def check_ground_atom(self, atom: Atom, where: str, needle: str, types: bool = True) -> None:
         template = AtomTemplate(atom.predicate, atom.args)
         self.check_atom_shape(template, f"{where} atom {needle}", needle)
         pred = self.domain.predicates[atom.predicate]
@@ -207,7 +212,7 @@ class _Checker:
             if kind is None:
                 self.fail(f"{where} atom {needle}: unknown object {arg!r}{self.hint(arg, self.domain.objects)}",
                           needle, arg)
-            if not self.domain.is_subtype(kind, param.type):
+            if types and not self.domain.is_subtype(kind, param.type):
                 self.fail(f"{where} atom {needle}: argument {index} ({arg}) is of type {kind} but "
                           f"{atom.predicate} expects type {param.type} there", needle, arg)
 

@@ -1,54 +1,71 @@
 """Reading a PDDL domain (and problem) into a :class:`~obtea.domain.model.Domain`.
 
-Supported: STRIPS, ``:typing`` (with ``either``), ``:negative-preconditions``, ``:equality``
-(``(not (= ?x ?y))`` in preconditions and conditions), ``:conditional-effects`` and
-``forall`` effects whose conditions use only static predicates and inequalities (grounding
-flattens them), ``:action-costs`` with ``(increase (total-cost) k)``, and goals built with
-``and``/``or``/``not``. Anything else is refused with the file, the line and the construct.
+Read: STRIPS, ``:typing`` (``either``, ``object`` declared as a type, parents never declared),
+negative preconditions, equality, ``:action-costs`` (``(increase (total-cost) k)`` with a
+number or a static function term), conditional and universal effects, and ADL conditions
+(``or``, ``imply``, ``exists``, ``forall``) and ``:derived`` predicates, which Fast Downward's
+translator grounds (:mod:`obtea.domain.pddl.fd_grounding`). Goals may use every connective
+and quantifier (expanded over the objects). Names are case-insensitive everywhere; obtea keeps
+the spelling of the first declaration. Constants may be used before they are declared (the
+problem's objects declare them). Requirements are not enforced (as Fast Downward does);
+anything that is not supported is refused by name and line: ``not supported: X``.
 
-The ``pddl`` package parses; its syntax errors carry line and column. Semantic errors (an
-unknown type, predicate or object) come from it or from :func:`validate_domain` and are
-located by searching the source text. PDDL names are case-insensitive; obtea keeps the
-spelling of the declarations.
+Costs follow the IPC: with ``(:metric minimize (total-cost))`` an action costs its increase
+(0 without one); without a metric every action costs 1; ``maximize`` is refused. A domain
+read without a problem is costed as if the metric were given when it declares ``total-cost``.
 """
 
 from __future__ import annotations
 
+import dataclasses
+import logging
 import re
-import sys
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
-
-from lark.exceptions import LarkError, UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
 from ...errors import DomainError
 from ...fileio import read_text_file
-from ...logic import And as GoalAnd
-from ...logic import Atom, Formula
-from ...logic import Not as GoalNot
-from ...logic import Or as GoalOr
+from ...suggest import closest_names
 from ..locate import SourceLocator
-from ..model import (
-    ROOT_TYPE,
-    ActionSchema,
-    AtomTemplate,
-    Domain,
-    ForallEffect,
-    LiteralTemplate,
-    MutexDeclaration,
-    Parameter,
-    Predicate,
-)
+from ..model import ROOT_TYPE, ActionSchema, Domain, MutexDeclaration, Parameter, Predicate
 from ..syntax import parse_atom
 from ..validation import validate_domain
+from .formulas import FormulaReader, GoalReader, Scope
+from .scope import Names, Reader
+from .sexpr import SList, Symbol, parse_sexpr, short
 
-# The construct that needs a requirement, to find the line of a missing-requirement error.
-_REQUIREMENT_CONSTRUCTS = {
-    ":disjunctive-preconditions": "or", ":negative-preconditions": "not", ":equality": "=",
-    ":conditional-effects": "when", ":universal-preconditions": "forall",
-    ":existential-preconditions": "exists", ":typing": "-", ":action-costs": "total-cost",
-}
+log = logging.getLogger(__name__)
+
+SUPPORTED_REQUIREMENTS = frozenset({
+    ":strips", ":typing", ":negative-preconditions", ":disjunctive-preconditions", ":equality",
+    ":existential-preconditions", ":universal-preconditions", ":quantified-preconditions",
+    ":conditional-effects", ":adl", ":action-costs", ":derived-predicates",
+})
+UNSUPPORTED_REQUIREMENTS = frozenset({
+    ":numeric-fluents", ":fluents", ":object-fluents", ":durative-actions", ":duration-inequalities",
+    ":continuous-effects", ":timed-initial-literals", ":preferences", ":constraints", ":time",
+    ":non-deterministic", ":probabilistic-effects",
+})
+_DOMAIN_SECTIONS = (":requirements", ":types", ":constants", ":predicates", ":functions", ":action",
+                    ":derived")
+_UNSUPPORTED_SECTIONS = {":durative-action": "durative actions (:durative-action)", ":process": "processes",
+                         ":event": "events", ":constraints": "constraints (:constraints)"}
+_PROBLEM_SECTIONS = (":domain", ":requirements", ":objects", ":init", ":goal", ":metric")
+_ACTION_KEYS = (":parameters", ":precondition", ":effect")
 _MUTEX_COMMENT = re.compile(r";+\s*@?mutex:?\s+(.*)$", re.IGNORECASE | re.MULTILINE)
+
+
+@dataclass
+class PddlSource:
+    """What Fast Downward's translator needs to ground a domain read from PDDL: the domain's
+    s-expression, the constants the domain uses before any declaration (declared by the
+    problem; name → type), the problem's name and whether it has a total-cost metric."""
+
+    domain: SList
+    late_constants: dict[str, str] = field(default_factory=dict)
+    problem_name: str = "problem"
+    metric: bool = False
+    derived: dict[str, int] = field(default_factory=dict)  # derived predicate → line
 
 
 def read_pddl(domain_path: str | Path, problem_path: str | Path | None = None) -> Domain:
@@ -62,363 +79,386 @@ def read_pddl(domain_path: str | Path, problem_path: str | Path | None = None) -
 def parse_pddl(domain_text: str, problem_text: str | None = None,
                domain_source: str = "<domain>", problem_source: str | None = None) -> Domain:
     """Parse PDDL text; see the module documentation for what is supported."""
-    from pddl.parser.domain import DomainParser
-    from pddl.parser.problem import ProblemParser
-
-    parsed_domain = _parse(DomainParser, domain_text, domain_source)
-    domain_at = SourceLocator(domain_source, domain_text)
-    domain = _DomainBuilder(domain_at).build(parsed_domain, domain_text)
-    locator = domain_at
+    builder = _DomainReader(domain_source)
+    domain = builder.read(parse_sexpr(domain_text, domain_source), domain_text)
+    locator = SourceLocator(domain_source, domain_text)
     if problem_text is not None:
         source = problem_source or "<problem>"
-        parsed_problem = _parse(ProblemParser, problem_text, source,
-                                _problem_requirements(parsed_domain, problem_text))
-        problem_at = SourceLocator(source, problem_text)
-        _add_problem(domain, parsed_problem, problem_text, problem_at, domain_at)
-        locator = _TwoFileLocator(domain_at, problem_at)
-    validate_domain(domain, locator)
-    if domain.goal is not None:
-        from ..goals import validate_goal
-
-        problems = validate_goal(domain, domain.goal)
-        if problems:
-            first = problems[0]
-            where = locator.where(first.name, first.atom.partition("(")[0])
-            raise DomainError(f"{where}: goal: {first.error()}")
+        _ProblemReader(source, builder).read(parse_sexpr(problem_text, source), domain)
+    else:
+        builder.finish(domain, metric=builder.declares_total_cost, late={})
+    validate_domain(domain, locator, init_types=False)
     return domain
+
+
+def parse_pddl_goal(text: str, domain: Domain, source: str = "--goal") -> object:
+    """A goal written in PDDL syntax (``(and (at cup dining))``), case-insensitive, over the
+    domain's objects; True / False when it is decided without any atom."""
+    return GoalReader(domain, Reader(source)).goal(parse_sexpr(text, source))
 
 
 def _read(path: Path) -> str:
     return read_text_file(path, "the PDDL file", DomainError)
 
 
-def _problem_requirements(parsed_domain: Any, problem_text: str) -> set:
-    """The requirements a problem's goal may use: the domain's and the problem's own."""
-    from pddl.requirements import Requirements
-
-    requirements = set(parsed_domain.requirements)
-    match = re.search(r"\(\s*:requirements([^)]*)\)", problem_text, re.IGNORECASE)
-    for word in (match.group(1).split() if match else ()):
-        try:
-            requirements.add(Requirements(word.lstrip(":").lower()))
-        except ValueError:
-            pass  # the parser reports unknown requirements itself
-    return requirements
-
-
-def _parse(parser_class: Any, text: str, source: str, requirements: set | None = None) -> Any:
-    """Run a ``pddl`` parser, turning its errors into one-line :class:`DomainError`s.
-
-    ``requirements`` (for a problem) are handed to the goal parser: pddl 0.5.1 checks a
-    goal's ``or`` against requirements it never receives from the problem file.
-    """
-    limit = getattr(sys, "tracebacklimit", None)
-    try:
-        parser = parser_class()
-        if requirements is not None:
-            from pddl.requirements import _extend_domain_requirements
-
-            goal_parser = parser._transformer._domain_transformer
-            goal_parser._requirements = set(requirements)
-            goal_parser._extended_requirements = _extend_domain_requirements(set(requirements))
-        return parser(text)
-    except UnexpectedInput as err:
-        kinds = {"DomainParser": "domain", "ProblemParser": "problem"}
-        expected = kinds.get(parser_class.__name__)
-        found = re.match(r"\s*(?:;[^\n]*\n\s*)*\(\s*define\s*\(\s*(domain|problem)\b", text, re.IGNORECASE)
-        if expected and found and found.group(1).lower() != expected:
-            raise DomainError(f"{source}: this is a PDDL {found.group(1).lower()} file, where a {expected} "
-                              "file was expected (--domain DOMAIN.pddl --problem PROBLEM.pddl)") from None
-        raise DomainError(f"{source}:{err.line}:{err.column}: PDDL syntax error: {_syntax_message(err, text)}") from None
-    except (LarkError, ValueError, AssertionError) as err:  # semantic checks of the pddl package
-        message = str(err) or type(err).__name__
-        quoted = re.findall(r"'([^']+)'", message)
-        at = SourceLocator(source, text)
-        raise DomainError(f"{at.where(*quoted)}: {_explain(message)}") from None
-    except Exception as err:
-        if type(err).__module__.startswith("pddl"):
-            message = str(err)
-            at = SourceLocator(source, text)
-            needles = re.findall(r"'([^']+)'", message)
-            needles += [_REQUIREMENT_CONSTRUCTS.get(r, r) for r in re.findall(r":[a-z\-]+", message)]
-            raise DomainError(f"{at.where(*needles)}: {_explain(message)}") from None
-        raise
-    finally:
-        # the pddl package sets sys.tracebacklimit = 0 while parsing and leaves it on errors
-        if limit is None:
-            if hasattr(sys, "tracebacklimit"):
-                del sys.tracebacklimit
-        else:
-            sys.tracebacklimit = limit
+def _header(reader: Reader, top: SList, expected: str) -> Symbol:
+    """The name in ``(define (domain NAME) ...)`` / ``(define (problem NAME) ...)``."""
+    if top.head != "define":
+        reader.fail(top, f"PDDL syntax error: a {expected} file starts with (define ({expected} NAME) ...), "
+                    f"not {short(top, 30)}")
+    kind = top[1] if len(top) > 1 else None
+    if not isinstance(kind, SList) or len(kind) != 2 or kind.head not in ("domain", "problem"):
+        reader.fail(kind if kind is not None else top, f"PDDL syntax error: expected ({expected} NAME) after define")
+    if kind.head != expected:
+        raise DomainError(f"{reader.source}: this is a PDDL {kind.head} file, where a {expected} "
+                          "file was expected (--domain DOMAIN.pddl --problem PROBLEM.pddl)")
+    return reader.symbol(kind[1], f"{expected} name")
 
 
-def _syntax_message(err: UnexpectedInput, text: str) -> str:
-    if isinstance(err, UnexpectedEOF):
-        return "the file ends too early (a parenthesis is not closed?)"
-    if isinstance(err, UnexpectedCharacters):
-        return f"unexpected character {text[err.pos_in_stream]!r}"
-    if isinstance(err, UnexpectedToken):
-        found = "the end of the file" if err.token.type == "$END" else repr(str(err.token))
-        expected = sorted(err.expected)
-        shown = ", ".join(expected[:6]) + (", ..." if len(expected) > 6 else "")
-        return f"unexpected {found}; expected {shown}"
-    return str(err).splitlines()[0]
+def _sections(reader: Reader, top: SList, known: tuple[str, ...], what: str) -> list[SList]:
+    sections = []
+    for node in top[2:]:
+        node = reader.slist(node, f"{what} section")
+        head = node.head
+        if head in _UNSUPPORTED_SECTIONS and what == "domain":
+            reader.unsupported(node, _UNSUPPORTED_SECTIONS[head])
+        if head not in known:
+            hint = closest_names(head, known)
+            reader.unsupported(node, f"unknown {what} section {head or short(node, 20)!r}"
+                               + (f"; did you mean {', '.join(hint)}?" if hint else ""))
+        sections.append(node)
+    return sections
 
 
-def _explain(message: str) -> str:
-    message = message.strip().splitlines()[0]
-    if message.startswith("Missing PDDL requirement"):
-        return f"{message} (add it to :requirements)"
-    return message
+def _requirements(reader: Reader, node: SList) -> None:
+    for word in node[1:]:
+        word = reader.symbol(word, ":requirements")
+        if word.key in UNSUPPORTED_REQUIREMENTS:
+            reader.unsupported(word, f"requirement {word.key}")
+        if word.key not in SUPPORTED_REQUIREMENTS:
+            hint = closest_names(word.key, SUPPORTED_REQUIREMENTS | UNSUPPORTED_REQUIREMENTS)
+            reader.unsupported(word, f"unknown requirement {word}" + (f"; did you mean {', '.join(hint)}?" if hint else ""))
 
 
-class _TwoFileLocator(SourceLocator):
-    """Finds a construct in the problem file first, then in the domain file."""
+class _DomainReader(Reader):
+    def __init__(self, source: str):
+        super().__init__(source)
+        self.types = Names("type")
+        self.objects = Names("constant")
+        self.predicates = Names("predicate")
+        self.functions = Names("function")
+        self.actions = Names("action")
+        self.arity: dict[str, int] = {}
+        self.declares_total_cost = False
+        self.formulas = FormulaReader(self, self.parameters)
+        self.scope = Scope(self.predicates, self.objects, self.functions, self.arity)
+        self.schema_costs: dict[str, tuple[float | None, object]] = {}  # action → (increase, cost function)
+        self.complex: dict[str, str] = {}  # action → why only the translator grounds it
 
-    def __init__(self, domain: SourceLocator, problem: SourceLocator):
-        self.domain, self.problem = domain, problem
-        super().__init__(domain.source, None)
+    def parameters(self, node, what: str, *, repeats: bool = False) -> list[Parameter]:
+        """Typed variables; ``repeats`` accepts a name twice (a predicate's ``(in ?obj ?obj)``,
+        whose names only carry the types)."""
+        params = []
+        seen: dict[str, int] = {}
+        for var, kind in self.typed_list(self.slist(node, what), what):
+            var = self.symbol(var, what)
+            if not var.startswith("?") or len(var) == 1:
+                self.fail(var, f"{what}: parameter {var} must be ?name")
+            if var.key in seen and not repeats:
+                self.fail(var, f"{what}: parameter {var} is declared twice")
+            seen[var.key] = var.line
+            params.append(Parameter(str(var), self.type_expr(kind, self.types, what)))
+        return params
 
-    def line_of(self, *needles: str, after: int = 0) -> int | None:
-        return self.domain.line_of(*needles, after=after)
-
-    def where(self, *needles: str, after_line: int | None = None) -> str:
-        if after_line is None and self.problem.line_of(*needles) is not None:
-            return self.problem.where(*needles)
-        return self.domain.where(*needles, after_line=after_line)
-
-
-def _order(names: list[str], text: str) -> list[str]:
-    """Names in their order of first appearance in ``text`` (the pddl package keeps sets)."""
-    lowered = text.lower()
-
-    def position(name: str) -> tuple[int, str]:
-        match = re.search(rf"(?<![\w?\-]){re.escape(name.lower())}(?![\w\-])", lowered)
-        return (match.start() if match else len(lowered), name)
-
-    return sorted(names, key=position)
-
-
-def _section(text: str, keyword: str) -> str:
-    """The text from ``(:keyword`` on (or the whole text when absent)."""
-    match = re.search(rf"\(\s*:{keyword}\b", text, re.IGNORECASE)
-    return text[match.start():] if match else text
-
-
-class _DomainBuilder:
-    def __init__(self, locator: SourceLocator):
-        self.at = locator
-        self.schema: str | None = None
-        self.names: dict[str, str] = {}  # lower case → declared spelling
-
-    def fail(self, message: str, *needles: str) -> None:
-        line = self.at.line_of(self.schema) if self.schema else None
-        raise DomainError(f"{self.at.where(*needles, after_line=line)}: {message}")
-
-    def build(self, parsed: Any, text: str) -> Domain:
+    def read(self, top: SList, text: str) -> Domain:
+        name = _header(self, top, "domain")
         types: dict[str, str | None] = {ROOT_TYPE: None}
-        declared_types = {str(t): parent for t, parent in parsed.types.items()}
-        self.names.update({t.lower(): t for t in declared_types})
-        self.names[ROOT_TYPE] = ROOT_TYPE
-        for kind in _order(list(declared_types), _section(text, "types")):
-            parent = declared_types[kind]
-            if kind.lower() != ROOT_TYPE:
-                types[kind] = self.spelled(str(parent)) if parent is not None else ROOT_TYPE
-        constants = {str(c.name): c for c in parsed.constants}
-        by_name = {str(p.name): p for p in parsed.predicates}
-        self.names.update({n.lower(): n for n in constants})
-        self.names.update({n.lower(): n for n in by_name})
-        objects = {}
-        for name in _order(list(constants), _section(text, "constants")):
-            objects[name] = self.type_of(constants[name].type_tags, f"constant {name}")
-        predicates = {}
-        for name in _order(list(by_name), _section(text, "predicates")):
-            params = tuple(self.parameter(term) for term in by_name[name].terms)
-            predicates[name] = Predicate(name, params)
-        actions = {str(a.name): a for a in parsed.actions}
-        schemas = [self.action(actions[name]) for name in _order(list(actions), _section(text, "action"))]
+        objects: dict[str, str] = {}
+        predicates: dict[str, Predicate] = {}
+        actions: list[SList] = []
+        derived: list[SList] = []
+        for section in _sections(self, top, _DOMAIN_SECTIONS, "domain"):
+            head = section.head
+            if head == ":requirements":
+                _requirements(self, section)
+            elif head == ":types":
+                self.read_types(section, types)
+            elif head == ":constants":
+                for const, kind in self.typed_list(section[1:], ":constants"):
+                    const = self.symbol(const, ":constants")
+                    objects[self.objects.declare(const, self)] = self.type_expr(kind, self.types, f"constant {const}",
+                                                                               allow_either=False)
+            elif head == ":predicates":
+                for node in section[1:]:
+                    node = self.slist(node, ":predicates")
+                    pred = self.predicates.declare(self.symbol(node[0] if node else node, ":predicates"), self)
+                    params = self.parameters(SList(node.line, node[1:]), f"predicate {pred}", repeats=True)
+                    predicates[pred] = Predicate(pred, tuple(params))
+                    self.arity[pred.lower()] = len(params)
+            elif head == ":functions":
+                self.read_functions(section)
+            elif head == ":action":
+                actions.append(section)
+            else:
+                derived.append(section)
+        schemas = [self.action(node) for node in actions]
+        source = PddlSource(top, derived={self.derived(node): node.line for node in derived})
         mutexes = [
-            MutexDeclaration(tuple(parse_atom(part) for part in re.split(r"\s*\|\s*|\s+(?=[A-Za-z_][\w\-]*\()", line.strip())
-                                   if part))
+            MutexDeclaration(tuple(parse_atom(part) for part in re.split(r"\s*\|\s*|\s+(?=[A-Za-z_][\w\-]*\()",
+                                                                       line.strip()) if part))
             for line in _MUTEX_COMMENT.findall(text)
         ]
-        return Domain(name=str(parsed.name), types=types, objects=objects, predicates=predicates,
-                      actions=schemas, source=self.at.source, mutexes=mutexes)
+        return Domain(name=str(name), types=types, objects=objects, predicates=predicates, actions=schemas,
+                      source=self.source, mutexes=mutexes, pddl=source, derived=dict(source.derived),
+                      case_insensitive=True)
 
-    def spelled(self, name: str) -> str:
-        return self.names.get(name.lower(), name)
+    def read_types(self, section: SList, types: dict[str, str | None]) -> None:
+        pairs = list(self.typed_list(section[1:], ":types"))
+        for kind, _ in pairs:
+            kind = self.symbol(kind, ":types")
+            if kind.key != ROOT_TYPE:
+                self.types.declare(kind, self, twice_ok=True)
+        for kind, parent in pairs:
+            if parent is not None and isinstance(parent, SList):
+                self.unsupported(parent, f"type {kind}: (either ...) as a parent type")
+            if parent is not None and parent.key != ROOT_TYPE and parent not in self.types:
+                self.types.declare(parent, self)  # a parent never declared is a type below object
+                types[str(parent)] = ROOT_TYPE
+            if kind.key == ROOT_TYPE:
+                continue
+            spelled = self.types.get(kind)
+            types[spelled] = ROOT_TYPE if parent is None or parent.key == ROOT_TYPE else self.types.get(parent)
 
-    def type_of(self, tags: Any, what: str) -> str:
-        tags = sorted(self.spelled(str(t)) for t in tags)
-        if len(tags) > 1:
-            self.fail(f"{what}: an object has one type, not (either {' '.join(tags)})", what.split()[-1])
-        return tags[0] if tags else ROOT_TYPE
+    def read_functions(self, section: SList) -> None:
+        for node, kind in self.typed_list(section[1:], ":functions"):
+            node = self.slist(node, ":functions")
+            if kind is not None and (not isinstance(kind, Symbol) or kind.key != "number"):
+                self.unsupported(kind, f"function type {short(kind)} (only number)")
+            name = self.functions.declare(self.symbol(node[0] if node else node, ":functions"), self)
+            params = self.parameters(SList(node.line, node[1:]), f"function {name}")
+            self.arity[f"function {name.lower()}"] = len(params)
+            if name.lower() == "total-cost":
+                self.declares_total_cost = True
 
-    def parameter(self, variable: Any) -> Parameter:
-        tags = sorted(self.spelled(str(t)) for t in variable.type_tags)
-        return Parameter(f"?{variable.name}", "|".join(tags) if tags else ROOT_TYPE)
+    def action(self, node: SList) -> ActionSchema:
+        name = self.actions.declare(self.symbol(node[1] if len(node) > 1 else node, ":action"), self)
+        what = f"action {name}"
+        parts: dict[str, object] = {}
+        index = 2
+        while index < len(node):
+            key = self.symbol(node[index], what)
+            if key.key not in _ACTION_KEYS:
+                hint = closest_names(key.key, _ACTION_KEYS)
+                self.fail(key, f"{what}: unknown keyword {key}" + (f"; did you mean {', '.join(hint)}?" if hint else ""))
+            if key.key in parts:
+                self.fail(key, f"{what}: {key.key} is given twice")
+            if index + 1 >= len(node):
+                self.fail(key, f"{what}: {key.key} has no value")
+            parts[key.key] = node[index + 1]
+            index += 2
+        params = self.parameters(parts.get(":parameters", SList(node.line)), what)
+        scope = self.scope.inner(params)
+        pre = self.formulas.condition(parts.get(":precondition"), scope, f"{what}: precondition")
+        effects = self.formulas.effects(parts.get(":effect"), scope, f"{what}: effect")
+        complex_node = pre.complex or effects.complex
+        if complex_node is not None:
+            self.complex[name] = f"{short(complex_node, 40)} (line {complex_node.line})"
+        self.schema_costs[name] = (effects.cost, effects.cost_function)
+        return ActionSchema(name=name, parameters=tuple(params), pre=tuple(pre.literals), add=tuple(effects.add),
+                            delete=tuple(effects.delete), foralls=tuple(effects.foralls),
+                            distinct=tuple(pre.distinct), cost_function=effects.cost_function,
+                            needs_translator=self.complex.get(name, ""))
 
-    def term(self, term: Any) -> str:
-        from pddl.logic.terms import Variable
+    def derived(self, node: SList) -> str:
+        if len(node) != 3:
+            self.fail(node, "(:derived (predicate ?x ...) condition) takes an atom and a condition")
+        head = self.slist(node[1], ":derived")
+        name = self.predicates.resolve(self.symbol(head[0] if head else head, ":derived"), self, ":derived")
+        params = self.parameters(SList(head.line, head[1:]), f"derived predicate {name}")
+        self.formulas.condition(node[2], self.scope.inner(params), f"derived predicate {name}")
+        return name
 
-        return f"?{term.name}" if isinstance(term, Variable) else self.spelled(str(term.name))
-
-    def action(self, action: Any) -> ActionSchema:
-        self.schema = str(action.name)
-        params = tuple(self.parameter(v) for v in action.parameters)
-        pre, distinct = self.condition(action.precondition, "precondition")
-        add: list[AtomTemplate] = []
-        delete: list[AtomTemplate] = []
-        foralls: list[ForallEffect] = []
-        costs: list[float] = []
-        self.effect(action.effect, add, delete, foralls, costs)
-        if len(costs) > 1:
-            self.fail(f"action {self.schema}: increases total-cost more than once", self.schema)
-        schema = ActionSchema(name=self.schema, parameters=params, pre=tuple(pre), add=tuple(add),
-                              delete=tuple(delete), foralls=tuple(foralls),
-                              cost=costs[0] if costs else 1, distinct=tuple(distinct))
-        self.schema = None
-        return schema
-
-    def atom(self, predicate: Any) -> AtomTemplate:
-        return AtomTemplate(self.spelled(str(predicate.name)), tuple(self.term(t) for t in predicate.terms))
-
-    def condition(self, formula: Any, what: str) -> tuple[list[LiteralTemplate], list[tuple[str, str]]]:
-        """A conjunction of literals and inequalities."""
-        from pddl.logic.base import And, Not, Or
-        from pddl.logic.predicates import EqualTo, Predicate as PddlPredicate
-
-        literals: list[LiteralTemplate] = []
-        distinct: list[tuple[str, str]] = []
-        if formula is None or isinstance(formula, Or) and not formula.operands:
-            return literals, distinct
-        parts = list(formula.operands) if isinstance(formula, And) else [formula]
-        for part in parts:
-            if isinstance(part, PddlPredicate):
-                literals.append(LiteralTemplate(self.atom(part), True))
-            elif isinstance(part, Not) and isinstance(part.argument, PddlPredicate):
-                literals.append(LiteralTemplate(self.atom(part.argument), False))
-            elif isinstance(part, Not) and isinstance(part.argument, EqualTo):
-                distinct.append((self.term(part.argument.left), self.term(part.argument.right)))
-            elif isinstance(part, And):
-                more, more_distinct = self.condition(part, what)
-                literals.extend(more)
-                distinct.extend(more_distinct)
+    def finish(self, domain: Domain, *, metric: bool, late: dict[str, str]) -> None:
+        """Costs under the metric (or unit costs), fluent conditional effects marked, and the
+        constants used before their declaration resolved against ``late`` (the problem's
+        objects)."""
+        for key, symbol in self.scope.undeclared.items():
+            if key not in late:
+                hint = closest_names(symbol, list(domain.objects))
+                self.fail(symbol, f"unknown constant {str(symbol)!r}" + (f"; did you mean {', '.join(hint)}?" if hint else ""))
+        static = set(domain.static_predicates())
+        schemas = []
+        for schema in domain.actions:
+            increase, function = self.schema_costs[schema.name]
+            reason = schema.needs_translator
+            fluent = next((lit for forall in schema.foralls for lit in forall.condition
+                           if lit.atom.predicate not in static), None)
+            if not reason and fluent is not None:
+                reason = f"a conditional effect on the fluent {fluent}"
+            derived = next((lit.atom.predicate for lit in schema.pre if lit.atom.predicate in domain.derived), None)
+            if not reason and derived is not None:
+                reason = f"the derived predicate {derived}"
+            if metric:  # the increase, or 0 without one; a function's value is looked up when grounding
+                cost = increase if increase is not None else 0.0
             else:
-                construct = str(part).split()[0].lstrip("(") or str(part)
-                self.fail(f"action {self.schema}: {what} {part} is not supported (only conjunctions of "
-                          "literals and (not (= a b)); write one action per case instead of "
-                          f"'{construct}')", construct, str(part)[:30])
-        return literals, distinct
+                cost, function = 1.0, None
+            schemas.append(dataclasses.replace(schema, cost=cost, cost_function=function, needs_translator=reason))
+        domain.actions = schemas
+        domain.pddl.metric = metric
+        domain.pddl.late_constants = {key: late[key] for key in self.scope.undeclared}
 
-    def effect(self, formula: Any, add: list, delete: list, foralls: list, costs: list) -> None:
-        from pddl.logic.base import And, Not, Or
-        from pddl.logic.effects import Forall, When
-        from pddl.logic.functions import Increase, NumericFunction, NumericValue
-        from pddl.logic.predicates import Predicate as PddlPredicate
 
-        if formula is None or isinstance(formula, Or) and not formula.operands:
+class _ProblemReader(Reader):
+    def __init__(self, source: str, domain_reader: _DomainReader):
+        super().__init__(source)
+        self.domain_reader = domain_reader
+
+    def read(self, top: SList, domain: Domain) -> None:
+        name = _header(self, top, "problem")
+        sections = {}
+        for section in _sections(self, top, _PROBLEM_SECTIONS, "problem"):
+            if section.head in sections:
+                self.fail(section, f"{section.head} is given twice (first at line {sections[section.head].line})")
+            sections[section.head] = section
+        target = sections.get(":domain")
+        if target is None or len(target) != 2:
+            self.fail(target or top, "a problem names its domain: (:domain NAME)")
+        if self.symbol(target[1], ":domain").key != domain.name.lower():
+            self.fail(target[1], f"the problem is for domain {target[1]}, not {domain.name}")
+        if ":requirements" in sections:
+            _requirements(self, sections[":requirements"])
+        late = self.read_objects(sections.get(":objects"), domain)
+        metric = self.read_metric(sections.get(":metric"))
+        self.domain_reader.finish(domain, metric=metric, late=late)
+        self.read_init(sections.get(":init"), domain)
+        goal = sections.get(":goal")
+        if goal is None or len(goal) != 2:
+            self.fail(goal or top, "a problem has one goal: (:goal FORMULA)")
+        self.read_goal(goal[1], domain)
+        domain.pddl.problem_name = str(name)
+        domain.source = f"{self.domain_reader.source} + {self.source}"
+
+    def read_objects(self, section: SList | None, domain: Domain) -> dict[str, str]:
+        """Declare the objects; return those the domain used as constants (key → type)."""
+        late: dict[str, str] = {}
+        if section is None:
+            return late
+        names = self.domain_reader.objects
+        constants = set(domain.objects)
+        for obj, kind in self.typed_list(section[1:], ":objects"):
+            obj = self.symbol(obj, ":objects")
+            spelled = names.get(obj)
+            if spelled is not None:
+                first = "a constant of the domain" if spelled in constants else f"declared at line {names.lines[obj.key]}"
+                self.fail(obj, f"object {obj} is already {first}")
+            type_expr = self.type_expr(kind, self.domain_reader.types, f"object {obj}", allow_either=False)
+            used = self.domain_reader.scope.undeclared.get(obj.key)
+            if used is not None:  # keep the spelling the domain's actions use
+                obj = Symbol(str(used), obj.line)
+                late[obj.key] = type_expr
+            names.declare(obj, self)
+            domain.objects[str(obj)] = type_expr
+        return late
+
+    def read_metric(self, section: SList | None) -> bool:
+        if section is None:
+            return False
+        direction = self.symbol(section[1], ":metric") if len(section) == 3 else self.fail(
+            section, ":metric takes a direction and an expression: (:metric minimize (total-cost))")
+        if direction.key == "maximize":
+            self.unsupported(direction, ":metric maximize (obtea minimises plan cost)")
+        if direction.key != "minimize":
+            self.fail(direction, f":metric direction must be minimize, not {direction}")
+        expression = section[2]
+        if not (isinstance(expression, SList) and expression.head == "total-cost" and len(expression) == 1):
+            self.unsupported(expression, f":metric minimize {short(expression)} (only (total-cost))")
+        return True
+
+    def read_init(self, section: SList | None, domain: Domain) -> None:
+        scope = self.domain_reader.scope
+        init: dict[str, None] = {}
+        negated: dict[str, int] = {}
+        for fact in (section[1:] if section is not None else ()):
+            fact = self.slist(fact, ":init")
+            if fact.head == "=":
+                self.function_value(fact, domain)
+                continue
+            if fact.head == "not":
+                atom = self.ground_atom(self.slist(fact[1] if len(fact) == 2 else fact, ":init"), scope)
+                negated.setdefault(atom, fact.line)  # the closed world makes it false anyway
+                continue
+            if fact.head in ("at", "always") and len(fact) == 3 and isinstance(fact[1], Symbol) \
+                    and fact[1].replace(".", "", 1).isdigit():
+                self.unsupported(fact, f"timed initial literal {short(fact)}")
+            init[self.ground_atom(fact, scope)] = None
+        for atom, line in negated.items():
+            if atom in init:
+                raise DomainError(f"{self.source}:{line}: :init says both {atom} and (not {atom})")
+        domain.init = sorted(init)
+
+    def ground_atom(self, node: SList, scope: Scope) -> str:
+        atom = self.domain_reader.formulas.atom(node, scope, "init")
+        for arg, term in zip(atom.args, node[1:]):
+            if arg not in self.domain_reader.objects:
+                self.fail(term, f"init: unknown object {arg!r}"
+                          + self._hint(arg, self.domain_reader.objects.spelling.values()))
+        return str(atom)
+
+    def function_value(self, fact: SList, domain: Domain) -> None:
+        if len(fact) != 3 or not isinstance(fact[1], SList) or not isinstance(fact[2], Symbol):
+            self.unsupported(fact, f"initial fact {short(fact)} (only atoms and (= (function ...) number))")
+        term = fact[1]
+        function = self.domain_reader.functions.resolve(self.symbol(term[0] if term else term, ":init"), self, "init")
+        try:
+            value = float(fact[2])
+        except ValueError:
+            self.fail(fact[2], f"init: {fact[2]} is not a number")
+        if function.lower() == "total-cost":
             return
-        parts = list(formula.operands) if isinstance(formula, And) else [formula]
-        for part in parts:
-            if isinstance(part, PddlPredicate):
-                add.append(self.atom(part))
-            elif isinstance(part, Not) and isinstance(part.argument, PddlPredicate):
-                delete.append(self.atom(part.argument))
-            elif isinstance(part, Increase):
-                target, amount = part.operands
-                if not (isinstance(target, NumericFunction) and str(target.name).lower() == "total-cost"):
-                    self.fail(f"action {self.schema}: only (increase (total-cost) k) is supported, not {part}",
-                              "increase")
-                if not isinstance(amount, NumericValue):
-                    self.fail(f"action {self.schema}: the cost {amount} is not a number; only constant "
-                              "costs (increase (total-cost) k) are supported", "increase")
-                if amount.value < 0:
-                    self.fail(f"action {self.schema}: negative cost {amount.value}", "increase")
-                costs.append(amount.value)
-            elif isinstance(part, (Forall, When)):
-                foralls.extend(self.conditional(part))
+        if not 0 <= value < float("inf"):
+            self.fail(fact[2], f"init: the value of {short(term)} must be a finite number >= 0")
+        args = []
+        for arg in term[1:]:
+            arg = self.symbol(arg, "init")
+            spelled = self.domain_reader.objects.get(arg)
+            if spelled is None:
+                self.fail(arg, f"init: unknown object {str(arg)!r}")
+            args.append(spelled)
+        expected = self.domain_reader.arity[f"function {function.lower()}"]
+        if len(args) != expected:
+            self.fail(term, f"init: function {function} takes {expected} argument(s), not {len(args)}")
+        domain.functions[f"{function}({','.join(args)})" if args else function] = value
+
+    def read_goal(self, node, domain: Domain) -> None:
+        from ..goals import validate_goal
+
+        goal = GoalReader(domain, self).goal(node)
+        if goal is False:
+            self.fail(node, "goal: the goal is false whatever the state (an equality between different objects?)")
+        if goal is True:
+            log.info("%s: the goal holds in every state; give --goal to plan for another", self.source)
+            domain.goal = None
+            return
+        # objects outside a parameter's type are accepted, as in :init (Fast Downward does)
+        problems = [problem for problem in validate_goal(domain, goal) if problem.kind != "type"]
+        if problems:
+            first = problems[0]
+            self.fail(self._line_of(node, first.name), f"goal: {first.error()}")
+        domain.goal = goal
+
+    def _line_of(self, node, name: str):
+        """The first node under ``node`` spelled ``name`` (case-insensitive)."""
+        stack = [node]
+        while stack:
+            current = stack.pop()
+            if isinstance(current, Symbol):
+                if current.key == name.lower():
+                    return current
             else:
-                construct = str(part).split()[0].lstrip("(")
-                self.fail(f"action {self.schema}: effect {part} is not supported", construct)
+                stack.extend(reversed(current))
+        return node
 
-    def conditional(self, part: Any, variables: tuple[Parameter, ...] = (),
-                    condition: tuple = (), distinct: tuple = ()) -> list[ForallEffect]:
-        """Flatten ``forall``/``when`` nests into :class:`ForallEffect`s."""
-        from pddl.logic.effects import Forall, When
-
-        if isinstance(part, Forall):
-            inner = tuple(sorted((self.parameter(v) for v in part.variables), key=lambda p: p.name))
-            return self.conditional(part.effect, variables + inner, condition, distinct)
-        if isinstance(part, When):
-            literals, pairs = self.condition(part.condition, "effect condition")
-            return self.conditional(part.effect, variables, condition + tuple(literals), distinct + tuple(pairs))
-        add: list[AtomTemplate] = []
-        delete: list[AtomTemplate] = []
-        nested: list[ForallEffect] = []
-        costs: list[float] = []
-        self.effect(part, add, delete, nested, costs)
-        if costs:
-            self.fail(f"action {self.schema}: a cost inside a conditional effect is not supported", "increase")
-        result = [ForallEffect(variables, condition, tuple(add), tuple(delete), distinct)] if add or delete else []
-        for inner in nested:
-            result.append(ForallEffect(variables + inner.variables, condition + inner.condition, inner.add,
-                                       inner.delete, distinct + inner.distinct))
-        return result
-
-
-def _add_problem(domain: Domain, parsed: Any, text: str, at: SourceLocator, domain_at: SourceLocator) -> None:
-    """Objects, initial state and goal of a parsed problem, in the domain's spelling."""
-    from pddl.logic.predicates import Predicate as PddlPredicate
-
-    if str(parsed.domain_name).lower() != domain.name.lower():
-        raise DomainError(f"{at.where(str(parsed.domain_name))}: the problem is for domain "
-                          f"{parsed.domain_name}, not {domain.name}")
-    spelled_types = {t.lower(): t for t in domain.types}
-    objects = {str(o.name): o for o in parsed.objects}
-    for name in _order(list(objects), _section(text, "objects")):
-        tags = sorted(str(t) for t in objects[name].type_tags)
-        if name in domain.objects:
-            raise DomainError(f"{at.where(name)}: object {name} is already a constant of the domain")
-        kind = tags[0] if tags else ROOT_TYPE
-        domain.objects[name] = spelled_types.get(kind.lower(), kind)
-    spelled = {**{n.lower(): n for n in domain.objects}, **{n.lower(): n for n in domain.predicates}}
-
-    def atom(predicate: Any) -> Atom:
-        name = str(predicate.name)
-        return Atom(spelled.get(name.lower(), name),
-                    tuple(spelled.get(str(t.name).lower(), str(t.name)) for t in predicate.terms))
-
-    init = []
-    for fact in parsed.init:
-        if isinstance(fact, PddlPredicate):
-            init.append(str(atom(fact)))
-        elif type(fact).__name__ == "EqualTo" and "total-cost" in str(fact).lower():
-            continue  # (= (total-cost) 0)
-        else:
-            raise DomainError(f"{at.where(str(fact)[:20], 'init')}: initial fact {fact} is not supported "
-                              "(only atoms; the closed world makes absent atoms false)")
-    domain.init = sorted(init)
-    domain.goal = _goal(parsed.goal, atom, at)
-    domain.source = f"{domain_at.source} + {at.source}"
-
-
-def _goal(formula: Any, atom: Any, at: SourceLocator) -> Formula | None:
-    from pddl.logic.base import And, Not, Or
-    from pddl.logic.predicates import Predicate as PddlPredicate
-
-    if isinstance(formula, PddlPredicate):
-        return atom(formula)
-    if isinstance(formula, Not):
-        inner = _goal(formula.argument, atom, at)
-        return None if inner is None else GoalNot(inner)
-    if isinstance(formula, (And, Or)):
-        parts = [p for p in (_goal(op, atom, at) for op in formula.operands) if p is not None]
-        if not parts:
-            return None
-        if len(parts) == 1:
-            return parts[0]
-        return GoalAnd(tuple(parts)) if isinstance(formula, And) else GoalOr(tuple(parts))
-    construct = str(formula).split()[0].lstrip("(")
-    raise DomainError(f"{at.where(construct, 'goal')}: goal construct {formula} is not supported "
-                      "(only and, or, not over atoms)")
+    @staticmethod
+    def _hint(name: str, candidates) -> str:
+        found = closest_names(name, candidates)
+        return f"; did you mean {', '.join(found)}?" if found else ""

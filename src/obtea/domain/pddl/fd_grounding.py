@@ -1,0 +1,250 @@
+"""Grounding a PDDL domain with Fast Downward's translator into an obtea :class:`Task`.
+
+The translator normalises ADL and keeps only what relaxed reachability allows from the
+initial state: atoms no action can make true, and actions whose preconditions can never hold,
+are gone before the search starts. What its ground actions still carry that a STRIPS
+:class:`~obtea.strips.Action` has not is compiled away here:
+
+* **axioms** (derived predicates, and the translator's own for ``exists`` / ``forall`` /
+  ``or`` inside conditions) are replaced by their definitions: a derived atom is the
+  disjunction of its rules' bodies, its negation the conjunction of the negated bodies;
+  recursive rules are refused by name;
+* **conditional effects**: one action per combination of active effect conditions, the
+  conditions (or their negations) added to the precondition, split into conjunctions.
+
+A size guard bounds both: a ground action that would need more than
+:data:`MAX_VARIANTS` STRIPS actions is refused with its name and the count. Costs are
+obtea's own (the increase or the static function's value, exact for non-integer costs);
+the translator's integer cost is checked against them.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Iterable, Sequence
+from typing import Any
+
+from ...errors import DomainError
+from ...logic import And, Atom, Formula, Not, atoms
+from ...strips import Action, AtomTable, Task, consistent
+from ..model import Domain
+from .fd_translator import explore, name_map, normalized_task
+from .formulas import conjoin, disjoin
+
+log = logging.getLogger(__name__)
+
+MAX_VARIANTS = 512  # STRIPS actions one ground action may compile into
+Term = frozenset[int]  # a conjunction of signed literals (atom id << 1 | negated)
+
+
+def translator_ground(domain: Domain, init: Iterable[str] | None = None,
+                      goal: Formula | None = None) -> tuple[Task, dict[str, int]]:
+    """The ground task of ``domain`` from the initial state ``init`` (default the domain's)
+    to ``goal`` (atoms of derived predicates replaced by their definitions), and counts of
+    what the translator produced."""
+    facts = list(domain.init if init is None else init)
+    task = normalized_task(domain, facts)
+    _, fluent_atoms, actions, _, axioms, _ = explore(task)
+    converter = _Converter(domain, facts, axioms)
+    ground: list[Action] = []
+    seen: set[tuple] = set()
+    for fd_action in sorted(actions, key=lambda a: a.name):
+        for action in converter.actions(fd_action):
+            key = (action.name, action.pre, action.add, action.delete)
+            if key not in seen:  # a split disjunction may give the same action twice
+                seen.add(key)
+                ground.append(action)
+    formula = None if goal is None else converter.goal(goal)
+    if formula is False:
+        raise DomainError(f"{domain.source}: the goal is false in every state once its derived predicates are "
+                          "replaced by their rules")
+    if formula is True:
+        raise DomainError(f"{domain.source}: the goal holds in every state (its derived predicates are always "
+                          "true); give another goal")
+    if formula is not None:
+        for atom in atoms(formula):
+            converter.table.intern(str(atom))
+    state = frozenset(converter.table.id(text) for text in converter.init if text in converter.table)
+    result = Task(converter.table, ground, state, formula, (), name=domain.name, negations=dict(domain.negations))
+    counts = {"translator_atoms": len(fluent_atoms), "translator_actions": len(actions), "axioms": len(axioms)}
+    log.info("translator grounding of %s: %d atoms, %d ground actions (%d axioms compiled)", domain.name,
+             len(converter.table), len(ground), len(axioms))
+    return result, counts
+
+
+class _Converter:
+    """Maps the translator's lower-case ground objects back to obtea's names and ids."""
+
+    def __init__(self, domain: Domain, init: Sequence[str], axioms: Sequence[Any]):
+        self.domain = domain
+        self.names = name_map(domain)
+        self.schemas = {schema.name.lower(): schema for schema in domain.actions}
+        self.table = AtomTable()
+        self.init = {str(Atom.from_text(text)) for text in init}
+        self.fluent_keys: set[str] = set()
+        self.rules: dict[tuple, list[list[Any]]] = {}
+        for axiom in axioms:
+            self.rules.setdefault(self.key(axiom.effect), []).append(list(axiom.condition))
+        self.expanding: set[tuple] = set()
+        self.cache: dict[tuple, list[Term]] = {}
+
+    @staticmethod
+    def key(atom: Any) -> tuple:
+        return (atom.predicate, tuple(atom.args))
+
+    def atom_name(self, atom: Any) -> str:
+        predicate = self.names.get(atom.predicate, atom.predicate)
+        args = [self.names.get(arg, arg) for arg in atom.args]
+        return f"{predicate}({','.join(args)})" if args else predicate
+
+    def is_derived(self, atom: Any) -> bool:
+        return self.key(atom) in self.rules or "@" in atom.predicate or atom.predicate in self._derived_keys
+
+    @property
+    def _derived_keys(self) -> set[str]:
+        return {name.lower() for name in self.domain.derived}
+
+    def literal(self, literal: Any) -> int:
+        name = self.atom_name(literal)
+        self.fluent_keys.add(name)
+        return (self.table.intern(name) << 1) | (1 if literal.negated else 0)
+
+    def goal(self, formula: Formula) -> Formula | bool:
+        """The goal with each derived atom replaced by the disjunction of its expansions."""
+        if isinstance(formula, Atom):
+            if formula.predicate not in self.domain.derived:
+                return formula
+            from fast_downward.translate.pddl import Atom as FdAtom
+
+            fd_atom = FdAtom(formula.predicate.lower(), [arg.lower() for arg in formula.args])
+            terms = self.derived(fd_atom, f"goal atom {formula}")
+            parts = [conjoin([self.formula_literal(lit) for lit in sorted(term)]) for term in terms]
+            return disjoin(parts)
+        if isinstance(formula, Not):
+            inner = self.goal(formula.operand)
+            return (not inner) if isinstance(inner, bool) else Not(inner)
+        parts = [self.goal(part) for part in formula.operands]
+        return conjoin(parts) if isinstance(formula, And) else disjoin(parts)
+
+    def formula_literal(self, literal: int) -> Formula:
+        atom = Atom.from_text(self.table.name(literal >> 1))
+        return Not(atom) if literal & 1 else atom
+
+    # -- conditions ------------------------------------------------------------------------
+    def conjunction(self, literals: Iterable[Any], what: str) -> list[Term]:
+        """A conjunction of translator literals (derived ones expanded) as a DNF."""
+        terms: list[Term] = [frozenset()]
+        for literal in literals:
+            if self.is_derived(literal):
+                expansion = self.derived(literal, what)
+            else:
+                expansion = [frozenset([self.literal(literal)])]
+            terms = self.product(terms, expansion, what)
+            if not terms:
+                return []
+        return terms
+
+    def derived(self, literal: Any, what: str) -> list[Term]:
+        key = (self.key(literal), literal.negated)
+        found = self.cache.get(key)
+        if found is not None:
+            return found
+        if self.key(literal) in self.expanding:
+            raise DomainError(f"{self.domain.source}: not supported: the derived predicate "
+                              f"{self.names.get(literal.predicate, literal.predicate)} is recursive ({what})")
+        self.expanding.add(self.key(literal))
+        try:
+            bodies = self.rules.get(self.key(literal), [])  # no rule reachable: the atom is false
+            if not literal.negated:
+                result = [term for body in bodies for term in self.conjunction(body, what)]
+            else:  # not (b1 or b2 ...) = (not b1) and (not b2) ...
+                result = [frozenset()]
+                for body in bodies:
+                    negated = [t for lit in body for t in self.conjunction([lit.negate()], what)]
+                    result = self.product(result, negated, what)
+                    if not result:
+                        break
+        finally:
+            self.expanding.discard(self.key(literal))
+        result = _minimal(result)
+        self.cache[key] = result
+        return result
+
+    def product(self, left: list[Term], right: list[Term], what: str) -> list[Term]:
+        if len(left) * len(right) > MAX_VARIANTS * 8:
+            self.too_big(what, len(left) * len(right))
+        terms = [a | b for a in left for b in right]
+        terms = _minimal([t for t in terms if consistent(t)])
+        if len(terms) > MAX_VARIANTS:
+            self.too_big(what, len(terms))
+        return terms
+
+    def too_big(self, what: str, count: int) -> None:
+        raise DomainError(f"{self.domain.source}: not supported: {what} compiles into {count} or more STRIPS "
+                          f"actions (derived predicates or conditional effects; the limit is {MAX_VARIANTS})")
+
+    # -- actions ---------------------------------------------------------------------------
+    def actions(self, fd_action: Any) -> list[Action]:
+        words = fd_action.name.strip("()").split()
+        schema = self.schemas.get(words[0])
+        args = [self.names.get(arg, arg) for arg in words[1:]]
+        name = f"{schema.name if schema else words[0]}({','.join(args)})" if args else (
+            schema.name if schema else words[0])
+        cost = self.cost(schema, args, fd_action.cost)
+        pre_terms = self.conjunction(fd_action.precondition, f"action {name}")
+        effects = [(tuple(cond), atom, True) for cond, atom in fd_action.add_effects]
+        effects += [(tuple(cond), atom, False) for cond, atom in fd_action.del_effects]
+        plain = [(atom, add) for cond, atom, add in effects if not cond]
+        conditions = list(dict.fromkeys(cond for cond, _, _ in effects if cond))
+        # one case per consistent choice of active conditions, built condition by condition
+        cases: list[tuple[Term, frozenset]] = [(term, frozenset()) for term in pre_terms]
+        for cond in conditions:
+            on = self.conjunction(cond, f"action {name}")
+            off = self.negation(cond, name)
+            cases = list(dict.fromkeys(
+                (term | extra, active | {cond} if enabled else active)
+                for term, active in cases
+                for enabled, choice in ((True, on), (False, off))
+                for extra in choice
+                if consistent(term | extra)
+            ))
+            if len(cases) > MAX_VARIANTS:
+                self.too_big(f"action {name}", len(cases))
+        result = []
+        for term, active in cases:
+            chosen = plain + [(atom, add) for cond, atom, add in effects if cond in active]
+            add = [self.literal(atom) >> 1 for atom, positive in chosen if positive]
+            delete = [self.literal(atom) >> 1 for atom, positive in chosen if not positive]
+            result.append(Action(name, term, add, delete, cost))
+        return result
+
+    def negation(self, condition: Sequence[Any], name: str) -> list[Term]:
+        """not (l1 and l2 ...) as a DNF: one term per negated literal."""
+        return _minimal([t for lit in condition for t in self.conjunction([lit.negate()], f"action {name}")])
+
+    def cost(self, schema: Any, args: list[str], translator_cost: int) -> float:
+        if schema is None or schema.cost_function is None:
+            value = schema.cost if schema is not None else translator_cost
+        else:
+            binding = {p.name.lower(): arg for p, arg in zip(schema.parameters, args)}
+            term = schema.cost_function
+            values = [binding.get(a.lower(), a) for a in term.args]
+            text = f"{term.predicate}({','.join(values)})" if values else term.predicate
+            if text not in self.domain.functions:
+                raise DomainError(f"{self.domain.source}: action {schema.name}({','.join(args)}) costs {text}, "
+                                  "which :init gives no value")
+            value = self.domain.functions[text]
+        if float(value).is_integer() and int(value) != translator_cost:
+            log.warning("cost of %s(%s): obtea %s, Fast Downward's translator %s", schema.name if schema else "?",
+                        ",".join(args), value, translator_cost)
+        return int(value) if float(value).is_integer() else value
+
+
+def _minimal(terms: list[Term]) -> list[Term]:
+    """Distinct terms, without those that contain another term (they add nothing)."""
+    unique = sorted(set(terms), key=len)
+    kept: list[Term] = []
+    for term in unique:
+        if not any(other <= term for other in kept):
+            kept.append(term)
+    return kept
