@@ -215,6 +215,18 @@ def canonical_names(domain: Domain, formula: Formula) -> Formula:
     return rename(formula)
 
 
+def function_value(domain: Domain, function: AtomTemplate, binding: Mapping[str, str]) -> float | None:
+    """The value of a function term for a parameter binding (``travel-slow(?f1,?f2)`` →
+    ``domain.functions["travel-slow(n0,n1)"]``), None when ``:init`` gives none; integral
+    values as ints."""
+    lowered = {key.lower(): value for key, value in binding.items()}
+    args = [lowered.get(a.lower(), a) for a in function.args]
+    value = domain.functions.get(f"{function.predicate}({','.join(args)})" if args else function.predicate)
+    if value is None:
+        return None
+    return int(value) if float(value).is_integer() else value
+
+
 def true_static_goal_atoms(domain: Domain, formula: Formula) -> list[str]:
     """The goal's atoms of static predicates that hold initially (so always)."""
     static = set(domain.static_predicates())
@@ -395,17 +407,17 @@ class _Grounder:
                 self.dropped += 1
                 log.debug("dropping %s: its precondition contradicts itself", name)
                 continue
-            yield Action(name, pre, add, delete, cost if function is None else self.function_cost(name, function,
-                                                                                                   binding))
+            if function is not None:
+                value = self.function_cost(function, binding)
+                if value is None:  # an undefined cost makes the action inapplicable (PDDL 2.1)
+                    log.debug("dropping %s: its cost %s has no value", name, function)
+                    continue
+            yield Action(name, pre, add, delete, cost if function is None else value)
 
-    def function_cost(self, action: str, function: AtomTemplate, binding: Mapping[str, str]) -> float:
-        """The value of a static cost function for one binding (``road-length(a,b)``)."""
-        args = [binding.get(a, a) for a in function.args]
-        text = f"{function.predicate}({','.join(args)})" if args else function.predicate
-        value = self.domain.functions.get(text)
-        if value is None:
-            raise DomainError(f"{self.domain.source}: action {action} costs {text}, which :init gives no value")
-        return int(value) if float(value).is_integer() else value
+    def function_cost(self, function: AtomTemplate, binding: Mapping[str, str]) -> float | None:
+        """The value of a static cost function for one binding (``road-length(a,b)``), None
+        when ``:init`` gives none."""
+        return function_value(self.domain, function, binding)
 
     def forall_plan(self, forall: ForallEffect, outer_vars: set[str]) -> "_ForallPlan":
         """The forall's own bindings, computed once from the constraints on its variables;

@@ -191,6 +191,8 @@ class _Converter:
         name = f"{schema.name if schema else words[0]}({','.join(args)})" if args else (
             schema.name if schema else words[0])
         cost = self.cost(schema, args, fd_action.cost)
+        if cost is None:  # an undefined cost makes the action inapplicable (PDDL 2.1)
+            return []
         pre_terms = self.conjunction(fd_action.precondition, f"action {name}")
         effects = [(tuple(cond), atom, True) for cond, atom in fd_action.add_effects]
         effects += [(tuple(cond), atom, False) for cond, atom in fd_action.del_effects]
@@ -222,21 +224,22 @@ class _Converter:
         """not (l1 and l2 ...) as a DNF: one term per negated literal."""
         return _minimal([t for lit in condition for t in self.conjunction([lit.negate()], f"action {name}")])
 
-    def cost(self, schema: Any, args: list[str], translator_cost: int) -> float:
-        if schema is None or schema.cost_function is None:
-            value = schema.cost if schema is not None else translator_cost
+    def cost(self, schema: Any, args: list[str], translator_cost: int) -> float | None:
+        """obtea's cost of a ground action (None when its cost function has no value)."""
+        if schema is None:
+            return translator_cost
+        if schema.cost_function is None:
+            value = schema.cost
         else:
-            binding = {p.name.lower(): arg for p, arg in zip(schema.parameters, args)}
-            term = schema.cost_function
-            values = [binding.get(a.lower(), a) for a in term.args]
-            text = f"{term.predicate}({','.join(values)})" if values else term.predicate
-            if text not in self.domain.functions:
-                raise DomainError(f"{self.domain.source}: action {schema.name}({','.join(args)}) costs {text}, "
-                                  "which :init gives no value")
-            value = self.domain.functions[text]
+            from ..grounding import function_value
+
+            value = function_value(self.domain, schema.cost_function,
+                                   {p.name: arg for p, arg in zip(schema.parameters, args)})
+            if value is None:
+                return None
         if float(value).is_integer() and int(value) != translator_cost:
-            log.warning("cost of %s(%s): obtea %s, Fast Downward's translator %s", schema.name if schema else "?",
-                        ",".join(args), value, translator_cost)
+            log.warning("cost of %s(%s): obtea %s, Fast Downward's translator %s", schema.name, ",".join(args),
+                        value, translator_cost)
         return int(value) if float(value).is_integer() else value
 
 
