@@ -135,6 +135,7 @@ class _Unit:
     context: str | None = None  # "I am at table 3": a place, not a request
     strong: bool = False  # joined by ", and" / ", or" / "otherwise": whole requests
     rejected: Phrase | None = None  # a phrase that matched but cannot take the unit's objects
+    options: list = field(default_factory=list)  # every phrase that reads the unit: (phrase, bound, cue)
 
 
 @dataclass
@@ -214,6 +215,7 @@ class _Analysis:
         context = self.context
         units = self.lend_triggers(units)
         self.inherit(units)
+        self.align(units)
         self.share_arguments(units, context)
         self.repair(units)
         units = [u for u in units if u.predicate is not None]
@@ -331,7 +333,7 @@ class _Analysis:
         best = self.best_phrase(unit, set(), set())
         if best is not None:
             unit.phrase, unit.bound, unit.cue = best
-        negators = self._negators(unit)
+        negators = [i for i in self._negators(unit) if i not in unit.cue]  # "no {makable}" is its own
         unit.negated = bool(negators)
         if unit.phrase is not None and unit.phrase.complaint and unit.phrase.text.startswith("too"):
             unit.negated = False  # "not too cold" asks what "too cold" asks
@@ -366,7 +368,9 @@ class _Analysis:
             complete = self.fillable(phrase, unit, bound, used)
             fits = not real or any(o in allowed for m in real for allowed in domains for o in m.objects) \
                 or all(self._default(phrase, i) is not None for i in range(len(domains)))  # "turn the AC down"
-            score = (fits, complete, len(cue), len(bound), not phrase.derived)
+            score = (fits, complete, len(bound), len(cue), not phrase.derived)
+            if fits and not used:
+                unit.options.append((phrase, bound, cue))
             if best is None or score > best[0]:
                 best = (score, phrase, bound, cue)
         if best is None:
@@ -668,6 +672,20 @@ class _Analysis:
                     self.by_types(unit)
             if unit.phrase is not None:
                 previous = unit
+
+    def align(self, units: list[_Unit]) -> None:
+        """A verb read one way alone may belong to the request the next unit completes:
+        "take a cake and a coffee over to table 1" is a delivery of both, not a cake held."""
+        for unit, following in zip(units, units[1:]):
+            if (unit.phrase is None or unit.inherited or following.sentence != unit.sentence
+                    or following.join not in (AND, OR) or following.predicate in (None, unit.predicate)
+                    or not (following.inherited or following.phrase is not None and following.phrase.bare)):
+                continue
+            for phrase, bound, cue in unit.options:
+                if phrase.predicate == following.predicate and cue & unit.cue and not phrase.bare:
+                    unit.bound, unit.cue = dict(bound), set(cue)
+                    self._adopt(unit, phrase, unit.negated)
+                    break
 
     def _first_role(self, unit: _Unit, predicate: str | None) -> bool:
         """Does the unit's first mention fit the first parameter of ``predicate``?"""
