@@ -180,3 +180,20 @@ def test_a_ten_thousand_node_tree_renders_and_folds(browser, tmp_path: Path) -> 
     browser.execute_script("obteaViewer.collapseAll()")
     assert browser.execute_script(viewer + "visible()") == 101
     assert console_errors(browser) == []
+
+
+def test_a_behaviortree_cpp_log_without_halts_shows_each_tick(tmp_path: Path) -> None:
+    """BehaviorTree.CPP ticking the contract form in an ordinary loop (never halted): the root
+    stays RUNNING, and the viewer still finds each tick and the action started in it."""
+    pytest.importorskip("behaviortreepy")
+    from export_helpers import run_flat_btcpp
+    from obtea.bt.export.btcpp import to_btcpp_xml
+    from obtea.bt.runlog import read_btlog
+
+    task = coffee_task()
+    path = tmp_path / "robot.btlog"
+    run = run_flat_btcpp(to_btcpp_xml(coffee_tree(task), task, flat=True), task, halt=False, log_path=str(path))
+    view = view_from_btlog(read_btlog(path))
+    assert len(view["ticks"]) == run.steps
+    assert [t["act"] for t in view["ticks"] if t["act"]] == run.actions
+    assert [t["st"] for t in view["ticks"]][-1] == 2

@@ -52,9 +52,11 @@ def view_from_runlog(log: RunLog, title: str | None = None) -> dict[str, Any]:
 
 def view_from_btlog(log: BtLog, title: str | None = None) -> dict[str, Any]:
     """The view of a ``.btlog`` (obtea's or BehaviorTree.CPP's own): the logged XML tree with
-    its sub-trees folded, and one tick per start of the root (IDLE → anything else), showing
-    each node's last status in it. A tree ticked without halts keeps its root RUNNING, so its
-    whole run until the root finishes shows as one tick."""
+    its sub-trees folded, and its ticks, each showing every node's last status in it. A tick
+    starts where the root starts (IDLE → anything else), which is how obtea writes ticks and
+    how a tree halted between ticks logs them; a tree ticked without halts keeps its root
+    RUNNING, and there a tick starts where the root's first child starts again (a reactive
+    root, like the execution contract's goal guard, re-ticks it every tick)."""
     try:
         root = ET.fromstring(log.xml)
     except ET.ParseError as err:
@@ -90,7 +92,12 @@ def view_from_btlog(log: BtLog, title: str | None = None) -> dict[str, Any]:
     ticks: list[dict[str, Any]] = []
     statuses: dict[int, int] = {}
     action: str | None = None
-    root_status, root_idle = BtStatus.IDLE, True
+    root_status = BtStatus.IDLE
+    # a tick starts where the root starts (IDLE -> anything), or, in a tree ticked without
+    # halts, where the root's first child starts again while the root stays RUNNING
+    first = 1 if len(parents) > 1 and parents[1] == 0 else None
+    last = {0: BtStatus.IDLE, first: BtStatus.IDLE}
+    first_started = False
 
     def close() -> None:
         flat = [x for node, code in statuses.items() for x in (node, code)]
@@ -100,15 +107,17 @@ def view_from_btlog(log: BtLog, title: str | None = None) -> dict[str, Any]:
         node = by_uid.get(transition.uid)
         if node is None:
             raise ObteaError(f"a transition at {transition.usec} µs names uid {transition.uid}, not in the tree")
-        if node == 0:
-            if transition.status is BtStatus.IDLE:
-                root_idle = True
-            else:
-                if root_idle:  # the root starts again: a new tick
-                    if statuses:
-                        close()
-                    statuses, action, root_idle = {}, None, False
-                root_status = transition.status
+        starts = transition.status is not BtStatus.IDLE and last.get(node) is BtStatus.IDLE
+        if (node == 0 and starts) or (node == first and starts and first_started):
+            if statuses:
+                close()
+            statuses, action, first_started = {}, None, False
+        if node in last:
+            last[node] = transition.status
+        if node == 0 and transition.status is not BtStatus.IDLE:
+            root_status = transition.status
+        if node == first and starts:
+            first_started = True
         if transition.status is not BtStatus.IDLE:
             statuses[node] = int(transition.status)
             if kinds[node] == "action" and transition.status is BtStatus.RUNNING and action is None:
