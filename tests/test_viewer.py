@@ -197,3 +197,14 @@ def test_a_behaviortree_cpp_log_without_halts_shows_each_tick(tmp_path: Path) ->
     assert len(view["ticks"]) == run.steps
     assert [t["act"] for t in view["ticks"] if t["act"]] == run.actions
     assert [t["st"] for t in view["ticks"]][-1] == 2
+
+
+def test_solve_writes_the_viewer_page_with_the_instruction(tmp_path: Path, capsys) -> None:
+    data = Path(__file__).parent / "data" / "intent"
+    page = tmp_path / "coffee.html"
+    instruction = "Could you please bring me a coffee at table one?"
+    code = main(["solve", instruction, "--pipeline", "legacy", "--backend", "replay",
+                 "--transcript", str(data / "embedded-coffee.jsonl"), "--view", str(page)])
+    assert code == 0 and f"viewer page written to {page}" in capsys.readouterr().out
+    text = page.read_text()
+    assert instruction in text and '"goal":"On(Coffee,Table1)"' in text

@@ -14,6 +14,7 @@ from ..bt.export import write_tree
 from ..domain import Domain, ground
 from ..domain.cafe import cafe_task
 from ..errors import ObteaError, UnreachableGoalError
+from ..fileio import atomic_write_text
 from ..intent.interpreter import Interpretation
 from ..intent.wording import goal_words
 from ..logic import Formula, to_text
@@ -54,6 +55,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     add_planner_arguments(parser)
     parser.add_argument("--out", metavar="PATH",
                         help="also write the tree; the format follows the extension (.xml .dot .svg .png .txt .json)")
+    parser.add_argument("--view", metavar="PAGE.html",
+                        help="also write the viewer page: instruction, goal, tree and the replay of its run")
     parser.add_argument("--json", action="store_true",
                         help="print one JSON object: the interpretation (goal, dnf, valid, attempts, "
                              "anchors, confidence, ungrounded, warnings) and the plan (goal_dnf, cost, "
@@ -118,10 +121,17 @@ def handle(args: argparse.Namespace) -> int:
         raise
     if args.out:
         write_tree(planned.tree, task, args.out, domain=domain)
+    if args.view:
+        from ..viewer import render_page
+        from .view import run_view
+
+        atomic_write_text(args.view, render_page(run_view(planned.tree, task, args.instruction)))
     if args.json:
         print_json({**output, **planned.to_json()})
         return 0
     print_result(planned)
     if args.out:
         sys.stdout.write(f"tree written to {args.out}\n")
+    if args.view:
+        sys.stdout.write(f"viewer page written to {args.view}\n")
     return 0

@@ -6,8 +6,10 @@ import argparse
 import sys
 from pathlib import Path
 
+from ..bt import Node
 from ..errors import ObteaError
 from ..fileio import atomic_write_text
+from ..strips import Task
 from .common import add_command, add_problem_arguments, load_task
 from .plan import add_planner_arguments
 
@@ -62,7 +64,7 @@ def handle(args: argparse.Namespace) -> int:
 
 
 def _view(args: argparse.Namespace) -> dict:
-    from ..bt.runlog import read_btlog, read_jsonl, record_run, run_log
+    from ..bt.runlog import read_btlog, read_jsonl
     from ..viewer import view_from_btlog, view_from_runlog
 
     if args.log:
@@ -80,9 +82,16 @@ def _view(args: argparse.Namespace) -> dict:
     from .run import tree_to_run
 
     task = load_task(args)
-    tree = tree_to_run(args, task)
-    trace = record_run(tree, task, step_limit=args.step_limit)
+    return run_view(tree_to_run(args, task), task, args.instruction, args.step_limit)
+
+
+def run_view(tree: Node, task: Task, instruction: str | None, step_limit: int = 500) -> dict:
+    """The page data of a fresh run of ``tree`` (also used by ``obtea solve --view``)."""
+    from ..bt.runlog import record_run, run_log
+    from ..viewer import view_from_runlog
+
+    trace = record_run(tree, task, step_limit=step_limit)
     if not trace.execution.reached:
         print(f"note: the run ends with {trace.execution.status.value} after {trace.execution.metrics.steps} "
               "tick(s); the page shows how", file=sys.stderr)
-    return view_from_runlog(run_log(trace, args.instruction, args.step_limit))
+    return view_from_runlog(run_log(trace, instruction, step_limit))
