@@ -7,7 +7,8 @@ it, shared by the grounding front end (:mod:`.fd_grounding`) and invariant synth
 
 * :func:`translator_inputs` writes the domain and a problem for a given initial state (the
   translator reads text; obtea's names are mapped back through :func:`name_map`);
-* :func:`normalized_task` parses and normalises them;
+* :func:`normalized_task` parses and normalises them (:func:`normalize_texts` does it for any
+  PDDL text, e.g. a ground task written by :mod:`.writer`);
 * :func:`explore` grounds a normalised task.
 
 The translator prints progress on stdout and keeps global options; both are handled here.
@@ -82,8 +83,15 @@ def name_map(domain: Domain) -> dict[str, str]:
 
 
 def normalized_task(domain: Domain, init: Iterable[str] | None = None) -> Any:
-    """The translator's parsed and normalised task (``fast_downward.translate.pddl.Task``)."""
+    """The translator's parsed and normalised task of ``domain`` from ``init``."""
     domain_text, problem_text = translator_inputs(domain, init)
+    return normalize_texts(domain_text, problem_text, domain.source)
+
+
+def normalize_texts(domain_text: str, problem_text: str, source: str = "<pddl>") -> Any:
+    """Parse and normalise PDDL text with the translator (``fast_downward.translate.pddl.Task``,
+    what ``instantiate``, ``invariant_finder`` and the rest of the translator take); its input
+    errors become :class:`DomainError` naming ``source``."""
     try:
         from fast_downward.translate.normalize import normalize
         from fast_downward.translate.options import set_options
@@ -96,13 +104,11 @@ def normalized_task(domain: Domain, init: Iterable[str] | None = None) -> Any:
             task = parsing_functions.parse_task(lisp_parser.parse_nested_list(domain_text.splitlines()),
                                                 lisp_parser.parse_nested_list(problem_text.splitlines()))
         except SystemExit as stop:  # the translator exits on input errors it prints
-            raise DomainError(f"{domain.source}: Fast Downward's translator refuses the task: "
-                              f"{_last_line(stop)}") from None
+            raise DomainError(f"{source}: Fast Downward's translator refuses the task: {_last_line(stop)}") from None
         except Exception as err:
             if type(err).__module__.startswith("fast_downward"):
-                raise DomainError(f"{domain.source}: Fast Downward's translator refuses the task: "
-                                  f"{str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__}"
-                                  ) from None
+                first = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
+                raise DomainError(f"{source}: Fast Downward's translator refuses the task: {first}") from None
             raise
         normalize(task)
     return task
