@@ -81,8 +81,9 @@ class _Converter:
         self.schemas = {schema.name.lower(): schema for schema in domain.actions}
         self.table = AtomTable()
         self.init = {str(Atom.from_text(text)) for text in init}
-        self.fluent_keys: set[str] = set()
+        self.ids: dict[tuple, int] = {}  # (predicate, args) of the translator → atom id
         self.rules: dict[tuple, list[list[Any]]] = {}
+        self.derived_predicates = {name.lower() for name in domain.derived} | {a.effect.predicate for a in axioms}
         for axiom in axioms:
             self.rules.setdefault(self.key(axiom.effect), []).append(list(axiom.condition))
         self.expanding: set[tuple] = set()
@@ -98,16 +99,14 @@ class _Converter:
         return f"{predicate}({','.join(args)})" if args else predicate
 
     def is_derived(self, atom: Any) -> bool:
-        return self.key(atom) in self.rules or "@" in atom.predicate or atom.predicate in self._derived_keys
-
-    @property
-    def _derived_keys(self) -> set[str]:
-        return {name.lower() for name in self.domain.derived}
+        return atom.predicate in self.derived_predicates or "@" in atom.predicate
 
     def literal(self, literal: Any) -> int:
-        name = self.atom_name(literal)
-        self.fluent_keys.add(name)
-        return (self.table.intern(name) << 1) | (1 if literal.negated else 0)
+        key = (literal.predicate, literal.args)
+        ident = self.ids.get(key)
+        if ident is None:
+            ident = self.ids[key] = self.table.intern(self.atom_name(literal))
+        return (ident << 1) | (1 if literal.negated else 0)
 
     def goal(self, formula: Formula) -> Formula | bool:
         """The goal with each derived atom replaced by the disjunction of its expansions."""
@@ -133,6 +132,10 @@ class _Converter:
     # -- conditions ------------------------------------------------------------------------
     def conjunction(self, literals: Iterable[Any], what: str) -> list[Term]:
         """A conjunction of translator literals (derived ones expanded) as a DNF."""
+        literals = list(literals)
+        if not any(self.is_derived(literal) for literal in literals):
+            term = frozenset(self.literal(literal) for literal in literals)
+            return [term] if consistent(term) else []
         terms: list[Term] = [frozenset()]
         for literal in literals:
             if self.is_derived(literal):
