@@ -154,12 +154,17 @@ def test_retrieval_never_returns_the_query_itself():
         assert all(e.instruction != item.instruction for e in chosen), item.id
 
 
-def test_leave_one_out_pool_for_the_evaluation():
+def test_leave_one_goal_out_pool_for_the_evaluation():
+    """Retrieval draws from the shipped demonstrations and the other items, minus every one
+    with the item's goal (tests/test_intent_protocol.py covers the protocol itself)."""
     setting = Setting(5, retrieve=True)
     for item in ITEMS[::7]:
         pool = demonstrations_for(item, ITEMS, CAFE, setting)
-        assert len(pool) == 99 and item not in pool
-    assert demonstrations_for(ITEMS[0], ITEMS, CAFE, Setting(5)) == POOL
+        same_text = [other for other in ITEMS if other is not item and other.goal == item.goal]
+        assert item not in pool and not any(other in pool for other in same_text)
+        assert {d.id for d in POOL if d.goal != item.goal} <= {d.id for d in pool}
+        assert len([other for other in pool if other in ITEMS]) <= 99 - len(same_text)
+    assert demonstrations_for(ITEMS[0], ITEMS, CAFE, Setting(5)) == POOL  # no demonstration asks for coffee
 
 
 @settings(max_examples=40, deadline=None)
