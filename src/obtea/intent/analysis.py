@@ -34,8 +34,8 @@ from ..logic import And, Atom, Formula, Not, Or, to_text
 from ..suggest import closest_names
 from .grammar import goal_parameter_types, goal_predicates
 from .lexicon import Phrase, Slot, Word, domain_phrases
-from .mentions import Mention, Unknown, find_mentions, find_unknowns
-from .text import SENTENCE_END, Token, span_text, tokenize
+from .mentions import Mention, find_mentions, find_unknowns
+from .text import SENTENCE_END, span_text, tokenize
 
 log = logging.getLogger(__name__)
 
