@@ -67,6 +67,11 @@ def reads(instruction: str) -> str | None:
     ("Don't turn the light on in the hall", "~Active(HallLight)"),
     ("I'd like the curtains drawn back", "~Closed(Curtain)"),
     ("Get me some crisps, I'm at window table 4", "On(Chips,WindowTable4)"),
+    ("Make sure the coffee is ready, but not at the coffee station",
+     "Exists(Coffee) & ~On(Coffee,CoffeeStation)"),
+    ("A soda for my table please, that's table 3", "On(Softdrink,Table3)"),
+    ("Take a cake and a coffee over to quiet table 1", "On(Cake,QuietTable1) & On(Coffee,QuietTable1)"),
+    ("Once you've cleaned the floor, turn off the hall light", "IsClean(Floor) & ~Active(HallLight)"),
     # three-part requests
     ("Lower the temperature, close the drapes and bring an apple to table 3",
      "Low(ACTemperature) & Closed(Curtain) & On(Apple,Table3)"),

@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import itertools
 import logging
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from ..domain.model import Domain
 from ..logic import And, Atom, Formula, Not, Or, to_text
@@ -56,7 +56,7 @@ _CANCEL_NEGATION = {"forget", "fail", "hesitate"}  # "don't forget to ..." asks 
 #: "no matter what", "no problem": a "no" that negates nothing.
 _NOT_NEGATING_AFTER_NO = {"matter", "problem", "worries", "worry", "rush", "hurry", "doubt"}
 #: Words opening a clause that is no request: a condition, and subjects of a report.
-_CONDITIONS = {"if", "when", "whenever", "unless", "once", "since", "because", "as"}
+_CONDITIONS = {"if", "when", "whenever", "unless", "because"}
 _SUBJECTS = {"i", "we", "someone", "somebody", "he", "she", "they", "you"}
 _PAST = {"dropped", "left", "spilled", "spilt", "forgot", "lost", "broke", "made", "got", "had", "was",
          "were", "did", "put", "took", "brought", "came", "went", "saw", "finished", "already"}
@@ -179,6 +179,7 @@ class _Analysis:
         self.mentions = find_mentions(self.tokens, domain)
         self.unknowns = [u for u in find_unknowns(self.tokens, domain)
                          if not any(m.first <= u.last and u.first <= m.last for m in self.mentions if m.exact)]
+        self.mentions = _resolve_heads(self.mentions)
         self.in_mention = {i for m in self.mentions for i in range(m.first, m.last + 1)}
         self.wrapped = self._wrapped()
         self.phrases = [p for p in domain_phrases(domain) if p.words]
@@ -442,8 +443,8 @@ class _Analysis:
                         return True
         return False
 
-    def match(self, phrase: Phrase, unit: _Unit, used: set = frozenset(), cue_taken: set = frozenset()
-              ) -> tuple[dict[int, Mention], set[int]] | None:
+    def match(self, phrase: Phrase, unit: _Unit, used: set = frozenset(), cue_taken: set = frozenset(),
+              supplied: int = 0) -> tuple[dict[int, Mention], set[int]] | None:
         """Match ``phrase`` inside ``unit``: its words in order (gaps of at most
         :data:`MAX_GAP` tokens), slots bound to well-typed mentions where there are some. A
         word before a later slot may be missing with its slot ("bring {item} to {place}"
@@ -491,7 +492,7 @@ class _Analysis:
             return None
         bound, cue = best[1], best[2]
         slots = sum(isinstance(e, Slot) for e in elements)
-        if all(self.tokens[j].text in _WEAK_WORDS for j in cue) and len(bound) < slots:
+        if all(self.tokens[j].text in _WEAK_WORDS for j in cue) and len(bound) + supplied < slots:
             return None  # "the chips are tasty" is no "{item} are on {place}"
         return bound, cue
 
@@ -668,7 +669,7 @@ class _Analysis:
                         # "I don't want the hall light or the tube light on": neither
                         later.join = AND
                         self._adopt(later, later.phrase, True)
-                else:
+                elif not self.elliptic_relation(unit, previous):
                     self.by_types(unit)
             if unit.phrase is not None:
                 previous = unit
@@ -700,6 +701,25 @@ class _Analysis:
             if other.phrase is not None:
                 return other if self._fits(unit, other.predicate) else None
         return None
+
+    def elliptic_relation(self, unit: _Unit, previous: _Unit | None) -> bool:
+        """"dessert is available but not on the bar": a place with a relation word, about the
+        object of the request before."""
+        if previous is None or previous.sentence != unit.sentence:
+            return False
+        before = {o for v in previous.values.values() for o in v.objects}
+        for phrase in self.phrases:
+            domains = self.param_domains[phrase.predicate]
+            if not phrase.bare or len(domains) != 2 or not before & domains[0]:
+                continue
+            found = self.match(phrase, unit, supplied=1)
+            if found is None or 1 not in found[0] or 0 in found[0]:
+                continue
+            unit.bound, unit.cue = {1: found[0][1]}, found[1]
+            self._adopt(unit, phrase, unit.negated)
+            unit.values[0] = _Value(tuple(o for o in before if o in domains[0]), "and", None)
+            return True
+        return False
 
     def by_types(self, unit: _Unit) -> None:
         """The one goal relation whose parameters the unit's mentions fill exactly."""
@@ -745,7 +765,7 @@ class _Analysis:
                 break
             after.append(other)
         for other in [*after, *reversed(units[:index])]:
-            if other.predicate == predicate and param in other.values:
+            if other.sentence == unit.sentence and other.predicate == predicate and param in other.values:
                 return other.values[param]
         return None
 
@@ -992,6 +1012,19 @@ def _weak(parts: list[tuple[str | None, Formula]]) -> Formula | None:
         else:
             conjuncts.append([formula])
     return _join(And, [_join(Or, group) for group in conjuncts])
+
+
+def _resolve_heads(mentions: list[Mention]) -> list[Mention]:
+    """A bare head noun means the object of its kind the instruction names exactly: "my
+    table at table 3", "bring it to table 2 ... the table"."""
+    resolved = []
+    for mention in mentions:
+        if not mention.exact and not mention.weak:
+            named = [o for m in mentions if m.exact for o in m.objects if o in mention.objects]
+            if named:
+                mention = replace(mention, objects=tuple(dict.fromkeys(named)))
+        resolved.append(mention)
+    return resolved
 
 
 def _consumed_pairs(domain: Domain) -> set[tuple[str, str]]:
