@@ -33,6 +33,7 @@ def test_a_correct_hand_written_tree(capsys):
     code, report = check_cli(capsys, str(TREES / "coffee_sequence.xml"), "--problem", COFFEE, "--goal", GOAL)
     assert code == 0
     assert report["valid"] and report["grounded"] and report["reaches_goal"]
+    assert report["matched"] == {"ports": 2, "position": 4}  # On and MakeCoffee exactly, the rest by position
     initial = report["initial"]
     assert initial["actions"] == ["MoveTo(CoffeeStation)", "MakeCoffee", "PickUp(Coffee)", "MoveTo(Table1)",
                                   "PutDown(Coffee,Table1)"]

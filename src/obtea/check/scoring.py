@@ -73,6 +73,8 @@ class CheckReport:
     initial: StartResult | None
     samples: list[StartResult] = field(default_factory=list)
     dialect: str = "btcpp"
+    #: how the grounded leaves were matched: ports, flat, name or position (LeafGrounder)
+    matched: dict[str, int] = field(default_factory=dict)
 
     @property
     def grounded(self) -> bool:
@@ -108,6 +110,7 @@ class CheckReport:
             "problems": self.problems,
             "grounded": self.grounded,
             "leaves": self.leaves,
+            "matched": self.matched,
             "ungrounded": self.ungrounded,
             "reaches_goal": self.reaches_goal,
             "initial": start(self.initial),
@@ -135,6 +138,9 @@ def check_tree(
     ]
     report = CheckReport(str(document.path or document.main), not document.problems, list(document.problems),
                          len(document.leaves), ungrounded, None, dialect=document.dialect)
+    for grounded in groundings.values():
+        if isinstance(grounded, Grounded):
+            report.matched[grounded.how] = report.matched.get(grounded.how, 0) + 1
     if document.problems:
         return report
     try:
