@@ -162,6 +162,7 @@ class InvalidInterpretation(ObteaError):
         for index, attempt in enumerate(result.attempts):
             problems = "; ".join(describe(p) for p in attempt.problems)
             lines.append(f"  {index}: {attempt.answer!r}: {problems}")
+        lines += [f"  note: {warning}" for warning in result.warnings]
         super().__init__("\n".join(lines))
 
 

@@ -213,9 +213,10 @@ def interpret(
     if reading is not None and pipeline.uses_structure and reading.candidates:
         return _from_structure(instruction, domain, backend, reading, messages, demonstrations, pipeline)
     if pipeline is Pipeline.STRUCTURE or (reading is not None and pipeline.uses_structure and (
-            reading.ungrounded or not reading.mentioned and _needs_objects(domain))):
-        # no request the structure can read, one naming what the domain lacks, or no object
-        # named at all (no literal the model writes could be anchored): no guess
+            reading.ungrounded or not reading.complete or not reading.mentioned and _needs_objects(domain))):
+        # no request the structure can read, one naming what the domain lacks or leaving an
+        # argument open ("bring me a coffee": where?), or no object named at all (no literal
+        # the model writes could be anchored): no guess
         if reading is not None and not reading.mentioned and not reading.ungrounded:
             reading.warnings.append("the instruction names no object of the domain")
         result = Interpretation(instruction, None, [], messages, demonstrations, pipeline=pipeline, source="structure")
