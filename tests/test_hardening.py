@@ -441,3 +441,60 @@ def test_a_benchmark_problem_stopped_by_a_limit_is_a_row_not_a_crash(capsys, cap
     rows = {row["algorithm"]: row for row in json.loads(out)["rows"]}
     assert rows["obtea"]["problems"] == 2 and rows["obtea"]["reached"] < 2
     assert "stopped by a limit" in caplog.text
+
+
+# 12. Robustness: other start states, perturbation, replanning ---------------------------------
+
+def _robustness(capsys, *options: str) -> tuple[int, dict]:
+    code, out, err = run_cli(capsys, "run", "--problem", COFFEE, "--json", *options)
+    assert "Traceback" not in err
+    return code, json.loads(out)
+
+
+def test_a_run_from_a_given_state_uses_the_part_of_the_tree_that_covers_it(capsys) -> None:
+    code, report = _robustness(capsys, "--from-state", "RobotNear(CoffeeStation) HandEmpty;Exists(Coffee)"
+                               " On(Coffee,CoffeeStation)")
+    assert code == 0 and report["actions"] == ["PickUp(Coffee)", "MoveTo(Table1)", "PutDown(Coffee,Table1)"]
+
+
+def test_an_unknown_atom_in_the_start_state_is_named(capsys) -> None:
+    code, _, err = run_cli(capsys, "run", "--problem", COFFEE, "--from-state", "RobotNear(Bra)")
+    assert code == 1 and "unknown atom 'RobotNear(Bra)'; did you mean RobotNear(Bar)" in error_line(err)
+
+
+def test_perturbed_runs_report_success_rate_cost_and_ticks_and_repeat_with_the_seed(capsys) -> None:
+    options = ("--perturb", "0.1", "--runs", "200", "--run-seed", "3")
+    code, report = _robustness(capsys, *options)
+    assert report["runs"] == 200 and report["perturbation"] == 0.1 and report["seed"] == 3
+    assert 0 < report["reached"] <= 200 and report["success_rate"] == report["reached"] / 200
+    assert report["reached"] + report["failures"] + report["step_limit_hit"] == 200
+    assert report["mean_flips"] > 0 and report["mean_action_failures"] > 0
+    assert report["mean_cost"] >= 29 and report["mean_steps"] >= 6  # the unperturbed run: 29, 6
+    assert code == (0 if report["reached"] == 200 else 3)
+    assert _robustness(capsys, *options)[1] == report
+
+
+def test_without_perturbation_every_run_from_the_initial_state_is_the_planned_one(capsys) -> None:
+    code, report = _robustness(capsys, "--runs", "5")
+    assert code == 0 and report["reached"] == 5 and report["mean_cost"] == 29 and report["mean_steps"] == 6
+
+
+def test_replanning_recovers_the_runs_the_tree_does_not_cover(capsys) -> None:
+    """From random reachable café states the coffee tree fails in some runs; replanning from
+    the state where it failed reaches the goal in all of them."""
+    options = ("run", "--domain", "cafe", "--goal", "On_Coffee_Table1", "--from-state", "random",
+               "--runs", "60", "--json")
+    code, out, _ = run_cli(capsys, *options)
+    plain = json.loads(out)
+    assert code == 3 and plain["failures"] > 0 and plain["replans"] == 0
+    code, out, _ = run_cli(capsys, *options, "--replan")
+    replanned = json.loads(out)
+    assert code == 0 and replanned["reached"] == 60 and replanned["replans"] == plain["failures"]
+
+
+def test_robustness_options_are_checked(capsys) -> None:
+    for options, message in [(("--runs", "0"), "--runs must be at least 1"),
+                             (("--perturb", "1.5"), "--perturb is a probability"),
+                             (("--runs", "3", "--log", "x.jsonl"), "--log records one run")]:
+        code, _, err = run_cli(capsys, "run", "--problem", COFFEE, *options)
+        assert code == 1 and message in error_line(err)

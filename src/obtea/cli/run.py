@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
 
 from ..bt import Execution, Node, execute, from_json
-from ..errors import ObteaError
+from ..errors import ObteaError, UnknownNameError
 from ..fileio import parse_json, read_text_file
-from ..strips import Task
+from ..strips import State, Task
+from ..suggest import closest_names
 from .common import add_command, add_problem_arguments, load_task, print_json
 from .plan import add_planner_arguments, run_planner
 
@@ -24,10 +26,15 @@ def register(subparsers: argparse._SubParsersAction) -> None:
             "from the initial state and report cost, condition ticks, literal checks and steps.\n"
             "Exit code 3 when the tree does not reach the goal.\n"
             "--log FILE.btlog writes BehaviorTree.CPP's FileLogger2 log of the run (Groot2 replays it);\n"
-            "--log FILE.jsonl writes JSON lines: every node status, action and state change per tick.\n\n"
+            "--log FILE.jsonl writes JSON lines: every node status, action and state change per tick.\n"
+            "--runs, --perturb, --from-state random and --replan measure robustness instead: success\n"
+            "rate, cost and ticks over many runs from other states, with random atom flips and\n"
+            "action failures (docs/ERRORS.md, 'Robustness').\n\n"
             "examples:\n"
             "  obtea run --problem examples/coffee.json --json\n"
-            "  obtea run --problem examples/coffee.json --log run.btlog"
+            "  obtea run --problem examples/coffee.json --log run.btlog\n"
+            '  obtea run --problem examples/coffee.json --from-state "RobotNear(Bar) HandEmpty"\n'
+            "  obtea run --problem examples/coffee.json --perturb 0.1 --runs 200 --run-seed 1 --replan"
         ),
     )
     add_problem_arguments(parser)
@@ -38,13 +45,33 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--log", metavar="FILE", action="append", default=[],
                         help="write the execution log: FILE.btlog (BehaviorTree.CPP, Groot2) or FILE.jsonl "
                              "(JSON lines); may be given twice")
+    robust = parser.add_argument_group("robustness (a summary over --runs runs)")
+    robust.add_argument("--from-state", metavar="ATOMS|random",
+                        help="start from these true atoms (separated by spaces or ';', every other atom "
+                             "false) instead of the initial state; random: a random reachable state per run")
+    robust.add_argument("--perturb", type=float, default=0.0, metavar="P",
+                        help="probability per tick that an atom of the tree's conditions flips, and per "
+                             "executed action that it fails (no effects) (default 0)")
+    robust.add_argument("--runs", type=int, default=1, metavar="N", help="runs to measure (default 1)")
+    robust.add_argument("--run-seed", type=int, default=1, metavar="S",
+                        help="seed of the random start states and perturbations (default 1)")
+    robust.add_argument("--replan", action="store_true",
+                        help="when the tree returns FAILURE, plan again from the current state and go on")
 
 
 def handle(args: argparse.Namespace) -> int:
     if args.step_limit < 1:
         raise ObteaError(f"--step-limit must be at least 1, not {args.step_limit}")
+    robustness = args.runs != 1 or args.perturb or args.replan or args.from_state == "random"
+    if robustness and args.log:
+        raise ObteaError("--log records one run; leave out --runs, --perturb, --replan and --from-state random")
     task = load_task(args)
     tree = tree_to_run(args, task)
+    start = _start_state(args.from_state, task)
+    if robustness:
+        return _measure(task, tree, start, args)
+    if start is not None:
+        task = dataclasses.replace(task, init=start)
     if args.log:
         run = _run_logged(tree, task, args)
     else:
@@ -62,6 +89,41 @@ def handle(args: argparse.Namespace) -> int:
 def tree_to_run(args: argparse.Namespace, task: Task) -> Node:
     """The saved tree of ``--tree``, else the planned one."""
     return from_json(_read_json(args.tree), task) if args.tree else run_planner(task, args).tree
+
+
+def _start_state(text: str | None, task: Task) -> State | str | None:
+    """The state ``--from-state`` names: ``None`` (the initial state), ``"random"``, or atoms."""
+    if text is None or text == "random":
+        return text
+    state = set()
+    for name in text.replace(";", " ").split():
+        atom = task.atoms.id(name)
+        if atom is None:
+            raise UnknownNameError("atom", name, closest_names(name, task.atoms.names()))
+        state.add(atom)
+    return frozenset(state)
+
+
+def _measure(task: Task, tree: Node, start: State | str | None, args: argparse.Namespace) -> int:
+    """``--runs``/``--perturb``/``--replan``: run many times and print the summary."""
+    from ..bench.robustness import measure_robustness
+
+    if args.runs < 1:
+        raise ObteaError(f"--runs must be at least 1, not {args.runs}")
+    if not 0 <= args.perturb <= 1:
+        raise ObteaError(f"--perturb is a probability between 0 and 1, not {args.perturb:g}")
+    replan = (lambda current: run_planner(current, args).tree) if args.replan else None
+    summary = measure_robustness(task, tree, runs=args.runs, perturbation=args.perturb, seed=args.run_seed,
+                                 start="init" if start is None else start, replan=replan,
+                                 step_limit=args.step_limit)
+    report = summary.to_json()
+    if args.json:
+        print_json(report)
+    else:
+        for key, value in report.items():
+            shown = f"{value:.4g}" if isinstance(value, float) else ("-" if value is None else value)
+            sys.stdout.write(f"{key}: {shown}\n")
+    return 0 if summary.reached == summary.runs else 3
 
 
 def _run_logged(tree, task, args: argparse.Namespace) -> Execution:
