@@ -55,7 +55,7 @@ class GoalSyntaxError(ObteaError):
 
 def _window(text: str, column: int, width: int = 2 * EXCERPT) -> tuple[str, int]:
     """The part of one-line ``text`` shown under an error, and the caret's offset in it."""
-    line = text.replace("\n", " ").replace("\r", " ").replace("\t", " ")
+    line = "".join(char if char.isprintable() else " " for char in text)  # one line, caret aligned
     index = max(0, column - 1)
     if len(line) <= width:
         return line, index
