@@ -1,6 +1,7 @@
 """Fuzzing the readers of user input: whatever the goal text or problem file, the result is a
 valid value or one short :class:`~obtea.errors.ObteaError`, never another exception, a hang
-or a long message (docs/ERRORS.md)."""
+or a long message (docs/ERRORS.md). ``FUZZ_EXAMPLES=N`` runs N cases per property (default
+1000)."""
 
 from __future__ import annotations
 
@@ -19,7 +20,7 @@ from obtea.strips import Task, read_problem
 from obtea.strips.problem_file import problem_from_json
 
 PREDICATES = ["On", "Holding", "HandEmpty"]
-FUZZ = settings(max_examples=1000, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+FUZZ = settings(max_examples=int(os.environ.get("FUZZ_EXAMPLES", 1000)), deadline=None, suppress_health_check=[HealthCheck.too_slow])
 LIMITS = SearchLimits(seconds=5, max_conditions=2_000)
 
 

@@ -147,6 +147,15 @@ def test_absorb_agrees_with_the_pairwise_definition() -> None:
         assert list(absorb(terms)) == expected
 
 
+@pytest.mark.parametrize("goal", ["On_", "On__", "On_a__b"])
+def test_dataset_names_with_an_empty_argument_are_syntax_errors(goal: str) -> None:
+    """Found by the fuzz test: they used to parse into atoms that print as ``On()``."""
+    from obtea.errors import GoalSyntaxError
+
+    with pytest.raises(GoalSyntaxError, match="splits into On with an empty argument"):
+        parse_goal(goal, ["On"])
+
+
 # 3. Short errors ------------------------------------------------------------------------------
 
 def test_a_megabyte_goal_with_a_syntax_error_is_abbreviated(capsys) -> None:

@@ -95,8 +95,14 @@ class _Builder(Transformer):
             return Atom(str(name))
         for predicate in self._predicates:
             if name.startswith(predicate + "_"):
-                rest = name[len(predicate) + 1 :]
-                return Atom(predicate, tuple(rest.split("_")))
+                args = tuple(name[len(predicate) + 1 :].split("_"))
+                if "" in args:
+                    raise GoalSyntaxError(
+                        self._text, name.column,
+                        f"{abbreviate(str(name))} splits into {predicate} with an empty argument; "
+                        f"write {predicate}_a_b or {predicate}(a,b)",
+                    )
+                return Atom(predicate, args)
         return Atom(str(name))
 
 
