@@ -65,8 +65,10 @@ def run_limited(command: Sequence[str], *, time_limit: float | None, memory_mb: 
         stderr = err.read().decode("utf-8", errors="replace")
     code = -os.WTERMSIG(status) if os.WIFSIGNALED(status) else os.WEXITSTATUS(status)
     cpu = usage.ru_utime + usage.ru_stime
-    timed_out = killed or code in (-signal.SIGXCPU, -signal.SIGKILL) and time_limit is not None \
-        and cpu >= time_limit - 0.5
+    # SIGXCPU comes only from the CPU limit (rusage may read a little under it); SIGKILL from
+    # the hard CPU limit, the deadline, or the kernel's out-of-memory killer.
+    timed_out = killed or code == -signal.SIGXCPU or (
+        code == -signal.SIGKILL and time_limit is not None and cpu >= time_limit - 1)
     return LimitedRun(code, stdout, stderr, cpu, wall, timed_out)
 
 
