@@ -22,7 +22,7 @@ from typing import Any
 
 from ..processes import run_limited
 from .pddl_pairs import PddlPair
-from .report import format_seconds, markdown_table
+from .report import format_seconds, group, markdown_table
 
 log = logging.getLogger(__name__)
 
@@ -207,6 +207,31 @@ def table(rows: Sequence[Row], root: str | None = None) -> str:
         body.append(cells)
     summary = totals(rows)
     lines = [f"- {name.replace('_', ' ')}: {value}" for name, value in summary.items()]
+    return markdown_table(headers, body) + "\n" + "\n".join(lines) + "\n"
+
+
+def domain_table(rows: Sequence[Row], root: str | None = None) -> str:
+    """One line per domain folder (the totals of its problems, and the first reason obtea
+    gave for a problem it did not solve), then the totals of all."""
+    def folder(row: Row) -> str:
+        if not row.get("domain"):
+            return "(none)"
+        parent = Path(row["domain"]).parent
+        shown = _short(str(parent), root)
+        return parent.absolute().name if shown == "." else shown
+
+    groups = group(rows, folder)
+    headers = ["domain", "instances", "obtea solved", "FD solved", "same cost", "different cost",
+               "refused", "timeouts", "first reason obtea did not solve"]
+    body = []
+    for name, members in groups.items():
+        counts = totals(members)
+        reasons = [r.get("error") for r in members if "parsed" in r and not r.get("solved") and r.get("error")]
+        reason = (reasons[0] if reasons else "").replace(f"{root}/", "") if root else (reasons[0] if reasons else "")
+        body.append([name, counts["instances"], counts.get("obtea_solved", "–"), counts.get("fd_solved", "–"),
+                     counts.get("same_cost", "–"), counts.get("different_cost", "–"),
+                     counts.get("obtea_refused", "–"), counts.get("obtea_timeouts", "–"), reason[:80]])
+    lines = [f"- {name.replace('_', ' ')}: {value}" for name, value in totals(rows).items()]
     return markdown_table(headers, body) + "\n" + "\n".join(lines) + "\n"
 
 

@@ -275,6 +275,8 @@ def _register_pddl(benches: argparse._SubParsersAction) -> None:
     parser.add_argument("--check", choices=("fd",), help="fd: also solve every problem with Fast Downward")
     parser.add_argument("--check-only", action="store_true",
                         help="run only the --check solver (fills a results file that a later run reuses)")
+    parser.add_argument("--by-domain", action="store_true",
+                        help="print one line per domain folder instead of one per problem")
     _add_run_options(parser, plot=False, time_limit=pddl_bench.DEFAULT_TIME_LIMIT)
 
 
@@ -309,7 +311,7 @@ def _handle_pddl(args: argparse.Namespace) -> int:
     limits = [f"{seconds:g} s CPU time" if seconds else "no time limit",
               f"{memory} MB" if memory else "no memory limit"]
     sys.stdout.write(f"PDDL problems, {' and '.join(limits)} per problem and solver\n\n")
-    sys.stdout.write(pddl_bench.table(merged, root))
+    sys.stdout.write((pddl_bench.domain_table if args.by_domain else pddl_bench.table)(merged, root))
     return 0
 
 
