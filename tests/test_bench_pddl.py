@@ -66,6 +66,9 @@ def test_pairs_follow_the_ipc_layouts(tmp_path) -> None:
         "e/lonely.pddl": None,
     }
     assert [p.problem.name for p in find_pairs([tmp_path / "a"])] == ["p1.pddl", "p2.pddl", "p10.pddl"]
+    given = [tmp_path / "a" / "p10.pddl", tmp_path / "b", tmp_path / "a" / "p1.pddl"]
+    assert [str(p.problem.relative_to(tmp_path)) for p in find_pairs(given)] == [
+        "a/p10.pddl", "b/p01.pddl", "b/p02.pddl", "a/p1.pddl"]
     # a problem file given alone finds its domain beside it
     assert find_pairs([tmp_path / "b" / "p02.pddl"])[0].domain == tmp_path / "b" / "p02-domain.pddl"
 

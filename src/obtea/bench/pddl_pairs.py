@@ -69,20 +69,23 @@ def classify(path: Path) -> _PddlFile | None:
 
 
 def _expand(paths: Sequence[str | Path]) -> list[Path]:
+    """The PDDL files of the arguments, in the order given (a folder's in natural order)."""
     files: list[Path] = []
     for spec in paths:
         path = Path(spec)
         if path.is_dir():
-            files.extend(p for p in path.rglob("*") if p.suffix.lower() == ".pddl" and p.is_file())
+            found = [p for p in path.rglob("*") if p.suffix.lower() == ".pddl" and p.is_file()]
+            files.extend(sorted(found, key=natural_key))
         elif path.is_file():
             files.append(path)
         else:
             raise ObteaError(f"{path}: no such file or folder")
-    return sorted(dict.fromkeys(files), key=natural_key)
+    return list(dict.fromkeys(files))
 
 
 def find_pairs(paths: Sequence[str | Path]) -> list[PddlPair]:
-    """The pairs of the given folders (searched recursively) and files, problems in natural order."""
+    """The pairs of the given folders (searched recursively) and files, problems in the order
+    given (a folder's in natural order)."""
     classified: dict[Path, _PddlFile] = {}
     for path in _expand(paths):
         found = classify(path)
