@@ -98,7 +98,7 @@ def test_bench_solves_replays_and_reports_refusals(capsys, tmp_path) -> None:
         assert row["cost"] == row["plan_cost"] == cost and row["plan_length"] == cost
         assert row["expanded"] > 0 and row["tree_nodes"] > 0 and row["atoms"] > 0
     assert rows["lonely.pddl"]["parsed"] is False and "no domain file" in rows["lonely.pddl"]["error"]
-    assert data["totals"] == {"instances": 3, "obtea_parsed": 2, "obtea_solved": 2, "obtea_refused": 1,
+    assert data["totals"] == {"instances": 3, "obtea_run": 3, "obtea_parsed": 2, "obtea_solved": 2, "obtea_refused": 1,
                               "obtea_timeouts": 0, "obtea_invalid_plans": 0}
 
 
@@ -127,6 +127,13 @@ def test_check_fd_compares_with_the_optimum_and_resumes(capsys, tmp_path) -> Non
     data = json.loads(out)
     assert [r["cost"] for r in data["rows"]] == [11, 18]
     assert data["totals"]["different_cost"] == 1
+    # --report prints what the file holds and runs nothing: without prob01's rows, prob01 is absent
+    results.write_text("".join(json.dumps(row) + "\n" for row in lines if "prob02" in row["problem"]))
+    code, out, _ = run(capsys, *argv, "--report", "--json")
+    data = json.loads(out)
+    assert [Path(r["problem"]).name for r in data["rows"]] == ["prob02.pddl"]
+    assert data["totals"]["obtea_run"] == data["totals"]["fd_run"] == 1
+    assert len(results.read_text().splitlines()) == 2
 
 
 def test_dask_executor_gives_the_local_rows_and_resumes_with_the_same_file(capsys, tmp_path) -> None:

@@ -160,6 +160,7 @@ def totals(rows: Sequence[Row]) -> Row:
     result: Row = {"instances": len(rows)}
     if obtea:
         result.update(
+            obtea_run=len(obtea),
             obtea_parsed=sum(bool(r["parsed"]) for r in obtea),
             obtea_solved=sum(bool(r["solved"]) for r in obtea),
             obtea_refused=sum(not r["parsed"] and not str(r.get("error", "")).startswith("time limit")
@@ -168,6 +169,7 @@ def totals(rows: Sequence[Row]) -> Row:
             obtea_invalid_plans=sum(r.get("valid") is False for r in obtea),
         )
     if fd:
+        result["fd_run"] = len(fd)
         result["fd_solved"] = sum(bool(r["fd_solved"]) for r in fd)
     if obtea and fd:
         result["both_solved"] = sum(bool(r.get("solved") and r.get("fd_solved")) for r in rows)

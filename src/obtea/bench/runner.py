@@ -56,8 +56,9 @@ class ResultsLog:
     def __init__(self, path: str | Path):
         self.path = Path(path)
 
-    def load(self) -> dict[tuple, list[Row]]:
-        """Rows already in the file, by job key; rewrites the file without a cut-off last line."""
+    def load(self, repair: bool = True) -> dict[tuple, list[Row]]:
+        """Rows already in the file, by job key; rewrites the file without a cut-off last line
+        (with ``repair=False`` the line is only skipped: the file may be one a run is writing)."""
         if not self.path.exists():
             return {}
         try:
@@ -74,8 +75,9 @@ class ResultsLog:
                 key = tuple(row["job"])
             except (json.JSONDecodeError, KeyError, TypeError):
                 if number == len(lines):
-                    log.warning("%s:%d: dropping a cut-off last line", self.path, number)
-                    atomic_write_text(self.path, "".join(k + "\n" for k in kept))
+                    if repair:
+                        log.warning("%s:%d: dropping a cut-off last line", self.path, number)
+                        atomic_write_text(self.path, "".join(k + "\n" for k in kept))
                     break
                 raise ObteaError(f"{self.path}:{number}: not a results row (JSON object with 'job')") from None
             done.setdefault(key, []).append(row)

@@ -19,7 +19,7 @@ from typing import Any, Callable
 from ..bench import cafe_bench, compaction_bench, pddl_bench, plots, random_bench, scaling_bench
 from ..bench.pddl_pairs import find_pairs
 from ..bench.random_problems import CASES
-from ..bench.runner import EXECUTORS, default_jobs, run_jobs
+from ..bench.runner import EXECUTORS, ResultsLog, default_jobs, run_jobs
 from ..domain.cafe import CAFE_DOMAINS
 from ..planning import ASSEMBLIES
 from ..errors import ObteaError
@@ -275,6 +275,9 @@ def _register_pddl(benches: argparse._SubParsersAction) -> None:
     parser.add_argument("--check", choices=("fd",), help="fd: also solve every problem with Fast Downward")
     parser.add_argument("--check-only", action="store_true",
                         help="run only the --check solver (fills a results file that a later run reuses)")
+    parser.add_argument("--report", action="store_true",
+                        help="run nothing: print what the --results file holds for these problems "
+                             "(a sweep still running, or one stopped early)")
     parser.add_argument("--by-domain", action="store_true",
                         help="print one line per domain folder instead of one per problem")
     _add_run_options(parser, plot=False, time_limit=pddl_bench.DEFAULT_TIME_LIMIT)
@@ -289,6 +292,8 @@ def _handle_pddl(args: argparse.Namespace) -> int:
         raise ObteaError(f"--max-conditions must be 0 or more, not {args.max_conditions}")
     if args.check_only and not args.check:
         raise ObteaError("--check-only needs --check fd")
+    if args.report and not args.results:
+        raise ObteaError("--report needs --results FILE")
     if args.check == "fd":
         from ..domain.pddl.fast_downward import fast_downward_available
 
@@ -299,10 +304,13 @@ def _handle_pddl(args: argparse.Namespace) -> int:
     seconds = args.time_limit or None
     memory = None if args.memory_limit is None else int(args.memory_limit)
     jobs = pddl_bench.pddl_jobs(pairs, solvers, seconds, memory, args.max_conditions or None)
-    # the limits apply to each problem's own process, not to this one
-    rows = run_jobs(jobs, workers=args.jobs, results=args.results, progress=not args.no_progress,
-                    description="pddl", total=len(pairs) * len(solvers), executor=args.executor,
-                    scheduler=args.scheduler)
+    if args.report:
+        held = ResultsLog(args.results).load(repair=False)
+        rows = [row for job in jobs for row in held.get(job.key, [])]
+    else:  # the limits apply to each problem's own process, not to this one
+        rows = run_jobs(jobs, workers=args.jobs, results=args.results, progress=not args.no_progress,
+                        description="pddl", total=len(pairs) * len(solvers), executor=args.executor,
+                        scheduler=args.scheduler)
     merged = pddl_bench.merge(rows)
     if args.json:
         print_json({"rows": merged, "totals": pddl_bench.totals(merged)})
