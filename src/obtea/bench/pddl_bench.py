@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import json
 import logging
+import os
 import sys
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
@@ -203,9 +204,7 @@ def table(rows: Sequence[Row], root: str | None = None) -> str:
             note = f"{note + '; ' if note else ''}Fast Downward's optimum is {_cost(row['fd_cost'])}"
         elif not note and with_fd and row.get("fd_error"):
             note = f"FD: {row['fd_error']}"
-        if root:
-            note = note.replace(f"{root}/", "")
-        cells.append(note[:90])
+        cells.append(_strip_root(note, root)[:90])
         body.append(cells)
     summary = totals(rows)
     lines = [f"- {name.replace('_', ' ')}: {value}" for name, value in summary.items()]
@@ -229,12 +228,21 @@ def domain_table(rows: Sequence[Row], root: str | None = None) -> str:
     for name, members in groups.items():
         counts = totals(members)
         reasons = [r.get("error") for r in members if "parsed" in r and not r.get("solved") and r.get("error")]
-        reason = (reasons[0] if reasons else "").replace(f"{root}/", "") if root else (reasons[0] if reasons else "")
+        reason = _strip_root(reasons[0] if reasons else "", root)
         body.append([name, counts["instances"], counts.get("obtea_solved", "–"), counts.get("fd_solved", "–"),
                      counts.get("same_cost", "–"), counts.get("different_cost", "–"),
                      counts.get("obtea_refused", "–"), counts.get("obtea_timeouts", "–"), reason[:80]])
     lines = [f"- {name.replace('_', ' ')}: {value}" for name, value in totals(rows).items()]
     return markdown_table(headers, body) + "\n" + "\n".join(lines) + "\n"
+
+
+def _strip_root(text: str, root: str | None) -> str:
+    """A message with the common folder left out of its paths (absolute or relative)."""
+    if not root:
+        return text
+    for prefix in (root, os.path.relpath(root)):
+        text = text.replace(f"{prefix}/", "")
+    return text
 
 
 def _short(path: str, root: str | None) -> str:

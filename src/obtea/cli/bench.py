@@ -316,9 +316,14 @@ def _handle_pddl(args: argparse.Namespace) -> int:
         print_json({"rows": merged, "totals": pddl_bench.totals(merged)})
         return 0
     root = _common_folder(args.paths)
-    limits = [f"{seconds:g} s CPU time" if seconds else "no time limit",
-              f"{memory} MB" if memory else "no memory limit"]
-    sys.stdout.write(f"PDDL problems, {' and '.join(limits)} per problem and solver\n\n")
+    limits = {(r.get("time_limit"), r.get("memory_mb")) for r in rows} if args.report else {(seconds, memory)}
+    if len(limits) == 1:
+        time_limit, memory_mb = limits.pop()
+        shown = [f"{time_limit:g} s CPU time" if time_limit else "no time limit",
+                 f"{memory_mb} MB" if memory_mb else "no memory limit"]
+        sys.stdout.write(f"PDDL problems, {' and '.join(shown)} per problem and solver\n\n")
+    else:
+        sys.stdout.write("PDDL problems (rows run under different limits)\n\n")
     sys.stdout.write((pddl_bench.domain_table if args.by_domain else pddl_bench.table)(merged, root))
     return 0
 
