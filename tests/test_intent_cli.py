@@ -139,14 +139,24 @@ def test_bench_intent_bad_options(capsys, argv, message):
 
 @pytest.mark.slow
 def test_the_embedded_model_gives_a_valid_goal(capsys):
-    """Offline default pipeline with the real model: a valid goal over the café domain.
+    """The real model writing the goal (model-only pipeline): a valid goal over the café domain.
 
     Structure only: the exact answer of a 270M model may differ between CPUs and builds."""
-    code, out, _ = run(capsys, "interpret", COFFEE, "--json")
+    code, out, _ = run(capsys, "interpret", COFFEE, "--pipeline", "legacy", "--json")
     assert code == 0
     data = json.loads(out)
     assert data["valid"] and data["attempts"] and data["dnf"]
     assert parse_goal(data["goal"]) is not None
+
+
+@pytest.mark.slow
+def test_the_embedded_model_ranks_an_ambiguous_reading(capsys):
+    """The default pipeline asks the real model to choose between the two lights."""
+    code, out, _ = run(capsys, "interpret", "Please switch on the light", "--json")
+    data = json.loads(out)
+    assert code == 0 and data["source"] == "ranked"
+    assert data["goal"] in ("Active(TubeLight)", "Active(HallLight)")
+    assert 0.0 < data["confidence"] <= 0.9 and data["warnings"][0].startswith("2 readings")
 
 
 def test_bench_intent_ablation_runs_one_setting_per_pipeline():
