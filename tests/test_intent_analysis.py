@@ -72,6 +72,9 @@ def reads(instruction: str) -> str | None:
     ("A soda for my table please, that's table 3", "On(Softdrink,Table3)"),
     ("Take a cake and a coffee over to quiet table 1", "On(Cake,QuietTable1) & On(Coffee,QuietTable1)"),
     ("Once you've cleaned the floor, turn off the hall light", "IsClean(Floor) & ~Active(HallLight)"),
+    ("Turn off every light", "~Active(TubeLight) & ~Active(HallLight)"),
+    ("Wipe the chairs, or if you can't, mop the floor", "IsClean(Chairs) | IsClean(Floor)"),
+    ("The hall light is off; please turn it on", "Active(HallLight)"),
     # three-part requests
     ("Lower the temperature, close the drapes and bring an apple to table 3",
      "Low(ACTemperature) & Closed(Curtain) & On(Apple,Table3)"),

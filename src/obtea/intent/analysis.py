@@ -63,6 +63,8 @@ _PAST = {"dropped", "left", "spilled", "spilt", "forgot", "lost", "broke", "made
 _OPENERS = {"oh", "so", "well", "hey", "hi", "hello", "um", "and", "ok", "okay", "also", "by"}
 #: Prepositions before a place ("to the patio": a place the domain may not have).
 _PLACE_PREPOSITIONS = {"to", "at", "on", "onto", "into", "in", "inside"}
+#: Quantifiers before a singular noun that mean all its objects.
+_EVERY = {"every", "each", "all", "both"}
 #: Words that stand for several things named earlier.
 _PLURAL_ANAPHORS = {"them", "both", "those", "these"}
 #: Words that stand for something named earlier ("put it down", "whip one up").
@@ -590,7 +592,8 @@ class _Analysis:
             return _Value(objects, "one", mention)
         if mention.exact:
             return _Value(objects, mention.joiner, mention)
-        return _Value(objects, "and" if mention.plural else "ambiguous", mention)
+        every = mention.first > 0 and self.tokens[mention.first - 1].text in _EVERY  # "every light"
+        return _Value(objects, "and" if mention.plural or every else "ambiguous", mention)
 
     def settle(self, unit: _Unit) -> None:
         """Under a negating word "the light" means any light: "without turning on the light"."""
