@@ -1,22 +1,20 @@
-"""Clause and connective analysis: from an instruction's words to candidate goal formulas.
+"""Reading an instruction's requests: from its words to candidate goal formulas.
 
-The instruction is cut into sentences and, inside them, into *units* at connectives:
+The instruction is cut into clauses at connectives and sentence ends
+(:mod:`obtea.intent.clauses`, which also joins the requests' formulas with ``&``, ``|`` and
+``~`` as the connectives say).
 
-* "and", "also", "as well as", "plus", "then", "but", a comma -> ``&``;
-* "or", "otherwise", "alternatively" -> ``|``; "either ... or" groups its alternatives;
-* "neither ... nor" -> ``~(a | b)``; "without", "instead of", "rather than" negate the unit after;
-* a bare comma takes the kind of the next connective of its sentence ("coffee, tea, or water").
-
-Each unit is read as one request: the best-matching lexicon phrase (:mod:`obtea.intent.lexicon`)
-gives its predicate and polarity, the object mentions (:mod:`obtea.intent.mentions`) fill the
-predicate's parameters by type. A negating word of the unit ("not", "don't", "never",
-"avoid", "refrain", "stop", "no") flips the polarity, except in "don't forget" and in
-complaints ("not too cold" = "too cold"). A unit without a phrase continues the previous
-request (ellipsis: "clean the floor and the chairs", "chips to table 1 or water to table 2"),
-including its negation ("do not put chips on the bar or bar 2" asks for neither); a parameter a
-unit leaves open is shared with its neighbours ("a milk or a yogurt at the bar"); "I am at
-table 3" sets the place of requests that name none. Sentences are joined by ``&``; inside a
-sentence ``&`` binds looser than ``|`` ("turn on the AC and bring chips or water" = AC & (chips | water)).
+Each clause (a *unit*) is read as one request: the lexicon phrase that reads it best
+(:mod:`obtea.intent.lexicon`) gives its predicate and polarity, the object mentions
+(:mod:`obtea.intent.mentions`) fill the predicate's parameters by type. A negating word of the
+unit ("not", "don't", "never", "avoid", "refrain", "stop", "no") flips the polarity, except in
+"don't forget" and "no matter", and in complaints ("not too cold" = "too cold"). Across units:
+a unit without a phrase continues the request before it ("clean the floor and the chairs"),
+with its negation ("do not put chips on the bar or bar 2" asks for neither), or shares the
+phrase after it ("a coffee and a cake to table two"); a parameter a unit leaves open is shared
+with its neighbours ("a milk or a yogurt at the bar"); pronouns stand for earlier mentions;
+"I am at table 3" sets the place of requests that name none; conditions ("if ...") and reports
+("I dropped my cup") ask for nothing; a held object delivered later is a step, not a goal.
 
 Every literal keeps the span of the unit that asks for it (:class:`Anchor`). Where a mention is
 ambiguous ("the table" among nine tables, "the light"), every reading is a candidate; the
@@ -33,24 +31,13 @@ from ..domain.model import Domain
 from ..logic import And, Atom, Formula, Not, Or, to_text
 from ..suggest import closest_names
 from .grammar import goal_parameter_types, goal_predicates
+from .clauses import AND, CONNECTIVE_WORDS, OR, Clause, Part, cut_clauses, join_all, join_sentence, merge_join
 from .lexicon import Phrase, Slot, Word, domain_phrases
 from .mentions import Mention, find_mentions, find_unknowns
 from .text import SENTENCE_END, span_text, tokenize
 
 log = logging.getLogger(__name__)
 
-AND, OR, NOR, COMMA = "and", "or", "nor", ","
-#: Connective words and word pairs, and the kind of join they make.
-_CONNECTIVES = {
-    ("and",): AND, ("also",): AND, ("plus",): AND, ("then",): AND, ("but",): AND,
-    ("as", "well", "as"): AND, ("along", "with"): AND, ("after", "that"): AND,
-    ("afterwards",): AND, ("afterward",): AND, ("while",): AND, ("additionally",): AND,
-    ("though",): AND, ("although",): AND, ("however",): AND, ("yet",): AND, ("and", "then"): AND,
-    ("or", "else"): OR, ("or", "perhaps"): OR, ("or", "maybe"): OR, ("or", "instead"): OR,
-    ("or",): OR, ("otherwise",): OR, ("alternatively",): OR, ("else",): OR, ("nor",): NOR,
-    (",",): COMMA, (":",): COMMA,
-}
-_NEGATING_CONNECTIVES = {("without",), ("instead", "of"), ("rather", "than")}
 _NEGATORS = {"not", "never", "no", "avoid", "refrain", "stop", "nothing", "neither", "nor", "prevent"}
 _CANCEL_NEGATION = {"forget", "fail", "hesitate"}  # "don't forget to ..." asks for it
 #: "no matter what", "no problem": a "no" that negates nothing.
@@ -85,8 +72,7 @@ _COMMON = {
     "least", "most", "case", "all", "once", "end", "front", "back", "middle", "corner", "top", "general",
     "addition", "particular", "fact", "mind", "future", "meantime", "morning", "evening", "afternoon",
 }
-_FUNCTION_WORDS = {w for key in _CONNECTIVES for w in key} | {"either", "neither", "without", "instead",
-                                                              "rather", "than", "then", "what", "which"}
+_FUNCTION_WORDS = CONNECTIVE_WORDS | {"what", "which"}
 #: Words too common to make a phrase match on their own, unless every slot is bound.
 _WEAK_WORDS = {"is", "are", "be", "to", "at", "on", "for", "in", "of", "from", "with", "by", "off",
                "over", "stays", "stay", "away", "up", "down", "the", "it", "there", "out", "into", "onto"}
@@ -116,15 +102,9 @@ class _Value:
 
 
 @dataclass
-class _Unit:
-    """One request of the instruction (tokens ``first``..``last``)."""
+class _Unit(Clause):
+    """One request of the instruction: a clause, and what the analysis reads in it."""
 
-    first: int
-    last: int
-    join: str | None = None  # connective to the unit before
-    marker: str | None = None  # "either" / "neither" opens a group here
-    negated_by_connective: bool = False
-    sentence: int = 0
     mentions: list[Mention] = field(default_factory=list)
     phrase: Phrase | None = None
     bound: dict[int, Mention] = field(default_factory=dict)
@@ -135,7 +115,6 @@ class _Unit:
     predicate: str | None = None
     negative: bool = False
     context: str | None = None  # "I am at table 3": a place, not a request
-    strong: bool = False  # joined by ", and" / ", or" / "otherwise": whole requests
     rejected: Phrase | None = None  # a phrase that matched but cannot take the unit's objects
     options: list = field(default_factory=list)  # every phrase that reads the unit: (phrase, bound, cue)
 
@@ -201,7 +180,7 @@ class _Analysis:
         for mention in self.mentions:
             for obj in mention.objects if mention.exact or len(mention.objects) == 1 else ():
                 reading.mentioned.setdefault(obj, self.anchor(mention.first, mention.last))
-        raw_units = self.units()
+        raw_units = cut_clauses(self.tokens, self.in_mention, _Unit)
         for unit in raw_units:  # "I am at table 3" first: requests without a place go there
             unit.mentions = [m for m in self.mentions if unit.first <= m.first and m.last <= unit.last]
             if self._speaker_place(unit, [t.text for t in self.tokens[unit.first : unit.last + 1]]):
@@ -213,7 +192,7 @@ class _Analysis:
                 continue
             following = raw_units[index + 1] if index + 1 < len(raw_units) else None
             if following is not None and following.sentence == unit.sentence and unit.join is not None:
-                following.join = _merge_join(unit.join, following.join)  # "..., or if not, open ..."
+                following.join = merge_join(unit.join, following.join)  # "..., or if not, open ..."
                 following.strong = following.strong or unit.strong
         context = self.context
         units = self.lend_triggers(units)
@@ -258,76 +237,6 @@ class _Analysis:
                 if tuple(words[i : i + len(pair)]) == pair:
                     wrapped.update(range(i, i + len(pair)))
         return wrapped
-
-    def units(self) -> list[_Unit]:
-        """Cut the tokens into units at connectives and sentence ends."""
-        tokens = self.tokens
-        units: list[_Unit] = []
-        state = {"start": 0, "join": None, "marker": None, "negate": False, "strong": False, "comma": False}
-        sentence = 0
-
-        def close(end: int) -> None:
-            if end >= state["start"]:
-                unit = _Unit(state["start"], end, state["join"], state["marker"], state["negate"], sentence)
-                unit.strong = state["strong"]
-                units.append(unit)
-                state.update(join=None, marker=None, negate=False, strong=False)
-
-        i = 0
-        while i < len(tokens):
-            word = tokens[i].text
-            if i in self.in_mention:
-                i += 1
-                continue
-            if word in SENTENCE_END:
-                close(i - 1)
-                state.update(start=i + 1, join=None, marker=None, negate=False, strong=False, comma=False)
-                sentence += 1
-                i += 1
-                continue
-            matched = self._connective_at(i)
-            if matched is None:
-                state["comma"] = False
-                i += 1
-                continue
-            length, kind = matched
-            close(i - 1)
-            state["start"] = i + length
-            if kind in ("either", "neither"):
-                state["marker"] = kind
-            elif kind == "negate":
-                state["join"], state["negate"] = _merge_join(state["join"], AND), True
-            else:
-                if kind != COMMA and (state["comma"] or kind == OR and tokens[i].text != "or"):
-                    state["strong"] = True  # ", or", ", and", "otherwise": joins whole requests
-                state["join"] = _merge_join(state["join"], kind)
-            state["comma"] = kind == COMMA
-            i += length
-        close(len(tokens) - 1)
-        return self._resolve_commas(units)
-
-    def _connective_at(self, i: int) -> tuple[int, str] | None:
-        words = [t.text for t in self.tokens[i : i + 3]]
-        if words[0] in ("either", "neither"):
-            return 1, words[0]
-        for pair in _NEGATING_CONNECTIVES:
-            if tuple(words[: len(pair)]) == pair:
-                return len(pair), "negate"
-        for size in (3, 2, 1):
-            kind = _CONNECTIVES.get(tuple(words[:size]))
-            if kind is not None:
-                return size, kind
-        return None
-
-    @staticmethod
-    def _resolve_commas(units: list[_Unit]) -> list[_Unit]:
-        """A bare comma joins like the next connective of its sentence (default ``&``)."""
-        for index, unit in enumerate(units):
-            if unit.join != COMMA:
-                continue
-            later = (u.join for u in units[index + 1 :] if u.sentence == unit.sentence)
-            unit.join = next((j for j in later if j not in (None, COMMA)), AND)
-        return units
 
     # -- one unit ------------------------------------------------------------------------------
     def read_unit(self, unit: _Unit) -> list[_Unit]:
@@ -618,7 +527,7 @@ class _Analysis:
                 following.cue = set(unit.cue)
                 self._adopt(following, unit.phrase, following.negated or unit.negated)
             if following is not None:  # keep the connective and group marker of the dropped unit
-                following.join = following.join if unit.join is None else _merge_join(unit.join, following.join)
+                following.join = following.join if unit.join is None else merge_join(unit.join, following.join)
                 following.marker = following.marker or unit.marker
                 following.strong = following.strong or unit.strong
         return kept
@@ -946,75 +855,17 @@ class _Analysis:
             joiner = "and"  # "do not bring chips to tables 1 or 2": to neither
         return Or(tuple(parts)) if joiner == "or" else And(tuple(parts))
 
-    def combine(self, units: list[_Unit], formulas: list[Formula]) -> Formula | None:
-        """Join the unit formulas, sentence by sentence (sentences are joined by ``&``)."""
-        sentences: dict[int, list[tuple[_Unit, Formula]]] = {}
-        for unit, formula in zip(units, formulas):
-            sentences.setdefault(unit.sentence, []).append((unit, formula))
-        parts = [self._sentence(items) for items in sentences.values()]
-        return _join(And, [p for p in parts if p is not None])
 
-    def _sentence(self, items: list[tuple[_Unit, Formula]]) -> Formula | None:
-        """Either/neither groups first; then strong joins between whole requests (", or else
-        bring ...") split the sentence; inside, ``&`` binds looser than ``|``."""
-        joined: list[tuple[str | None, bool, Formula]] = []
-        index = 0
-        while index < len(items):
-            unit, formula = items[index]
-            join = unit.join if joined else None
-            strong = bool(joined) and unit.strong and unit.phrase is not None and not unit.inherited \
-                and not unit.phrase.bare
+    def combine(self, units: list[_Unit], formulas: list[Formula]) -> Formula | None:
+        """Join the unit formulas, sentence by sentence (:func:`obtea.intent.clauses.join_sentence`)."""
+        sentences: dict[int, list[Part]] = {}
+        for unit, formula in zip(units, formulas):
+            join = unit.join
             if unit.inherited and unit.negated and join == OR:
                 join = AND  # "not on the bar or bar 2": on neither
-            if unit.marker in ("either", "neither"):
-                group = [formula]
-                index += 1
-                while index < len(items) and items[index][0].join in (OR, NOR, COMMA):
-                    alternative = [(None, items[index][1])]
-                    index += 1
-                    if items[index - 1][0].strong:  # "either A, or B and C": B and C together
-                        while index < len(items) and items[index][0].join == AND and not items[index][0].strong:
-                            alternative.append((AND, items[index][1]))
-                            index += 1
-                    group.append(_weak(alternative))
-
-                if unit.marker == "neither":
-                    value = And(tuple(_negate(f) for f in group)) if len(group) > 1 else _negate(group[0])
-                else:
-                    value = _join(Or, group)
-                joined.append((join, strong, value))
-                continue
-            if join == NOR:
-                formula, join = _negate(formula), AND
-            joined.append((join, strong, formula))
-            index += 1
-        segments: list[tuple[str | None, list[tuple[str | None, Formula]]]] = []
-        for join, strong, formula in joined:
-            if strong or not segments:
-                segments.append((join if strong else None, [(join, formula)]))
-            else:
-                segments[-1][1].append((join, formula))
-        alternatives: list[list[Formula]] = []
-        for join, parts in segments:
-            value = _weak(parts)
-            if join == OR and alternatives:
-                alternatives.append([value])
-            elif alternatives:
-                alternatives[-1].append(value)
-            else:
-                alternatives.append([value])
-        return _join(Or, [_join(And, group) for group in alternatives])
-
-
-def _weak(parts: list[tuple[str | None, Formula]]) -> Formula | None:
-    """Unit formulas joined by plain connectives: ``&`` binds looser than ``|``."""
-    conjuncts: list[list[Formula]] = []
-    for position, (join, formula) in enumerate(parts):
-        if join == OR and position and conjuncts:
-            conjuncts[-1].append(formula)
-        else:
-            conjuncts.append([formula])
-    return _join(And, [_join(Or, group) for group in conjuncts])
+            whole = unit.strong and unit.phrase is not None and not unit.inherited and not unit.phrase.bare
+            sentences.setdefault(unit.sentence, []).append(Part(formula, join, unit.marker, unit.strong, whole))
+        return join_all(And, [join_sentence(parts) for parts in sentences.values()])
 
 
 def _resolve_heads(mentions: list[Mention]) -> list[Mention]:
@@ -1041,29 +892,6 @@ def _consumed_pairs(domain: Domain) -> set[tuple[str, str]]:
                 if deleted.predicate != added.predicate and set(deleted.args) & set(added.args):
                     pairs.add((deleted.predicate, added.predicate))
     return pairs
-
-
-def _negate(formula: Formula) -> Formula:
-    return formula.operand if isinstance(formula, Not) else Not(formula)
-
-
-def _merge_join(first: str | None, second: str | None) -> str | None:
-    """Two connectives with nothing between them (", and", ", or"): the one that is no comma."""
-    if first in (None, COMMA):
-        return second if second is not None else first
-    return first
-
-
-def _join(kind, parts: list[Formula]) -> Formula | None:
-    flat: list[Formula] = []
-    for part in parts:
-        if part is None:
-            continue
-        flat.extend(part.operands if isinstance(part, kind) else (part,))
-    unique = list(dict.fromkeys(flat))
-    if not unique:
-        return None
-    return unique[0] if len(unique) == 1 else kind(tuple(unique))
 
 
 def _same(a: Formula, b: Formula) -> bool:
