@@ -152,3 +152,23 @@ def check(domain_text: str, problem_text: str | None, ground_it: bool = False) -
         message = str(err)
         assert "\n" not in message and len(message) < 600, message
         assert message.startswith(("d.pddl", "p.pddl")), message
+
+
+# -- the command line ------------------------------------------------------------------------
+def test_cli_goals_in_pddl_syntax_and_any_case(capsys, tmp_path):
+    import json
+
+    from obtea.cli.main import main
+
+    (tmp_path / "d.pddl").write_text(DOMAIN)
+    (tmp_path / "p.pddl").write_text(PROBLEM)
+    files = ["--domain", str(tmp_path / "d.pddl"), "--problem", str(tmp_path / "p.pddl")]
+    answers = {}
+    for goal in ["(and (lit kitchen))", "Lit(Kitchen)", "(exists (?r - ROOM) (and (lit ?r) (not (= ?r hall))))"]:
+        assert main(["plan", *files, "--goal", goal, "--json"]) == 0
+        answers[goal] = json.loads(capsys.readouterr().out)
+    assert {a["cost"] for a in answers.values()} == {2}
+    assert {tuple(map(tuple, a["goal_dnf"])) for a in answers.values()} == {(("lit(kitchen)",),)}
+    assert main(["plan", *files, "--goal", "(and (lit cellar))"]) != 0
+    error = capsys.readouterr().err
+    assert error.startswith("error: ") and "unknown object 'cellar'" in error and len(error.splitlines()) == 1
