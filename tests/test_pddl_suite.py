@@ -124,3 +124,13 @@ def test_a_virtualhome_problem_is_planned_through_the_translator():
     domain = load_domain(DATA / "virtualhome" / "virtualhome.pddl", DATA / "virtualhome" / "turn_on_light_616_1.pddl")
     result = plan(ground(domain))
     assert result.cost == 2  # walk to the light, switch it on: Fast Downward's optimum too
+
+
+@needs_translator
+def test_function_costs_give_fast_downwards_optimum():
+    from obtea.domain.pddl.fast_downward import solve_with_fast_downward
+
+    task = ground(load_domain(*PAIRS["transport"]))  # (increase (total-cost) (road-length ?l1 ?l2))
+    # 54: Fast Downward's optimum on the original files (the suite's record); the same on
+    # obtea's ground task, and obtea's own plan
+    assert solve_with_fast_downward(task).cost == plan(task).cost == 54

@@ -10,6 +10,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from ...logic import And, Atom, Formula, Not, Or
@@ -65,9 +66,9 @@ class Effects:
 class FormulaReader:
     """Reads the formulas of one file; ``reader`` locates the errors."""
 
-    def __init__(self, reader: Reader, parameters: callable):
+    def __init__(self, reader: Reader, parameters: Callable[[Node, str], list[Parameter]]):
         self.reader = reader
-        self.parameters = parameters  # typed variable list node → [Parameter]
+        self.parameters = parameters  # a typed variable list node → its parameters
 
     # -- terms and atoms -------------------------------------------------------------------
     def term(self, node: Node, scope: Scope, what: str) -> str:
