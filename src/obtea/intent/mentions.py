@@ -4,7 +4,8 @@ The same phrase index as object narrowing (:mod:`obtea.intent.grounding`: names 
 changes and digits, numbers in any spelling before or after the noun, plurals, misspellings of
 long words, the domain's synonyms), but with token spans, so that every literal built from a
 mention can point at the words that ask for it. Lists of numbers after one noun ("tables 1
-and 3") are one mention of several objects, joined by the list's connective. A bare head noun
+and 3") are one mention of several objects, joined by the list's connective; a number alone
+after a numbered name ("to table 2 ... to the third") names the same kind of object. A bare head noun
 ("the lights", "the table") is a mention of every object it heads, and a distinctive modifier
 ("the hall") of the few objects it qualifies, both marked inexact.
 
@@ -17,7 +18,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..domain.model import Domain
-from .grounding import _index, _spell
+from .grounding import _index, _spell, name_words
 from .text import Token, singular
 
 _FILLERS = {"number", "no", "nr", "num", "."}
@@ -66,6 +67,7 @@ def find_mentions(tokens: list[Token], domain: Domain) -> list[Mention]:
     positions = _content(tokens)
     words = _spell([singular(tokens[i].text) for i in positions], index.vocabulary)
     mentions: list[Mention] = []
+    numbered: dict[int, list[str]] = {}
     covered = [False] * len(words)
     start = 0
     while start < len(words):
@@ -103,9 +105,17 @@ def find_mentions(tokens: list[Token], domain: Domain) -> list[Mention]:
         raw = tokens[positions[start]].text
         mentions.append(Mention(positions[start], positions[end - 1], tuple(objects), joiner,
                                 plural=raw != singular(raw)))
+        if len(objects) == 1:  # "the second table": Table2's words, for "... and the third"
+            numbered[positions[end - 1]] = name_words(objects[0])
         start = end
     for k, word in enumerate(words):
         if covered[k]:
+            continue
+        if word.isdigit() and _stands_alone(words, k):  # "water to table 1 and coffee to the 2nd"
+            earlier = [w for at, w in numbered.items() if at < positions[k] and w[-1].isdigit()]
+            names = index.phrases.get((*earlier[-1][:-1], word)) if earlier else None
+            if names:
+                mentions.append(Mention(positions[k], positions[k], tuple(_ordered(names, domain))))
             continue
         heads = index.heads.get(word)  # "the lights"
         modifiers = None if heads else index.modifiers.get(word)  # "the hall"
@@ -114,6 +124,14 @@ def find_mentions(tokens: list[Token], domain: Domain) -> list[Mention]:
             mentions.append(Mention(positions[k], positions[k], tuple(_ordered(heads or modifiers, domain)),
                                     exact=False, plural=raw != singular(raw), weak=bool(modifiers)))
     return sorted(mentions, key=lambda m: m.first)
+
+
+def _stands_alone(words: list[str], k: int) -> bool:
+    """A number with no noun of its own: after "the", "to", "at" and before a connective or the end."""
+    before = words[k - 1] if k else ""
+    after = words[k + 1] if k + 1 < len(words) else ""
+    return before in ("the", "to", "at", "on", "for") and (after in ("", "and", "or", ",", ".", "?", "!", "please")
+                                                           or not after.isalpha())
 
 
 def _ordered(names, domain: Domain) -> list[str]:
