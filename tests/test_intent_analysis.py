@@ -76,6 +76,8 @@ def reads(instruction: str) -> str | None:
     ("Wipe the chairs, or if you can't, mop the floor", "IsClean(Chairs) | IsClean(Floor)"),
     ("The hall light is off; please turn it on", "Active(HallLight)"),
     ("Bring water to the second table and a coffee to the third", "On(Water,Table2) & On(Coffee,Table3)"),
+    ("Switch the lights off, except the tube light", "~Active(HallLight) & Active(TubeLight)"),
+    ("Turn on all the lights apart from the hall light", "Active(TubeLight) & ~Active(HallLight)"),
     # three-part requests
     ("Lower the temperature, close the drapes and bring an apple to table 3",
      "Low(ACTemperature) & Closed(Curtain) & On(Apple,Table3)"),

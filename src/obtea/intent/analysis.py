@@ -523,6 +523,7 @@ class _Analysis:
                 continue
             following = units[index + 1] if index + 1 < len(units) else None
             if unit.phrase is not None and following is not None and following.phrase is None \
+                    and not following.excepted \
                     and self.real_mentions(following) and self._fits(following, unit.predicate):
                 following.cue = set(unit.cue)
                 self._adopt(following, unit.phrase, following.negated or unit.negated)
@@ -573,7 +574,14 @@ class _Analysis:
             elif unit.phrase is None and self.real_mentions(unit):
                 if previous is not None and unit.rejected is None and self._fits(unit, previous.predicate):
                     unit.inherited = True
-                    self._adopt(unit, previous.phrase, previous.negated or unit.negated)
+                    if unit.excepted:  # "switch the lights off, except the tube light"
+                        listed = {o for v in previous.values.values() for o in v.objects}
+                        if self._complete(previous) and any(set(m.objects) & listed for m in self.real_mentions(unit)):
+                            # an exception from the objects the request lists (not "clean everything")
+                            self._adopt(unit, previous.phrase, not previous.negated)
+                            self._except(previous, unit)
+                    else:
+                        self._adopt(unit, previous.phrase, previous.negated or unit.negated)
                 elif later is not None:
                     unit.inherited = True
                     self._adopt(unit, later.phrase, unit.negated or later.negated)
@@ -585,6 +593,16 @@ class _Analysis:
                     self.by_types(unit)
             if unit.phrase is not None:
                 previous = unit
+
+    def _except(self, request: _Unit, exception: _Unit) -> None:
+        """Take the excepted objects out of the request ("the lights ... except the tube light")."""
+        for param, value in exception.values.items():
+            mine = request.values.get(param)
+            if mine is None or value.mention is None:
+                continue
+            left = tuple(o for o in mine.objects if o not in value.objects)
+            if left and left != mine.objects:
+                request.values[param] = _Value(left, mine.mode if len(left) > 1 else "one", mine.mention)
 
     def align(self, units: list[_Unit]) -> None:
         """A verb read one way alone may belong to the request the next unit completes:
@@ -873,7 +891,7 @@ def _resolve_heads(mentions: list[Mention]) -> list[Mention]:
     table at table 3", "bring it to table 2 ... the table"."""
     resolved = []
     for mention in mentions:
-        if not mention.exact and not mention.weak:
+        if not mention.exact and not mention.weak and not mention.plural:  # "the lights" stay all
             named = [o for m in mentions if m.exact for o in m.objects if o in mention.objects]
             if named:
                 mention = replace(mention, objects=tuple(dict.fromkeys(named)))

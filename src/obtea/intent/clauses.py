@@ -6,6 +6,7 @@ formulas of the requests are joined.
 * "and", "also", "as well as", "plus", "then", "but", "though", a comma -> ``&``;
 * "or", "or else", "otherwise", "alternatively" -> ``|``; "either ... or" groups its alternatives;
 * "neither ... nor" -> ``~(a | b)``; "without", "instead of", "rather than" negate the clause after;
+  "except", "apart from", "other than" make it an exception to the request before;
 * a bare comma takes the kind of the next connective of its sentence ("coffee, tea, or water");
 * a connective after a comma, or "otherwise"/"or else", is *strong*: it may join whole requests.
 
@@ -36,8 +37,11 @@ CONNECTIVES = {
     (",",): COMMA, (":",): COMMA,
 }
 NEGATING_CONNECTIVES = {("without",), ("instead", "of"), ("rather", "than")}
+#: "except", "apart from", "but not": what follows is excepted from the request before.
+EXCEPTING_CONNECTIVES = {("except",), ("except", "for"), ("apart", "from"), ("other", "than"), ("save", "for")}
 #: Every word of a connective.
-CONNECTIVE_WORDS = {w for key in (*CONNECTIVES, *NEGATING_CONNECTIVES) for w in key} | {EITHER, NEITHER}
+CONNECTIVE_WORDS = {w for key in (*CONNECTIVES, *NEGATING_CONNECTIVES, *EXCEPTING_CONNECTIVES) for w in key} \
+    | {EITHER, NEITHER}
 
 
 @dataclass
@@ -45,7 +49,7 @@ class Clause:
     """Tokens ``first``..``last`` between connectives: ``join`` to the clause before
     (``None`` first in a sentence), ``marker`` "either"/"neither" when one opens a group here,
     ``negated_by_connective`` after "without", ``sentence`` its number, ``strong`` when its
-    connective came after a comma or is "otherwise"/"or else"."""
+    connective came after a comma or is "otherwise"/"or else", ``excepted`` after "except"."""
 
     first: int
     last: int
@@ -54,6 +58,7 @@ class Clause:
     negated_by_connective: bool = False
     sentence: int = 0
     strong: bool = False
+    excepted: bool = False
 
 
 @dataclass(frozen=True)
@@ -79,6 +84,9 @@ def _connective_at(tokens: Sequence[Token], i: int) -> tuple[int, str] | None:
     words = [t.text for t in tokens[i : i + 3]]
     if words[0] in (EITHER, NEITHER):
         return 1, words[0]
+    for pair in sorted(EXCEPTING_CONNECTIVES, key=len, reverse=True):
+        if tuple(words[: len(pair)]) == pair:
+            return len(pair), "except"
     for pair in NEGATING_CONNECTIVES:
         if tuple(words[: len(pair)]) == pair:
             return len(pair), "negate"
@@ -93,15 +101,16 @@ def cut_clauses(tokens: Sequence[Token], skip: Container[int], make: Callable[..
     """The clauses of ``tokens`` (``skip``: positions inside object names, never cut there),
     built with ``make(first, last, join, marker, negated, sentence)``."""
     clauses: list[Clause] = []
-    state = {"start": 0, "join": None, "marker": None, "negate": False, "strong": False, "comma": False}
+    state = {"start": 0, "join": None, "marker": None, "negate": False, "strong": False, "comma": False,
+             "except": False}
     sentence = 0
 
     def close(end: int) -> None:
         if end >= state["start"]:
             clause = make(state["start"], end, state["join"], state["marker"], state["negate"], sentence)
-            clause.strong = state["strong"]
+            clause.strong, clause.excepted = state["strong"], state["except"]
             clauses.append(clause)
-            state.update(join=None, marker=None, negate=False, strong=False)
+            state.update(join=None, marker=None, negate=False, strong=False, **{"except": False})
 
     i = 0
     while i < len(tokens):
@@ -126,6 +135,8 @@ def cut_clauses(tokens: Sequence[Token], skip: Container[int], make: Callable[..
             state["marker"] = kind
         elif kind == "negate":
             state["join"], state["negate"] = merge_join(state["join"], AND), True
+        elif kind == "except":
+            state["join"], state["except"] = merge_join(state["join"], AND), True
         else:
             if kind != COMMA and (state["comma"] or kind == OR and tokens[i].text != "or"):
                 state["strong"] = True  # ", or", ", and", "otherwise": joins whole requests

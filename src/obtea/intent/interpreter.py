@@ -316,7 +316,7 @@ def _report(result: Interpretation, reading: Reading | None) -> Interpretation:
         result.warnings.append("the goal was written by the language model: the structure found no request")
     result.warnings += [p.message for p in problems]
     confidence = result.confidence * (0.9 if reading.complete else 0.6)
-    confidence *= 0.85 ** sum("not part of the goal" in w for w in reading.warnings)
+    confidence *= 0.65 ** sum("not part of the goal" in w for w in reading.warnings)  # a word left out: ask
     if result.ungrounded or problems:
         confidence = min(confidence, 0.4)
     result.confidence = confidence
