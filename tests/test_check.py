@@ -8,11 +8,13 @@ from pathlib import Path
 
 import pytest
 
+from obtea.bt.btcpp_binding import load_tree
 from obtea.bt.btcpp_xml import read_btcpp, read_btcpp_file
 from obtea.bt.export import export_tree
 from obtea.check import check_tree
 from obtea.cli.main import main
 from obtea.domain.cafe import cafe_task, load_cafe_domain
+from obtea.errors import ObteaError
 from obtea.planning import plan
 from obtea.strips import read_problem
 
@@ -156,3 +158,33 @@ def test_a_model_before_the_trees_and_builtin_nodes(tmp_path):
     report = check_tree(read_btcpp_file(path), read_problem(COFFEE, goal="Exists(Coffee)"), samples=0)
     assert report.valid and report.grounded and report.reaches_goal
     assert report.initial.actions == ["MoveTo(CoffeeStation)", "MakeCoffee"]
+
+
+@pytest.mark.parametrize("body, problem", [
+    # BehaviorTree.CPP raises while ticking: the factory must outlive the tree, or the process crashes
+    ('<Repeat><MakeCoffee/></Repeat>', "BehaviorTree.CPP fails at tick 1: Missing parameter [num_cycles] in RepeatNode"),
+    ('<Fallback><On arg0="Coffee" arg1="Table1"/><Script code="x := y"/></Fallback>',
+     "BehaviorTree.CPP fails at tick 1: Error in script [x := y] Variable not found: y"),
+    # its multi-line parse errors are one finding on one line
+    ('<Script code="x := ("/>', "BehaviorTree.CPP refuses the tree: error: while parsing Grammar::Expression | 1 | "
+                                "x := ( | ^ expected operand"),
+])
+def test_behaviortree_cpp_errors_make_a_tree_invalid(tmp_path, capsys, body, problem):
+    path = tmp_path / "tree.xml"
+    path.write_text(f'<root BTCPP_format="4"><BehaviorTree ID="M">{body}</BehaviorTree></root>')
+    code, report = check_cli(capsys, str(path), "--problem", COFFEE, "--goal", GOAL)
+    assert code == 3 and not report["valid"] and report["problems"] == [problem]
+
+
+def test_a_sub_tree_that_includes_itself_is_a_problem_not_a_crash(tmp_path, capsys):
+    path = tmp_path / "loop.xml"
+    path.write_text('<root BTCPP_format="4" main_tree_to_execute="M">\n'
+                    '<BehaviorTree ID="M"><Sequence><SubTree ID="A"/><SubTree ID="B"/></Sequence></BehaviorTree>\n'
+                    '<BehaviorTree ID="A"><MakeCoffee/></BehaviorTree>\n'
+                    '<BehaviorTree ID="B"><Sequence><SubTree ID="A"/><SubTree ID="C"/></Sequence></BehaviorTree>\n'
+                    '<BehaviorTree ID="C"><SubTree ID="B"/></BehaviorTree>\n</root>\n')
+    code, report = check_cli(capsys, str(path), "--problem", COFFEE, "--goal", GOAL)
+    assert code == 3 and report["problems"] == [f"{path}:5: SubTree 'B' includes itself (B -> C -> B)"]
+    with pytest.raises(ObteaError, match="the sub-trees B -> C -> B include themselves"):
+        load_tree(read_btcpp_file(path), lambda leaf: (lambda: True), lambda leaf: None)
+

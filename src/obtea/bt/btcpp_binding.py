@@ -19,10 +19,10 @@ from __future__ import annotations
 import copy
 import xml.etree.ElementTree as ET
 from collections.abc import Callable
-from typing import Protocol
+from typing import Any, Protocol
 
 from ..errors import ObteaError
-from .btcpp_xml import BtcppDocument, Leaf, read_btcpp
+from .btcpp_xml import BtcppDocument, Leaf, read_btcpp, subtree_cycle
 from .runtime import Status
 
 
@@ -42,18 +42,40 @@ ConditionFor = Callable[[Leaf], Callable[[], bool] | None]
 ActionFor = Callable[[Leaf], Callable[[], Job]]
 
 
-def load_tree(document: BtcppDocument | str, condition_for: ConditionFor, action_for: ActionFor):
+class LoadedTree:
+    """A ``behaviortreepy`` tree together with the factory that built it.
+
+    The tree's nodes keep pointers into the factory's registrations (BehaviorTree.CPP reads
+    them to name a node in an error, such as a missing ``num_cycles`` port of ``Repeat``),
+    so a factory freed before its tree makes such an error read freed memory and crash the
+    process. Everything else (``tick_once``, ``tick_while_running``, ``halt_tree``, ...) is
+    the tree's own.
+    """
+
+    def __init__(self, tree: Any, factory: Any):
+        self.tree = tree
+        self.factory = factory
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self.tree, name)
+
+
+def load_tree(document: BtcppDocument | str, condition_for: ConditionFor, action_for: ActionFor) -> LoadedTree:
     """A ``behaviortreepy`` tree of the document, each custom leaf bound through the callbacks.
 
     ``condition_for(leaf)`` returns the leaf's check when it is a condition (a leaf of kind
     ``?`` is asked too), ``None`` when it is an action; ``action_for(leaf)`` then returns a
     factory of :class:`Job`; one job runs per start of the node. BehaviorTree.CPP's own
-    refusal to build the tree is an :class:`ObteaError`.
+    refusal to build the tree is an :class:`ObteaError`, and so is a sub-tree that includes
+    itself (BehaviorTree.CPP would crash on it).
     """
     import behaviortreepy as bt
 
     if isinstance(document, str):
         document = read_btcpp(document)
+    cycle = subtree_cycle(document)
+    if cycle is not None:  # BehaviorTree.CPP would recurse until the process crashes
+        raise ObteaError(f"BehaviorTree.CPP cannot build the tree: the sub-trees {' -> '.join(cycle[1])} include themselves")
     status = {Status.SUCCESS: bt.NodeStatus.SUCCESS, Status.FAILURE: bt.NodeStatus.FAILURE,
               Status.RUNNING: bt.NodeStatus.RUNNING}
     factory = bt.BehaviorTreeFactory()
@@ -89,9 +111,14 @@ def load_tree(document: BtcppDocument | str, condition_for: ConditionFor, action
         factory.register_simple_stateful_action(node_id, start, running, halted)
     text = ET.tostring(root, encoding="unicode")
     try:
-        return factory.create_tree_from_text(text)
+        return LoadedTree(factory.create_tree_from_text(text), factory)
     except RuntimeError as err:
-        raise ObteaError(f"BehaviorTree.CPP refuses the tree: {err}") from None
+        raise ObteaError(f"BehaviorTree.CPP refuses the tree: {btcpp_message(err)}") from None
+
+
+def btcpp_message(err: Exception) -> str:
+    """BehaviorTree.CPP's message on one line (its script errors draw a caret over several)."""
+    return " ".join(str(err).split())
 
 
 class Action:
@@ -146,7 +173,7 @@ class NodeRegistry:
     def action(self, node_id: str, action: type[Action]) -> None:
         self.actions[node_id] = action
 
-    def load(self, xml_text: str, source: str = "<xml>"):
+    def load(self, xml_text: str, source: str = "<xml>") -> LoadedTree:
         """The tree of ``xml_text``; a leaf of an unregistered node type is an :class:`ObteaError`."""
         document = read_btcpp(xml_text, source)
         missing = sorted({leaf.id for leaf in document.leaves} - set(self.conditions) - set(self.actions))

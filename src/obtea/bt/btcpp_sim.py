@@ -15,8 +15,9 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
+from ..errors import ObteaError
 from ..strips import Task
-from .btcpp_binding import Job, load_tree
+from .btcpp_binding import Job, LoadedTree, btcpp_message, load_tree
 from .btcpp_xml import BtcppDocument, Leaf
 from .leaf_grounding import Grounded, LeafGrounder
 from .runtime import Status
@@ -32,7 +33,7 @@ def ground_leaves(document: BtcppDocument, task: Task, domain: Domain | None = N
     return {number: grounder.ground(leaf) for number, leaf in enumerate(document.leaves)}
 
 
-def bind(document: BtcppDocument, world: SimulatedWorld, groundings: dict[int, Grounded | str]):
+def bind(document: BtcppDocument, world: SimulatedWorld, groundings: dict[int, Grounded | str]) -> LoadedTree:
     """A ``behaviortreepy`` tree of the document whose leaves act on ``world``."""
     number = {id(leaf): n for n, leaf in enumerate(document.leaves)}
 
@@ -66,7 +67,11 @@ def simulate(
     between_ticks: Callable[[int, SimulatedWorld], None] | None = None,
     groundings: dict[int, Grounded | str] | None = None,
 ) -> TickRun:
-    """Tick the document's tree in BehaviorTree.CPP until it stops or ``tick_limit`` ticks."""
+    """Tick the document's tree in BehaviorTree.CPP until it stops or ``tick_limit`` ticks.
+
+    An error BehaviorTree.CPP raises while ticking (a ``Repeat`` without ``num_cycles``, a
+    script naming an unknown variable) is an :class:`ObteaError` with the tick.
+    """
     import behaviortreepy as bt
 
     if groundings is None:
@@ -74,6 +79,13 @@ def simulate(
     tree = bind(document, world, groundings)
     statuses = {bt.NodeStatus.SUCCESS: Status.SUCCESS, bt.NodeStatus.FAILURE: Status.FAILURE,
                 bt.NodeStatus.RUNNING: Status.RUNNING}
-    run = tick_loop(lambda: statuses.get(tree.tick_once(), Status.FAILURE), world, tick_limit, between_ticks)
+
+    def tick_once() -> Status:
+        try:
+            return statuses.get(tree.tick_once(), Status.FAILURE)
+        except RuntimeError as err:
+            raise ObteaError(f"BehaviorTree.CPP fails at tick {world.metrics.steps}: {btcpp_message(err)}") from None
+
+    run = tick_loop(tick_once, world, tick_limit, between_ticks)
     tree.halt_tree()  # a run cut short by the limit stops its action
     return run

@@ -11,7 +11,8 @@ A custom leaf is written either explicitly (``<Condition ID="On" o="Cup"/>``,
 is such a leaf; its kind comes from the explicit tag, else from the ``<TreeNodesModel>``,
 else it is left for the caller to decide (``"?"``). :func:`read_btcpp` also reports what
 BehaviorTree.CPP would refuse (a missing main tree or sub-tree, a decorator without exactly
-one child, a custom control node), with the line of the element.
+one child, a custom control node, a sub-tree that includes itself), with the line of the
+element.
 """
 
 from __future__ import annotations
@@ -120,7 +121,41 @@ def read_btcpp(text: str, source: str = "<xml>", dialect: str = "btcpp") -> Btcp
         for element in tree.iter():
             if element is not tree:
                 _visit(element, tree_id, model, document, source)
+    cycle = subtree_cycle(document)
+    if cycle:
+        element, chain = cycle
+        problems.append(f"{source}:{document.line(element)}: SubTree {element.get('ID')!r} includes itself "
+                        f"({' -> '.join(chain)})")
     return document
+
+
+def subtree_cycle(document: BtcppDocument) -> tuple[ET.Element, list[str]] | None:
+    """The first ``<SubTree>`` reached from the main tree that includes a tree it is part of, with
+    the chain of tree IDs (``["Main", "A", "Main"]``); ``None`` when there is none.
+
+    BehaviorTree.CPP (and py_trees' parser) would expand such a tree forever: BehaviorTree.CPP
+    until its stack overflows and the process crashes.
+    """
+    if document.main not in document.trees:
+        return None
+    calls = {tree_id: [el for el in tree.iter("SubTree") if el.get("ID") in document.trees]
+             for tree_id, tree in document.trees.items()}
+    finished: set[str] = set()
+    chain = [document.main]
+    pending = [iter(calls[document.main])]
+    while pending:
+        element = next(pending[-1], None)
+        if element is None:
+            finished.add(chain.pop())
+            pending.pop()
+            continue
+        tree_id = element.get("ID") or ""
+        if tree_id in chain:
+            return element, chain[chain.index(tree_id):] + [tree_id]
+        if tree_id not in finished:
+            chain.append(tree_id)
+            pending.append(iter(calls[tree_id]))
+    return None
 
 
 def guess_dialect(root: ET.Element) -> str:

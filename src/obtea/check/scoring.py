@@ -3,12 +3,13 @@
 :func:`check_tree` answers what a person handed an LLM-written (or hand-written, or
 exported) tree wants to know:
 
-* **valid**: BehaviorTree.CPP builds it (structure problems are listed with their lines);
+* **valid**: BehaviorTree.CPP builds it and ticks it without an error (structure problems are
+  listed with their lines);
 * **grounded**: every custom leaf maps to one of the task's conditions or actions
   (:class:`~obtea.bt.leaf_grounding.LeafGrounder`); each leaf that maps to nothing is listed;
 * **reaches the goal** from the initial state when ticked in BehaviorTree.CPP the ordinary
-  way over a simulated robot (:func:`~obtea.bt.btcpp_sim.simulate`; each action takes one
-  tick), or in py_trees for py_trees' XML (:func:`~obtea.bt.pytrees_xml.simulate_pytrees_xml`),
+  way over a simulated robot (:func:`~obtea.bt.btcpp_sim.simulate`; each action is done in
+  the tick that starts it, so a plain sequence of actions runs in one tick), or in py_trees for py_trees' XML (:func:`~obtea.bt.pytrees_xml.simulate_pytrees_xml`),
   with its root status, ticks, executed cost and actions, next to the OBTEA optimum;
 * **coverage**: the share of sampled reachable start states from which it reaches the goal,
   and in how many of them at the optimal cost. The optimum of a start state is OBTEA's
@@ -25,7 +26,7 @@ import logging
 from dataclasses import asdict, dataclass, field
 from typing import TYPE_CHECKING, Any
 
-from ..bt import Status, execute
+from ..bt import Node, Status, execute
 from ..bt.btcpp_sim import simulate
 from ..bt.btcpp_xml import BtcppDocument
 from ..bt.export.btcpp import guarded_tree
@@ -151,13 +152,16 @@ def check_tree(
         raise ObteaError("py_trees' XML is checked from a file (read_btcpp_file)")
     try:
         report.initial = _run(document, task, task.init, grounder, groundings, obtea_tree, tick_limit)
-    except ObteaError as err:  # BehaviorTree.CPP (or py_trees) refuses to build it
+        for state in reachable_states(task, samples, seed):
+            report.samples.append(_run(document, task, state, grounder, groundings, obtea_tree, tick_limit))
+    except _Refused as err:
         report.valid = False
         report.problems.append(str(err))
-        return report
-    for state in reachable_states(task, samples, seed):
-        report.samples.append(_run(document, task, state, grounder, groundings, obtea_tree, tick_limit))
     return report
+
+
+class _Refused(ObteaError):
+    """BehaviorTree.CPP (or py_trees) refuses to build the tree, or fails while ticking it."""
 
 
 def _run(
@@ -166,17 +170,21 @@ def _run(
     state: State,
     grounder: LeafGrounder,
     groundings: dict[int, Grounded | str],
-    obtea_tree,
+    obtea_tree: Node | None,
     tick_limit: int,
 ) -> StartResult:
+    """The tree ticked from ``state``, the optimum from there, and what obtea's tree costs from there."""
     start = Task(task.atoms, task.actions, state, task.goal, task.mutex_groups, name=task.name)
     world = SimulatedWorld(start)
-    if document.dialect == "pytrees":
-        from ..bt.pytrees_xml import simulate_pytrees_xml  # py_trees is slow to import
+    try:
+        if document.dialect == "pytrees":
+            from ..bt.pytrees_xml import simulate_pytrees_xml  # py_trees is slow to import
 
-        run = simulate_pytrees_xml(document.path, document, world, grounder, tick_limit=tick_limit)
-    else:
-        run = simulate(document, world, tick_limit=tick_limit, groundings=groundings)
+            run = simulate_pytrees_xml(document.path, document, world, grounder, tick_limit=tick_limit)
+        else:
+            run = simulate(document, world, tick_limit=tick_limit, groundings=groundings)
+    except ObteaError as err:
+        raise _Refused(str(err)) from None
     reached = run.status is Status.SUCCESS and world.goal_holds()
     try:
         optimum = plan(start).cost
