@@ -188,3 +188,11 @@ def test_a_sub_tree_that_includes_itself_is_a_problem_not_a_crash(tmp_path, caps
     with pytest.raises(ObteaError, match="the sub-trees B -> C -> B include themselves"):
         load_tree(read_btcpp_file(path), lambda leaf: (lambda: True), lambda leaf: None)
 
+
+def test_a_py_trees_node_failing_while_ticking_makes_the_tree_invalid(tmp_path, capsys):
+    path = tmp_path / "tree.xml"
+    path.write_text('<root><BehaviorTree ID="M"><Selector>'
+                    '<Timeout duration="soon"><MakeCoffee/></Timeout></Selector></BehaviorTree></root>')
+    code, report = check_cli(capsys, str(path), "--problem", COFFEE, "--goal", GOAL)
+    assert code == 3 and report["dialect"] == "pytrees" and not report["valid"]
+    assert len(report["problems"]) == 1 and report["problems"][0].startswith("py_trees fails at tick 1: ")

@@ -19,10 +19,9 @@ from py_trees.ports import PortsMixin
 
 from ..errors import ObteaError
 from .btcpp_xml import BtcppDocument, Leaf
-from .export.pytrees import _STATUS, RobotActionLeaf
+from .export.pytrees import RobotActionLeaf, tick_contract
 from .leaf_grounding import Grounded, LeafGrounder
-from .runtime import Status
-from .simulation import SimulatedWorld, TickRun, tick_loop
+from .simulation import SimulatedWorld, TickRun
 
 
 class _ConditionLeaf(PortsMixin, py_trees.behaviour.Behaviour, register=False):
@@ -78,7 +77,11 @@ def simulate_pytrees_xml(
     *,
     tick_limit: int = 500,
 ) -> TickRun:
-    """Build the file with py_trees' parser and tick it without stopping until it ends."""
+    """Build the file with py_trees' parser and tick it without stopping until it ends.
+
+    py_trees' refusal to build the tree, and an error of one of its nodes while ticking (a
+    ``Timeout`` whose ``duration`` is no number), are an :class:`ObteaError`.
+    """
     maker = functools.partial(_make_leaf, world, grounder)
     registry = {leaf.id: functools.partial(_GroundedLeaf, maker=maker) for leaf in document.leaves}
     try:
@@ -86,12 +89,10 @@ def simulate_pytrees_xml(
     except Exception as err:  # py_trees raises ValueError, TypeError, XMLParserError, ...
         raise ObteaError(f"py_trees refuses the tree: {err}") from None
     tree = py_trees.trees.BehaviourTree(root)
-
-    def tick_once() -> Status:
-        tree.tick()
-        return _STATUS.get(tree.root.status, Status.FAILURE)
-
-    run = tick_loop(tick_once, world, tick_limit)
+    try:
+        run = tick_contract(tree, world, tick_limit)
+    except Exception as err:  # py_trees' nodes use the file's parameters as given: TypeError, ...
+        raise ObteaError(f"py_trees fails at tick {world.metrics.steps}: {err}") from None
     tree.interrupt()  # a run cut short by the limit stops its action
     return run
 
