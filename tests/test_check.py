@@ -196,3 +196,10 @@ def test_a_py_trees_node_failing_while_ticking_makes_the_tree_invalid(tmp_path, 
     code, report = check_cli(capsys, str(path), "--problem", COFFEE, "--goal", GOAL)
     assert code == 3 and report["dialect"] == "pytrees" and not report["valid"]
     assert len(report["problems"]) == 1 and report["problems"][0].startswith("py_trees fails at tick 1: ")
+
+
+def test_a_tree_that_is_not_utf8_names_file_line_and_column(tmp_path, capsys):
+    path = tmp_path / "latin1.xml"
+    path.write_bytes('<root BTCPP_format="4">\n<BehaviorTree ID="Café"/></root>'.encode("latin-1"))
+    assert main(["check", str(path), "--problem", COFFEE]) == 1
+    assert capsys.readouterr().err == f"error: {path}:2:22: the tree is not UTF-8 text (byte 0xe9)\n"

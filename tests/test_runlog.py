@@ -218,3 +218,19 @@ def test_a_log_header_without_its_tree_is_reported(tmp_path: Path) -> None:
     path.write_text('{"type":"header","format":"obtea-runlog","version":1,"init":[]}\n')
     with pytest.raises(ObteaError, match=r"run.jsonl:1: the header has no tree"):
         read_jsonl(path)
+
+
+@pytest.mark.parametrize("tree, line, message", [
+    ({"type": "sequence", "children": [5]}, 1, "the log's tree has a node at 0.0 that is not a JSON object"),
+    ({"type": "condition", "literals": [1, 2]}, 1, "the log's tree has a condition at 0 whose literals are not a list"),
+    ({"type": "fallback", "children": {"a": 1}}, 1, "the log's tree has a node at 0 whose children are not a list"),
+    ({"type": "action", "name": "MakeCoffee"}, 2, "node 0.3 is not in the log's tree"),
+])
+def test_a_log_whose_tree_is_malformed_names_file_and_line(tmp_path: Path, tree, line, message) -> None:
+    path = tmp_path / "run.jsonl"
+    header = {"type": "header", "format": "obtea-runlog", "version": 1, "tree": tree, "init": []}
+    status = {"type": "status", "tick": 1, "path": "0.3", "status": "running"}
+    path.write_text(json.dumps(header) + "\n" + json.dumps(status) + "\n")
+    with pytest.raises(ObteaError) as raised:
+        read_jsonl(path)
+    assert str(raised.value).startswith(f"{path}:{line}: {message}")

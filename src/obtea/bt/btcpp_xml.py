@@ -23,6 +23,7 @@ from pathlib import Path
 from xml.parsers import expat
 
 from ..errors import ObteaError
+from ..fileio import read_text_file
 
 #: BehaviorTree.CPP 4's built-in nodes by kind (leaves here need no registration).
 BUILTIN_CONTROLS = frozenset({
@@ -171,14 +172,9 @@ def guess_dialect(root: ET.Element) -> str:
 
 
 def read_btcpp_file(path: str | Path, dialect: str = "btcpp") -> BtcppDocument:
-    """:func:`read_btcpp` of a file; an unreadable file is an :class:`ObteaError` naming it."""
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except OSError as err:
-        raise ObteaError(f"{path}: cannot read the tree ({err.strerror})") from None
-    except UnicodeDecodeError as err:
-        raise ObteaError(f"{path}: not UTF-8 text ({err.reason})") from None
-    document = read_btcpp(text, str(path), dialect)
+    """:func:`read_btcpp` of a file; an unreadable file is an :class:`ObteaError` naming it
+    (and, for text that is not UTF-8, the line and column)."""
+    document = read_btcpp(read_text_file(path, "the tree"), str(path), dialect)
     document.path = Path(path)
     return document
 

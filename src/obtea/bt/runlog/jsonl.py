@@ -24,7 +24,7 @@ from pathlib import Path
 from typing import Any
 
 from ...errors import ObteaError
-from ...fileio import atomic_write_text
+from ...fileio import atomic_write_text, read_text_file
 from ..runtime import Status
 from ..serialize import to_json
 from .trace import RunTrace, TickRecord, goal_summary
@@ -86,13 +86,18 @@ def tree_nodes(tree: dict[str, Any]) -> list[tuple[str, str, str]]:
             raise ObteaError(f"the log's tree has a node at {path} that is not a JSON object")
         kind = item.get("type", "")
         if kind == "condition":
-            label = " & ".join(item.get("literals", [])) or "true"
+            literals = item.get("literals", [])
+            if not isinstance(literals, list) or not all(isinstance(text, str) for text in literals):
+                raise ObteaError(f"the log's tree has a condition at {path} whose literals are not a list of names")
+            label = " & ".join(literals) or "true"
         elif kind == "action":
             label = str(item.get("name"))
         else:
-            label = kind
+            label = str(kind)
         found.append((path, label, kind))
         children = item.get("children", []) if "child" not in item else [item["child"]]
+        if not isinstance(children, list):
+            raise ObteaError(f"the log's tree has a node at {path} whose children are not a list")
         stack.extend((child, f"{path}.{i}") for i, child in reversed(list(enumerate(children))))
     return found
 
@@ -104,14 +109,11 @@ def write_jsonl(path: str | Path, trace: RunTrace, instruction: str | None = Non
 
 
 def read_jsonl(path: str | Path) -> RunLog:
-    """Read a JSON-lines log back; a malformed line is an :class:`ObteaError` naming file and line."""
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except OSError as err:
-        raise ObteaError(f"{path}: cannot read the log ({err.strerror})") from None
-    except UnicodeDecodeError:
-        raise ObteaError(f"{path}: not a JSON-lines log (not UTF-8 text)") from None
+    """Read a JSON-lines log back; a malformed line (also a header whose tree is malformed, or a
+    status of a node the tree does not have) is an :class:`ObteaError` naming file and line."""
+    text = read_text_file(path, "the log")
     log: RunLog | None = None
+    paths: set[str] = set()  # the nodes of the header's tree
     visits: list[tuple[str, Status]] = []
     for number, line in enumerate(text.splitlines(), start=1):
         if not line.strip():
@@ -129,11 +131,17 @@ def read_jsonl(path: str | Path) -> RunLog:
                 raise ObteaError(f"{where}: log version {item.get('version')!r} is not supported (expected {VERSION})")
             if not isinstance(item.get("tree"), dict) or not isinstance(item.get("init"), list):
                 raise ObteaError(f"{where}: the header has no tree or no initial state")
+            try:
+                paths = {node_path for node_path, _label, _kind in tree_nodes(item["tree"])}
+            except ObteaError as err:
+                raise ObteaError(f"{where}: {err}") from None
             log = RunLog(item)
             continue
         try:
             if kind == "status":
                 visits.append((str(item["path"]), Status(item["status"])))
+                if visits[-1][0] not in paths:
+                    raise ObteaError(f"{where}: node {visits[-1][0]} is not in the log's tree")
             elif kind == "tick":
                 log.ticks.append(TickRecord(
                     int(item["tick"]), Status(item["status"]), visits, item["action"], item["action_cost"],
