@@ -93,6 +93,32 @@ def test_a_btlog_view_has_one_tick_per_root_start(tmp_path: Path) -> None:
     assert {view["kind"][i] for i in view["fold"]} == {"subtree"}
 
 
+
+def test_bad_logs_and_options_of_view_are_one_line_errors(tmp_path: Path, capsys) -> None:
+    """A log that names its tree wrongly, a sub-tree instance that includes itself (the page
+    would be built forever) and a port out of range are one ``error:`` line with the file."""
+    from obtea.bt.runlog import BtLog, BtStatus, Transition, write_btlog
+
+    looped = tmp_path / "loop.btlog"
+    write_btlog(looped, BtLog('<root BTCPP_format="4"><BehaviorTree ID="M" _fullpath="">'
+                              '<SubTree ID="M" _fullpath="" _uid="1"/></BehaviorTree></root>', 0,
+                              [Transition(0, 1, BtStatus.RUNNING)]))
+    broken = tmp_path / "broken.btlog"
+    write_btlog(broken, BtLog("<root", 0))
+    binary = tmp_path / "binary.jsonl"
+    binary.write_bytes(b'{"type": "header"}\n\xff\n')
+    cases = [
+        (["--log", str(looped)], f"error: {looped}: the log's tree XML shows the tree instance '' twice"),
+        (["--log", str(broken)], f"error: {broken}: the log's tree XML does not parse"),
+        (["--log", str(binary)], f"error: {binary}:2:1: the log is not UTF-8 text (byte 0xff)"),
+        (["--problem", COFFEE, "--serve", "--port", "70000"], "error: --port must be 0 to 65535, not 70000"),
+    ]
+    for argv, message in cases:
+        assert main(["view", *argv, "--out", str(tmp_path / "page.html")]) == 1
+        err = capsys.readouterr().err
+        assert err.startswith(message) and err.count("\n") == 1, err
+
+
 # --- in the browser -----------------------------------------------------------------------------
 
 browser_missing = find_chromium() is None

@@ -48,6 +48,8 @@ def handle(args: argparse.Namespace) -> int:
 
     if args.step_limit < 1:
         raise ObteaError(f"--step-limit must be at least 1, not {args.step_limit}")
+    if not 0 <= args.port <= 65535:
+        raise ObteaError(f"--port must be 0 to 65535, not {args.port}")
     page = render_page(_view(args))
     out = args.out or (None if args.serve else "view.html")
     if out:
@@ -72,7 +74,11 @@ def _view(args: argparse.Namespace) -> dict:
             raise ObteaError("--log shows a recorded run; it takes no --tree, --problem or --domain")
         suffix = Path(args.log).suffix.lower()
         if suffix == ".btlog":
-            return view_from_btlog(read_btlog(args.log), title=Path(args.log).name)
+            btlog = read_btlog(args.log)
+            try:
+                return view_from_btlog(btlog, title=Path(args.log).name)
+            except ObteaError as err:  # what the log's XML or transitions get wrong
+                raise ObteaError(f"{args.log}: {err}") from None
         if suffix == ".jsonl":
             log = read_jsonl(args.log)
             if args.instruction:

@@ -69,6 +69,7 @@ def view_from_btlog(log: BtLog, title: str | None = None) -> dict[str, Any]:
         raise ObteaError("the log's tree XML has no main tree (a <BehaviorTree _fullpath=\"\">)")
     kinds, labels, parents, fold = [], [], [], []
     subtree_paths: dict[int, str] = {}
+    expanded = {""}  # the tree instances shown, by path ("" is the main tree)
     by_uid: dict[int, int] = {}
     stack: list[tuple[ET.Element, int]] = [(main[0], -1)]
     while stack:
@@ -85,8 +86,11 @@ def view_from_btlog(log: BtLog, title: str | None = None) -> dict[str, Any]:
         children = list(element)
         if element.tag == "SubTree":
             fold.append(i)
-            subtree_paths[i] = element.get("_fullpath", "")
-            instance = instances.get(element.get("_fullpath", ""))
+            path = subtree_paths[i] = element.get("_fullpath", "")
+            if path in expanded:  # each instance is shown once; one that includes itself never ends
+                raise ObteaError(f"the log's tree XML shows the tree instance {path!r} twice (a <SubTree> includes it again)")
+            expanded.add(path)
+            instance = instances.get(path)
             children = list(instance) if instance is not None else []
         stack.extend((child, i) for child in reversed(children))
     ticks: list[dict[str, Any]] = []
