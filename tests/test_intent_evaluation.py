@@ -139,6 +139,22 @@ def test_results_of_another_backend_are_not_mixed(tmp_path):
         evaluate(items()[:1], CAFE, other, [Setting(0, grammar=False, pipeline=MODEL)], results_file=ResultsFile(path))
 
 
+def test_a_lazy_backend_resumes_the_results_of_its_loaded_self(tmp_path):
+    """Before its model is loaded a lazy backend is named by its kind only."""
+    path = tmp_path / "r.jsonl"
+    loaded = ScriptedBackend(["Exists_Coffee"])
+    loaded.name = "embedded:gemma"
+    evaluate(items()[:1], CAFE, loaded, [Setting(0, grammar=False, pipeline=MODEL)], results_file=ResultsFile(path))
+    lazy = ScriptedBackend(["Active_TubeLight"])
+    lazy.name = "embedded"
+    results = evaluate(items()[:2], CAFE, lazy, [Setting(0, grammar=False, pipeline=MODEL)], results_file=ResultsFile(path))
+    assert [r.backend for r in results] == ["embedded:gemma", "embedded"]
+    other = ScriptedBackend([])
+    other.name = "openai:gpt"
+    with pytest.raises(ObteaError, match="holds results of backend embedded, embedded:gemma, not openai:gpt"):
+        evaluate(items()[:1], CAFE, other, [Setting(0, grammar=False, pipeline=MODEL)], results_file=ResultsFile(path))
+
+
 def test_a_corrupt_results_file_is_an_error(tmp_path):
     path = tmp_path / "r.jsonl"
     path.write_text("not json\n{}\n")

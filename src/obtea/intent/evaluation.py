@@ -257,6 +257,13 @@ def demonstrations_for(
     return leave_goal_out(item, candidates, oracle or GoalOracle(domain))
 
 
+def _same_backend(recorded: str, name: str) -> bool:
+    if recorded == name:
+        return True
+    kinds = recorded.split(":", 1)[0], name.split(":", 1)[0]
+    return kinds[0] == kinds[1] and (":" not in recorded or ":" not in name)
+
+
 class ResultsFile:
     """The JSON-lines results of an evaluation, appended one line per item as it finishes."""
 
@@ -286,8 +293,11 @@ class ResultsFile:
         return {(r.setting, r.run, r.id) for r in self.results}
 
     def check_backend(self, name: str) -> None:
-        """Refuse to mix results of different backends in one file."""
-        others = sorted({r.backend for r in self.results if r.backend and r.backend != name})
+        """Refuse to mix results of different backends in one file.
+
+        A backend not loaded yet is known by its kind only (``embedded``, a lazy backend), a
+        loaded one by kind and model (``embedded:gemma-3-270m-q4_k_m``); the two agree."""
+        others = sorted({r.backend for r in self.results if r.backend and not _same_backend(r.backend, name)})
         if others:
             raise ObteaError(
                 f"{self.path} holds results of backend {', '.join(others)}, not {name}; "
