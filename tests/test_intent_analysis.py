@@ -78,6 +78,7 @@ def reads(instruction: str) -> str | None:
     ("Bring water to the second table and a coffee to the third", "On(Water,Table2) & On(Coffee,Table3)"),
     ("Switch the lights off, except the tube light", "~Active(HallLight) & Active(TubeLight)"),
     ("Turn on all the lights apart from the hall light", "Active(TubeLight) & ~Active(HallLight)"),
+    ("Bring me a cofee at tabel one", "On(Coffee,Table1)"),
     # three-part requests
     ("Lower the temperature, close the drapes and bring an apple to table 3",
      "Low(ACTemperature) & Closed(Curtain) & On(Apple,Table3)"),

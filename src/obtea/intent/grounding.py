@@ -187,15 +187,27 @@ def _index(domain: Domain) -> _Index:
     return _index_cached(tuple(domain.objects), synonyms, tuple(predicates))
 
 
+def _swapped(word: str, vocabulary: frozenset[str]) -> str | None:
+    """The vocabulary word ``word`` is with two neighbouring letters swapped, if any."""
+    for i in range(len(word) - 1):
+        candidate = word[:i] + word[i + 1] + word[i] + word[i + 2 :]
+        if candidate != word and candidate in vocabulary:
+            return candidate
+    return None
+
+
 def _spell(words: list[str], vocabulary: frozenset[str]) -> list[str]:
     """Map words onto the vocabulary where they plainly mean one of its words:
-    "flooring" -> "floor", "yoghurt" -> "yogurt" (long words only, to avoid false friends)."""
+    "flooring" -> "floor", "yoghurt" -> "yogurt", "tabel" -> "table" (long words only, or two
+    swapped letters, to avoid false friends)."""
     fixed = []
     for word in words:
         if word in vocabulary or word.isdigit():
             fixed.append(word)
         elif word.endswith("ing") and word[:-3] in vocabulary:
             fixed.append(word[:-3])
+        elif len(word) >= 4 and _swapped(word, vocabulary):  # "tabel" -> "table"
+            fixed.append(_swapped(word, vocabulary))
         elif len(word) >= FUZZY_MIN_LENGTH:
             close = difflib.get_close_matches(word, vocabulary, n=1, cutoff=FUZZY_RATIO)
             fixed.append(close[0] if close else word)
