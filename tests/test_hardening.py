@@ -109,6 +109,12 @@ def test_a_dnf_over_the_limit_is_refused_with_the_size_it_would_reach(capsys, n:
     assert f"would have {reached} terms" in message and "limit of 10,000" in message
 
 
+def test_plan_json_prints_the_null_result_when_a_limit_stops_it(capsys) -> None:
+    code, out, _ = run_cli(capsys, "plan", "--problem", COFFEE, "--goal", _factors(20), "--json")
+    assert code == 4 and json.loads(out) == {"goal_dnf": None, "cost": None, "plan": None, "bt": None,
+                                             "stats": None}
+
+
 def test_a_huge_dnf_size_is_named_by_its_order_of_magnitude() -> None:
     with pytest.raises(LimitExceededError, match=r"about 10\^60 terms"):
         dnf(parse_goal(_factors(200)))

@@ -9,7 +9,7 @@ import sys
 from ..bt import to_text
 from ..bt.export import write_tree
 from ..domain.pddl.plan_file import write_ipc_plan
-from ..errors import ObteaError, UnreachableGoalError
+from ..errors import LimitExceededError, ObteaError, UnreachableGoalError
 from ..planning import ALGORITHMS, ASSEMBLIES, PlanResult, plan
 from .common import add_command, add_limit_arguments, add_problem_arguments, apply_limits, load_task, print_json
 
@@ -74,7 +74,7 @@ def handle(args: argparse.Namespace) -> int:
     task = load_task(args)
     try:
         result = run_planner(task, args)
-    except UnreachableGoalError:
+    except (UnreachableGoalError, LimitExceededError):
         if args.json:
             print_json({"goal_dnf": None, "cost": None, "plan": None, "bt": None, "stats": None})
         raise

@@ -13,7 +13,7 @@ import sys
 from ..bt.export import write_tree
 from ..domain import Domain, ground
 from ..domain.cafe import cafe_task
-from ..errors import ObteaError, UnreachableGoalError
+from ..errors import LimitExceededError, ObteaError, UnreachableGoalError
 from ..fileio import atomic_write_text
 from ..intent.interpreter import Interpretation
 from ..intent.wording import goal_words
@@ -114,7 +114,7 @@ def handle(args: argparse.Namespace) -> int:
     task = apply_init(task_for_goal(args.domain, domain, result.goal), atoms, domain)
     try:
         planned = run_planner(task, args)
-    except UnreachableGoalError:
+    except (UnreachableGoalError, LimitExceededError):
         if args.json:
             print_json({**output, "goal_dnf": output["dnf"], "cost": None, "plan": None, "bt": None,
                         "stats": None})
