@@ -146,8 +146,8 @@ def test_timeout_must_be_positive(server) -> None:
 
 def test_the_cli_reports_a_malformed_response_once(server, capsys) -> None:
     server.default = (200, "application/json", b'{"foo":1}', 0.0)
-    code = main(["interpret", "Bring me a coffee", "--backend", "openai", "--base-url", server.url,
-                 "--model", "m", "--timeout", "5"])
+    code = main(["interpret", "Bring me a coffee at table one", "--backend", "openai", "--base-url", server.url,
+                 "--model", "m", "--timeout", "5", "--pipeline", "llm"])
     err = capsys.readouterr().err
     assert code == 1 and err.count("error: ") == 1 and "malformed response" in err
     assert "the goal is empty" not in err and server.requests == 1
