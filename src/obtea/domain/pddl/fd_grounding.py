@@ -10,7 +10,10 @@ are gone before the search starts. What its ground actions still carry that a ST
   disjunction of its rules' bodies, its negation the conjunction of the negated bodies;
   recursive rules are refused by name;
 * **conditional effects**: one action per combination of active effect conditions, the
-  conditions (or their negations) added to the precondition, split into conjunctions.
+  conditions (or their negations) added to the precondition, split into conjunctions. A
+  condition on an atom that no ground action changes is decided first by the atom's initial
+  value (VirtualHome's ``walk_towards`` has one conditional effect per object, but only the
+  ``obj_next_to`` atoms of objects that can be put somewhere ever change).
 
 A size guard bounds both: a ground action that would need more than
 :data:`MAX_VARIANTS` STRIPS actions is refused with its name and the count. Costs are
@@ -45,7 +48,9 @@ def translator_ground(domain: Domain, init: Iterable[str] | None = None,
     facts = list(domain.init if init is None else init)
     task = normalized_task(domain, facts)
     _, fluent_atoms, actions, _, axioms, _ = explore(task)
-    converter = _Converter(domain, facts, axioms)
+    changing = {(atom.predicate, tuple(atom.args)) for action in actions
+                for _, atom in (*action.add_effects, *action.del_effects)}
+    converter = _Converter(domain, facts, axioms, changing)
     ground: list[Action] = []
     seen: set[tuple] = set()
     for fd_action in sorted(actions, key=lambda a: a.name):
@@ -75,8 +80,9 @@ def translator_ground(domain: Domain, init: Iterable[str] | None = None,
 class _Converter:
     """Maps the translator's lower-case ground objects back to obtea's names and ids."""
 
-    def __init__(self, domain: Domain, init: Sequence[str], axioms: Sequence[Any]):
+    def __init__(self, domain: Domain, init: Sequence[str], axioms: Sequence[Any], changing: set[tuple]):
         self.domain = domain
+        self.changing = changing  # atoms some ground action adds or deletes
         self.names = name_map(domain)
         self.schemas = {schema.name.lower(): schema for schema in domain.actions}
         self.table = AtomTable()
@@ -107,6 +113,24 @@ class _Converter:
         if ident is None:
             ident = self.ids[key] = self.table.intern(self.atom_name(literal))
         return (ident << 1) | (1 if literal.negated else 0)
+
+    def fixed(self, literal: Any) -> bool | None:
+        """The truth of a literal whose atom no action changes (its initial value), else None."""
+        if self.is_derived(literal) or self.key(literal) in self.changing:
+            return None
+        return (self.atom_name(literal) in self.init) != literal.negated
+
+    def settle(self, condition: Sequence[Any]) -> tuple | None:
+        """An effect condition without its literals on unchanging atoms; None when one of them
+        is false (the effect never happens)."""
+        kept = []
+        for literal in condition:
+            value = self.fixed(literal)
+            if value is False:
+                return None
+            if value is None:
+                kept.append(literal)
+        return tuple(kept)
 
     def goal(self, formula: Formula) -> Formula | bool:
         """The goal with each derived atom replaced by the disjunction of its expansions."""
@@ -197,8 +221,10 @@ class _Converter:
         if cost is None:  # an undefined cost makes the action inapplicable (PDDL 2.1)
             return []
         pre_terms = self.conjunction(fd_action.precondition, f"action {name}")
-        effects = [(tuple(cond), atom, True) for cond, atom in fd_action.add_effects]
-        effects += [(tuple(cond), atom, False) for cond, atom in fd_action.del_effects]
+        # conditions on atoms that no action changes are decided here (they keep their initial value)
+        effects = [(self.settle(cond), atom, True) for cond, atom in fd_action.add_effects]
+        effects += [(self.settle(cond), atom, False) for cond, atom in fd_action.del_effects]
+        effects = [effect for effect in effects if effect[0] is not None]
         plain = [(atom, add) for cond, atom, add in effects if not cond]
         conditions = list(dict.fromkeys(cond for cond, _, _ in effects if cond))
         # one case per consistent choice of active conditions, built condition by condition
