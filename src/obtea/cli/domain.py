@@ -105,6 +105,8 @@ def _schema_json(schema: ActionSchema) -> dict[str, Any]:
             for forall in schema.foralls
         ],
         "cost": schema.cost,
+        "cost_function": None if schema.cost_function is None else str(schema.cost_function),
+        "needs_translator": schema.needs_translator or None,
     }
 
 
@@ -132,7 +134,10 @@ def domain_text(summary: dict[str, Any]) -> str:
         params = ", ".join(f"{p['name']} - {p['type']}" for p in schema["parameters"])
         label = f"  → {schema['label']}" if schema["label"] else ""
         count = summary["actions_by_schema"].get(schema["name"], 0)
-        lines.append(f"  {schema['name']}({params}){label}   cost {_number(schema['cost'])}, {count} ground")
+        cost = schema["cost_function"] or _number(schema["cost"])
+        lines.append(f"  {schema['name']}({params}){label}   cost {cost}, {count} ground")
+        if schema["needs_translator"]:
+            lines.append(f"      grounded by Fast Downward's translator: {schema['needs_translator']}")
         for key in ("pre", "add", "del"):
             if schema[key]:
                 lines.append(f"      {key}: {', '.join(schema[key])}")
