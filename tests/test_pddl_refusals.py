@@ -172,3 +172,45 @@ def test_cli_goals_in_pddl_syntax_and_any_case(capsys, tmp_path):
     assert main(["plan", *files, "--goal", "(and (lit cellar))"]) != 0
     error = capsys.readouterr().err
     assert error.startswith("error: ") and "unknown object 'cellar'" in error and len(error.splitlines()) == 1
+
+
+SWITCHES = """\
+(define (domain switches)
+  (:requirements :strips :typing :conditional-effects)
+  (:types switch)
+  (:predicates (on ?s - switch) (linked ?s - switch) (pressed))
+  (:action press
+    :parameters ()
+    :effect (and (pressed) (forall (?s - switch) (when (linked ?s) (not (on ?s))))))
+  (:action link
+    :parameters (?s - switch)
+    :effect (linked ?s))
+  (:action turn-on
+    :parameters (?s - switch)
+    :effect (on ?s)))
+"""
+
+
+def switches_problem(count: int, goal: str) -> str:
+    names = " ".join(f"s{i}" for i in range(count))
+    return f"(define (problem p) (:domain switches) (:objects {names} - switch) (:init) (:goal {goal}))"
+
+
+@pytest.mark.skipif(not translator_available(), reason="needs up-fast-downward")
+def test_conditional_effects_on_fluents_compile_into_one_action_per_case():
+    domain = parse_pddl(SWITCHES, switches_problem(2, "(and (pressed) (on s0))"), "d.pddl", "p.pddl")
+    task = ground(domain, mutexes=False)
+    presses = sorted(task.condition_text(a.pre) for a in task.actions if a.name == "press")
+    assert presses == [["linked(s0)", "linked(s1)"], ["linked(s0)", "~linked(s1)"], ["~linked(s0)", "linked(s1)"],
+                       ["~linked(s0)", "~linked(s1)"]]
+    linked_both = next(a for a in task.actions if a.name == "press" and task.condition_text(a.pre) == presses[0])
+    assert sorted(task.atoms.name(d) for d in linked_both.delete) == ["on(s0)", "on(s1)"]
+    assert plan(task).cost == 2  # press, then turn s0 on (pressing after would turn it off only if linked)
+
+
+@pytest.mark.skipif(not translator_available(), reason="needs up-fast-downward")
+def test_the_size_guard_refuses_by_action_and_count():
+    domain = parse_pddl(SWITCHES, switches_problem(10, "(pressed)"), "d.pddl", "p.pddl")
+    with pytest.raises(ObteaError, match=r"not supported: action press compiles into 1024 or more STRIPS actions "
+                                         r"\(derived predicates or conditional effects; the limit is 512\)"):
+        ground(domain)
