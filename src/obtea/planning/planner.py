@@ -12,8 +12,11 @@ goal is unreachable.
 
 from __future__ import annotations
 
+import gc
 import logging
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
@@ -119,9 +122,10 @@ def plan(
     budget = (limits or default_limits()).start()
     started = time.perf_counter()
     searches = []
-    for number, condition in enumerate(conditions, 1):
-        budget.where = f" for sub-goal {number} of {len(conditions)}" if len(conditions) > 1 else ""
-        searches.append(search(task, condition, mutex, budget))
+    with _gc_paused():
+        for number, condition in enumerate(conditions, 1):
+            budget.where = f" for sub-goal {number} of {len(conditions)}" if len(conditions) > 1 else ""
+            searches.append(search(task, condition, mutex, budget))
     reachable = [s for s in searches if s.cost is not None]
     _warn_unreachable([text for s, text in zip(searches, dnf_text) if s.cost is None], len(searches))
     if not reachable:
@@ -165,6 +169,20 @@ def plan(
         stats=stats,
         mutex=mutex,
     )
+
+
+@contextmanager
+def _gc_paused() -> Iterator[None]:
+    """The cyclic garbage collector off during a search: the search allocates hundreds of
+    thousands of frozensets that form no cycles, and collections triggered by them only cost
+    time (a tenth of a second on 100,000-action tasks)."""
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
 
 
 def _reference_order(task: Task, terms: DNF, algorithm: str) -> DNF:
