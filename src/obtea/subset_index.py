@@ -9,19 +9,21 @@ descends along items the query contains.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable
 
 
 class _TrieNode:
-    __slots__ = ("terminal", "children")
+    __slots__ = ("value", "children")
 
     def __init__(self) -> None:
-        self.terminal = False
+        self.value: float | None = None  # set when a stored set ends here: its smallest value
         self.children: dict[int, _TrieNode] = {}
 
 
 class SubsetIndex:
-    """A growing family of sets of ints with a fast subset-existence query."""
+    """A growing family of sets of ints, each with a value (A* stores a cost), and a fast
+    query: is some stored set with value at most ``at_most`` a subset of this one?"""
 
     __slots__ = ("_root", "_size")
 
@@ -32,20 +34,24 @@ class SubsetIndex:
     def __len__(self) -> int:
         return self._size
 
-    def add(self, items: Iterable[int]) -> None:
+    def add(self, items: Iterable[int], value: float = 0.0) -> None:
         node = self._root
         for item in sorted(items):
             child = node.children.get(item)
             if child is None:
                 child = node.children[item] = _TrieNode()
             node = child
-        if not node.terminal:
-            node.terminal = True
+        if node.value is None:
+            node.value = value
             self._size += 1
+        elif value < node.value:
+            node.value = value
 
-    def has_subset_of(self, query: Iterable[int]) -> bool:
-        """True when some stored set is a subset of ``query`` (the empty set included)."""
-        if self._root.terminal:
+    def has_subset_of(self, query: Iterable[int], at_most: float = math.inf) -> bool:
+        """True when some stored set with value ``<= at_most`` is a subset of ``query`` (the
+        empty set included)."""
+        root = self._root.value
+        if root is not None and root <= at_most:
             return True
         items = sorted(query)
         position = {item: i for i, item in enumerate(items)}
@@ -58,14 +64,14 @@ class SubsetIndex:
                 for item, child in children.items():
                     i = position.get(item)  # children hold larger items, so i >= start
                     if i is not None:
-                        if child.terminal:
+                        if child.value is not None and child.value <= at_most:
                             return True
                         stack.append((child, i + 1))
             else:
                 for i in range(start, len(items)):
                     child = children.get(items[i])
                     if child is not None:
-                        if child.terminal:
+                        if child.value is not None and child.value <= at_most:
                             return True
                         stack.append((child, i + 1))
         return False

@@ -26,6 +26,7 @@ from ..domain.cafe import CAFE_DOMAINS
 from ..planning import ALGORITHMS, ASSEMBLIES
 from ..strips import Task
 from .measure import measure
+from .random_bench import search_key
 from .report import format_seconds, group, markdown_table, mean_of_means
 
 COST_SETTINGS = ("paper", "human")
@@ -127,10 +128,12 @@ class CafeJob:
     action_list: int
     example: Example
     algorithms: tuple[str, ...] = ALGORITHMS
+    search: str = "dijkstra"  # OBTEA's search order
 
     @property
     def key(self) -> tuple:
-        return ("cafe", *self.setting.key(), self.action_list, self.example.id, *self.algorithms)
+        return ("cafe", *self.setting.key(), self.action_list, self.example.id, *self.algorithms,
+                *search_key(self.search))
 
     def run(self) -> list[dict[str, Any]]:
         task = cafe_task_for(self.setting, self.action_list)
@@ -138,7 +141,7 @@ class CafeJob:
         rows = []
         for algorithm in self.algorithms:
             measured = measure(task, goal, algorithm, with_uncompacted=algorithm == "obtea",
-                               assembly=self.setting.assembly)
+                               assembly=self.setting.assembly, search=self.search)
             rows.append({"costs": self.setting.costs, "list": self.action_list,
                          "difficulty": self.example.difficulty, "goal_id": self.example.id,
                          "goal": self.example.goal, "algorithm": algorithm,
@@ -146,10 +149,10 @@ class CafeJob:
         return rows
 
 
-def cafe_jobs(setting: CafeSetting, examples: Sequence[Example]) -> Iterator[CafeJob]:
+def cafe_jobs(setting: CafeSetting, examples: Sequence[Example], search: str = "dijkstra") -> Iterator[CafeJob]:
     for action_list in range(setting.list_count):
         for example in examples:
-            yield CafeJob(setting, action_list, example)
+            yield CafeJob(setting, action_list, example, search=search)
 
 
 def summarize(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:

@@ -19,6 +19,7 @@ from ..intent.dataset import DIFFICULTIES, Example
 from ..planning import PlanResult, plan
 from .cafe_bench import CafeSetting, cafe_task_for, goal_formula
 from .measure import STEP_LIMIT, stopped_by
+from .random_bench import search_key
 from .report import group, markdown_table, mean_of_means
 
 DEFAULT_MAX_DEPTH = 19
@@ -37,16 +38,18 @@ class CompactionJob:
     action_list: int
     example: Example
     max_depth: int = DEFAULT_MAX_DEPTH
+    search: str = "dijkstra"  # OBTEA's search order
 
     @property
     def key(self) -> tuple:
-        return ("compaction", *self.setting.key(), self.action_list, self.example.id, self.max_depth)
+        return ("compaction", *self.setting.key(), self.action_list, self.example.id, self.max_depth,
+                *search_key(self.search))
 
     def run(self) -> list[dict[str, Any]]:
         task = cafe_task_for(self.setting, self.action_list)
         try:
             result = plan(task, goal_formula(self.example), algorithm="obtea", compaction_depth=0,
-                          assembly=self.setting.assembly)
+                          assembly=self.setting.assembly, search=self.search)
         except (UnreachableGoalError, LimitExceededError, MemoryError) as err:
             return [{"costs": self.setting.costs, "list": self.action_list, "difficulty": self.example.difficulty,
                      "goal_id": self.example.id, "depth": None, "reached": False, **stopped_by(err)}]
@@ -67,10 +70,10 @@ class CompactionJob:
 
 
 def compaction_jobs(setting: CafeSetting, examples: Sequence[Example],
-                    max_depth: int = DEFAULT_MAX_DEPTH) -> Iterator[CompactionJob]:
+                    max_depth: int = DEFAULT_MAX_DEPTH, search: str = "dijkstra") -> Iterator[CompactionJob]:
     for action_list in range(setting.list_count):
         for example in examples:
-            yield CompactionJob(setting, action_list, example, max_depth)
+            yield CompactionJob(setting, action_list, example, max_depth, search)
 
 
 def summarize(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:

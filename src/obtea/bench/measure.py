@@ -40,6 +40,7 @@ def measure(
     compaction_depth: int | None = None,
     with_uncompacted: bool = False,
     assembly: str = "cost",
+    search: str = "dijkstra",
 ) -> dict[str, Any]:
     """The figures of planning ``goal`` with ``algorithm`` and running the tree from ``task.init``.
 
@@ -58,7 +59,7 @@ def measure(
     else:
         try:
             result = plan(task, goal, algorithm=algorithm, compaction_depth=compaction_depth,
-                          step_limit=STEP_LIMIT, assembly=assembly)
+                          step_limit=STEP_LIMIT, assembly=assembly, search=search)
         except (UnreachableGoalError, LimitExceededError, MemoryError) as err:
             log.warning("%s: %s", task.name, err or "out of memory")
             return {"reached": False, "cost": None, "condition_ticks": None, "literal_checks": None,

@@ -35,12 +35,14 @@ class RandomJob:
     case: int | str  # a paper case number, or a label for other parameters
     compaction_depth: int = RANDOM_COMPACTION_DEPTH
     algorithms: tuple[str, ...] = ALGORITHMS
+    search: str = "dijkstra"  # OBTEA's search order
 
     @property
     def key(self) -> tuple:
         c = self.problem.case
         return ("random", c.objects, c.cond_predicates, c.extra_action_predicates, c.max_copies,
-                self.problem.seed, self.problem.index, self.compaction_depth, *self.algorithms)
+                self.problem.seed, self.problem.index, self.compaction_depth, *self.algorithms,
+                *search_key(self.search))
 
     def run(self) -> list[dict[str, Any]]:
         task = self.problem.to_task()
@@ -49,21 +51,27 @@ class RandomJob:
         rows = []
         for algorithm in self.algorithms:
             measured = measure(task, goal, algorithm, compaction_depth=self.compaction_depth,
-                               with_uncompacted=algorithm == "obtea")
+                               with_uncompacted=algorithm == "obtea", search=self.search)
             rows.append({"case": self.case, "seed": self.problem.seed,
                          "problem": self.problem.index, "algorithm": algorithm,
                          **figures, **measured})
         return rows
 
 
+def search_key(search: str) -> tuple[str, ...]:
+    """What a job's key adds for OBTEA's search order (nothing for the default, so results
+    files written before the option existed still resume)."""
+    return () if search == "dijkstra" else (search,)
+
+
 def random_jobs(case: int | str, runs: int, seed: int = 1, parameters: RandomCase | None = None,
-                algorithms: tuple[str, ...] = ALGORITHMS) -> Iterator[RandomJob]:
+                algorithms: tuple[str, ...] = ALGORITHMS, search: str = "dijkstra") -> Iterator[RandomJob]:
     """Jobs for the first ``runs`` problems of a paper case (or of ``parameters``, labelled
     ``case``), generated lazily and in sequence."""
     if parameters is None:
         parameters = CASES[case]
     for problem in generate(parameters, runs, seed):
-        yield RandomJob(problem, case, algorithms=algorithms)
+        yield RandomJob(problem, case, algorithms=algorithms, search=search)
 
 
 def summarize(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:

@@ -36,10 +36,12 @@ def case_for(series: str, actions: int) -> RandomCase:
     raise ObteaError(f"unknown scaling series {series!r}; expected {' or '.join(SERIES)}")
 
 
-def scaling_jobs(series: str, sizes: Sequence[int], runs: int, seed: int = 1) -> Iterator[RandomJob]:
+def scaling_jobs(series: str, sizes: Sequence[int], runs: int, seed: int = 1,
+                 search: str = "dijkstra") -> Iterator[RandomJob]:
     """``runs`` problems per size, each size its own random sequence from ``seed``."""
     for size in sizes:
-        yield from random_jobs(f"{series}-{size}", runs, seed, parameters=case_for(series, size))
+        yield from random_jobs(f"{series}-{size}", runs, seed, parameters=case_for(series, size),
+                               search=search)
 
 
 def summarize(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:

@@ -21,7 +21,7 @@ from ..bench.pddl_pairs import find_pairs
 from ..bench.random_problems import CASES
 from ..bench.runner import EXECUTORS, ResultsLog, default_jobs, run_jobs
 from ..domain.cafe import CAFE_DOMAINS
-from ..planning import ASSEMBLIES
+from ..planning import ASSEMBLIES, SEARCHES
 from ..errors import ObteaError
 from ..intent.dataset import DIFFICULTIES
 from ..planning.limits import limits_as_default
@@ -69,6 +69,9 @@ def _add_run_options(parser: argparse.ArgumentParser, *, plot: bool, time_limit:
                         help="JSON-lines file of per-problem rows, written as they finish; "
                              "a rerun skips the problems already in it")
     parser.add_argument("--json", action="store_true", help='print one JSON object {"rows": [...]}')
+    parser.add_argument("--search", choices=SEARCHES, default="dijkstra",
+                        help="OBTEA's search order: dijkstra (by cost, default) or astar (cost + "
+                             "h_max from the initial state; same costs, fewer conditions)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     add_limit_arguments(parser, time_limit=time_limit)
     parser.add_argument("--executor", choices=EXECUTORS, default="local",
@@ -137,7 +140,7 @@ def _cafe_examples(args: argparse.Namespace):
 def _handle_cafe(args: argparse.Namespace) -> int:
     setting = _cafe_setting(args)
     examples = _cafe_examples(args)
-    rows = _run(args, cafe_bench.cafe_jobs(setting, examples), len(examples) * setting.list_count, "café")
+    rows = _run(args, cafe_bench.cafe_jobs(setting, examples, args.search), len(examples) * setting.list_count, "café")
     summary = cafe_bench.summarize(rows)
     _emit(args, summary, cafe_bench.table, f"café, {setting.describe()}")
     return 0
@@ -171,7 +174,7 @@ def _handle_random(args: argparse.Namespace) -> int:
 
     def jobs():
         for case in cases:
-            yield from random_bench.random_jobs(case, args.runs, args.seed)
+            yield from random_bench.random_jobs(case, args.runs, args.seed, search=args.search)
 
     rows = _run(args, jobs(), args.runs * len(cases), "random")
     summary = random_bench.summarize(rows)
@@ -203,7 +206,7 @@ def _handle_compaction(args: argparse.Namespace) -> int:
     _check_plot(args)
     setting = _cafe_setting(args)
     examples = _cafe_examples(args)
-    jobs = compaction_bench.compaction_jobs(setting, examples, args.max_depth)
+    jobs = compaction_bench.compaction_jobs(setting, examples, args.max_depth, args.search)
     rows = _run(args, jobs, len(examples) * setting.list_count, "compaction")
     summary = compaction_bench.summarize(rows)
     title = f"café, {setting.describe()}"
@@ -242,7 +245,7 @@ def _handle_scaling(args: argparse.Namespace) -> int:
     sizes = list(dict.fromkeys(args.sizes))
     for size in sizes:
         scaling_bench.case_for(args.series, size)  # reject bad sizes before any work
-    jobs = scaling_bench.scaling_jobs(args.series, sizes, args.runs, args.seed)
+    jobs = scaling_bench.scaling_jobs(args.series, sizes, args.runs, args.seed, args.search)
     rows = _run(args, jobs, args.runs * len(sizes), "scaling")
     summary = scaling_bench.summarize(rows)
     title = f"scaling ({args.series}), {args.runs} problems per size"

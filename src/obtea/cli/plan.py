@@ -10,7 +10,7 @@ from ..bt import to_text
 from ..bt.export import write_tree
 from ..domain.pddl.plan_file import write_ipc_plan
 from ..errors import LimitExceededError, ObteaError, UnreachableGoalError
-from ..planning import ALGORITHMS, ASSEMBLIES, PlanResult, plan
+from ..planning import ALGORITHMS, ASSEMBLIES, SEARCHES, PlanResult, plan
 from .common import add_command, add_limit_arguments, add_problem_arguments, apply_limits, load_task, print_json
 
 
@@ -51,6 +51,10 @@ def add_planner_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--no-mutex", action="store_true",
                         help="do not prune conditions with the task's mutex groups")
     add_limit_arguments(parser)
+    parser.add_argument("--search", choices=SEARCHES, default="dijkstra",
+                        help="OBTEA's search order: dijkstra (by cost, default) or astar (cost + "
+                             "h_max from the initial state: same plan cost, fewer conditions "
+                             "expanded, a tree covering fewer other states)")
     parser.add_argument("--assembly", choices=ASSEMBLIES, default="cost",
                         help="cost: sub-trees of a multi-term goal by ascending cost (default); "
                              "reference: in the paper's code's order (first reachable term runs)")
@@ -67,6 +71,7 @@ def run_planner(task, args: argparse.Namespace) -> PlanResult:
         use_mutexes=not args.no_mutex,
         limits=apply_limits(args),
         assembly=args.assembly,
+        search=args.search,
     )
 
 

@@ -14,6 +14,11 @@ A Dijkstra search backward from the sub-goal over *conditions* (sets of signed l
 The fallback ``[goal, Seq(c1,a1), Seq(c2,a2), ...]`` lists conditions in ascending ``D``: from
 any state satisfying an expanded condition, the first condition that holds fires an action
 that leads to a state satisfying a condition of lower cost, so execution is optimal.
+
+A* (given a ``heuristic``) orders the frontier by ``D + h`` with ``h`` = h_max from the initial state
+(:mod:`.heuristic`, consistent for regression), so it expands only conditions that can lie
+on a plan from the initial state no dearer than the optimum. Its tree covers fewer states;
+from the initial state it is just as optimal.
 """
 
 from __future__ import annotations
@@ -26,17 +31,27 @@ from ..bt import ActionNode, Condition as ConditionNode, Fallback, Node, Sequenc
 from ..errors import LimitExceededError
 from ..strips import Action, Condition, Task, condition_holds
 from .limits import Budget
+from .heuristic import HMax
 from .mutex import MutexIndex
 from .search import SubgoalSearch, regressions
 from .subset_index import SubsetIndex
 
 
 def plan_subgoal(
-    task: Task, goal: Condition, mutex: MutexIndex | None = None, budget: Budget | None = None
+    task: Task,
+    goal: Condition,
+    mutex: MutexIndex | None = None,
+    budget: Budget | None = None,
+    heuristic: HMax | None = None,
 ) -> SubgoalSearch:
     """Run OBTEA for one sub-goal from ``task.init``; all search state is local to the call.
 
-    ``budget`` (see :mod:`.limits`) is checked once per popped condition.
+    ``budget`` (see :mod:`.limits`) is checked once per popped condition. With ``heuristic``
+    (h_max from the initial state) the search is A*: conditions it rates unreachable are
+    dropped and the frontier is ordered by ``g + h`` instead of ``g``; fewer conditions are
+    expanded, and the pairs are sorted by ``g`` afterwards, so the fallback still lists them
+    in ascending cost. A condition is dropped as dominated only by an expanded subset whose
+    cost is no higher (under Dijkstra every expanded condition qualifies).
     """
     init = task.init
     if condition_holds(goal, init):
@@ -44,39 +59,49 @@ def plan_subgoal(
     best: dict[Condition, float] = {goal: 0.0}
     via: dict[Condition, Action] = {}
     counter = itertools.count()
-    frontier: list[tuple[float, int, Condition]] = [(0.0, next(counter), goal)]
+    start_h = heuristic(goal) if heuristic is not None else 0.0
+    # (priority, tie-break: the dearer g first under A*, insertion order, g, condition)
+    frontier: list[tuple[float, float, int, float, Condition]] = [(start_h, 0.0, next(counter), 0.0, goal)]
     expanded: set[Condition] = set()
     index = SubsetIndex()
-    pairs: list[tuple[Condition, Action]] = []
+    pairs: list[tuple[float, Condition, Action]] = []
     explored = 0
     while frontier:
-        cost, _, condition = heapq.heappop(frontier)
+        _, _, _, cost, condition = heapq.heappop(frontier)
         if budget is not None:
             budget.check(len(best))
         if condition in expanded or cost > best[condition]:
             continue  # a stale heap entry
-        if condition is not goal and index.has_subset_of(condition):
+        if condition is not goal and index.has_subset_of(condition, cost):
             continue  # dominated by a condition expanded after this one was queued
         expanded.add(condition)
-        index.add(condition)
+        index.add(condition, cost)
         if condition is not goal:
-            pairs.append((condition, via[condition]))
+            pairs.append((cost, condition, via[condition]))
         if condition_holds(condition, init):
-            return SubgoalSearch(goal, cost, _subgoal_tree(goal, pairs), len(expanded), explored, pairs)
+            pairs.sort(key=lambda pair: pair[0])  # stable: Dijkstra's order is kept
+            ordered = [(c, a) for _, c, a in pairs]
+            return SubgoalSearch(goal, cost, _subgoal_tree(goal, ordered), len(expanded), explored, ordered)
         for action, regressed in regressions(task, condition, mutex):
             explored += 1
-            if index.has_subset_of(regressed):
-                continue
             new_cost = cost + action.cost
             if new_cost == math.inf:
                 raise LimitExceededError(
                     f"the cost of a plan overflows ({cost:g} + {action.cost:g} for {action.name}): "
                     "the action costs are too large to add up; scale them down"
                 )
-            if new_cost < best.get(regressed, math.inf):
-                best[regressed] = new_cost
-                via[regressed] = action
-                heapq.heappush(frontier, (new_cost, next(counter), regressed))
+            if new_cost >= best.get(regressed, math.inf) or index.has_subset_of(regressed, new_cost):
+                continue
+            if heuristic is None:
+                entry = (new_cost, 0.0, next(counter), new_cost, regressed)
+            else:
+                h = heuristic(regressed)
+                if h == math.inf:
+                    continue  # needs a literal no relaxed path from the initial state reaches
+                entry = (new_cost + h, -new_cost, next(counter), new_cost, regressed)
+            best[regressed] = new_cost
+            via[regressed] = action
+            heapq.heappush(frontier, entry)
     return SubgoalSearch(goal, None, None, len(expanded), explored)
 
 

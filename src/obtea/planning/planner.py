@@ -17,6 +17,7 @@ import logging
 import time
 from collections.abc import Iterator
 from contextlib import contextmanager
+from functools import partial
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
@@ -27,6 +28,7 @@ from ..logic.sympy_order import sympy_term_order
 from ..strips import Task, condition_holds
 from . import bt_expansion, obtea
 from .compaction import compact
+from .heuristic import hmax_of
 from .limits import SearchLimits, default_limits
 from .mutex import MutexIndex
 from .search import SubgoalSearch
@@ -37,6 +39,8 @@ Algorithm = Literal["obtea", "bt-expansion"]
 ALGORITHMS: tuple[str, ...] = ("obtea", "bt-expansion")
 #: How sub-trees are ordered under the root: by cost, or as the paper's code does.
 ASSEMBLIES: tuple[str, ...] = ("cost", "reference")
+#: OBTEA's search order: by cost (the paper's), or A* by cost + h_max.
+SEARCHES: tuple[str, ...] = ("dijkstra", "astar")
 #: The default compaction depth: unbounded. The ablation (docs/BENCHMARKS.md, ``bench
 #: compaction``) found deeper never worse, so the paper's 3 for one-term goals is not kept.
 DEFAULT_COMPACTION_DEPTH = 500
@@ -87,6 +91,7 @@ def plan(
     step_limit: int | None = None,
     limits: SearchLimits | None = None,
     assembly: str = "cost",
+    search: str = "dijkstra",
 ) -> PlanResult:
     """Plan ``goal`` (default: the task's goal) from ``task.init``.
 
@@ -98,12 +103,16 @@ def plan(
     The tree is executed once from the initial state to check it; that run is allowed
     ``step_limit`` ticks, by default one per action node of the tree and sub-goal (a correct
     tree never needs more: each action leads to a condition planned before it). ``assembly``
-    is one of :data:`ASSEMBLIES` (module docstring).
+    is one of :data:`ASSEMBLIES` (module docstring), ``search`` one of :data:`SEARCHES` (A*
+    also drops conditions that h_max rates unreachable from the initial state; the h_max table
+    is computed within the timing on a task's first A* call and kept with the task).
     """
     if algorithm not in ALGORITHMS:
         raise ValueError(f"unknown algorithm {algorithm!r}; expected one of {', '.join(ALGORITHMS)}")
     if assembly not in ASSEMBLIES:
         raise ValueError(f"unknown assembly {assembly!r}; expected one of {', '.join(ASSEMBLIES)}")
+    if search not in SEARCHES:
+        raise ValueError(f"unknown search {search!r}; expected one of {', '.join(SEARCHES)}")
     formula = task.goal if goal is None else goal
     if formula is None:
         raise ObteaError(f"{task.name}: there is no goal to plan for; give one (--goal FORMULA)")
@@ -116,16 +125,21 @@ def plan(
     conditions = task.conditions(terms)
     depth = DEFAULT_COMPACTION_DEPTH if compaction_depth is None else compaction_depth
     mutex = MutexIndex(task.mutex_groups) if use_mutexes and task.mutex_groups else None
-    search = obtea.plan_subgoal if algorithm == "obtea" else bt_expansion.plan_subgoal
 
     task.achievers()  # the action index is part of the task, built once, outside the timing
     budget = (limits or default_limits()).start()
     started = time.perf_counter()
     searches = []
     with _gc_paused():
+        if algorithm == "obtea" and search == "astar":
+            subgoal = partial(obtea.plan_subgoal, heuristic=hmax_of(task))
+        elif algorithm == "obtea":
+            subgoal = obtea.plan_subgoal
+        else:
+            subgoal = bt_expansion.plan_subgoal
         for number, condition in enumerate(conditions, 1):
             budget.where = f" for sub-goal {number} of {len(conditions)}" if len(conditions) > 1 else ""
-            searches.append(search(task, condition, mutex, budget))
+            searches.append(subgoal(task, condition, mutex, budget))
     reachable = [s for s in searches if s.cost is not None]
     _warn_unreachable([text for s, text in zip(searches, dnf_text) if s.cost is None], len(searches))
     if not reachable:
@@ -154,6 +168,7 @@ def plan(
         "expanded": sum(s.expanded for s in searches),
         "explored": sum(s.explored for s in searches),
         "assembly": assembly,
+        "search": search,
     }
     return PlanResult(
         task=task,

@@ -168,6 +168,8 @@ class Task:
     mutex_groups: tuple[frozenset[int], ...] = ()
     name: str = "task"
     negations: dict[str, str] = field(default_factory=dict)
+    #: Data other layers derive from the task once and keep with it (the planner's h_max).
+    derived: dict[str, object] = field(default_factory=dict, repr=False, compare=False)
     _achievers: dict[int, list[int]] | None = field(default=None, repr=False, compare=False)
 
     def with_actions(self, actions: list[Action], name: str | None = None) -> "Task":
