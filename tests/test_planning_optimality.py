@@ -38,6 +38,21 @@ def test_executed_cost_equals_brute_force_optimum(seed: int) -> None:
     assert run.metrics.actions == result.plan
 
 
+@MANY
+@given(SEEDS)
+def test_astar_executes_the_brute_force_optimum(seed: int) -> None:
+    task = random_task(seed)
+    optimum = brute_force_cost(task, task.goal)
+    if optimum is None:
+        with pytest.raises(UnreachableGoalError):
+            plan(task, search="astar")
+        return
+    result = plan(task, search="astar")
+    assert result.cost == pytest.approx(optimum)
+    run = execute(result.tree, task.init)
+    assert run.reached and run.metrics.cost == pytest.approx(optimum)
+
+
 @SOME
 @given(SEEDS)
 def test_every_subtree_is_optimal_from_every_state_it_covers(seed: int) -> None:
