@@ -65,8 +65,9 @@ def ground(
     a PDDL domain (dataset names are split by the domain's predicates); it is validated
     against the domain (unknown names raise :class:`~obtea.errors.UnknownNameError` with
     suggestions). With ``mutexes`` the task's mutex groups are inferred
-    (:mod:`obtea.domain.mutex`, unless the domain says not to) and the declared ones
-    added.
+    (:mod:`obtea.domain.mutex` and Fast Downward's invariant synthesis,
+    :mod:`obtea.domain.pddl.fd_invariants`, unless the domain says not to) and the declared
+    ones added.
 
     ``grounder``: ``obtea`` (this module), ``translator`` (Fast Downward's, for PDDL
     domains: ADL, derived predicates, reachability pruning; :mod:`obtea.domain.pddl.fd_grounding`)
@@ -98,8 +99,9 @@ def ground_with_report(
         task, report = _own_ground(domain, init_atoms, formula)
     if mutexes:
         from .mutex import declared_mutex_groups, infer_mutex_groups
+        from .pddl.fd_invariants import fd_mutex_groups
 
-        inferred = infer_mutex_groups(task) if domain.infer_mutexes else []
+        inferred = _merged(infer_mutex_groups(task), fd_mutex_groups(task)) if domain.infer_mutexes else []
         declared = declared_mutex_groups(domain, task, inferred)
         task.mutex_groups = tuple(dict.fromkeys(declared + inferred))
     report.seconds = time.perf_counter() - started
@@ -171,6 +173,12 @@ def _translator_report(domain: Domain, task: Task) -> GroundingReport:
         literals_by_predicate=by_predicate,
         grounder="translator",
     )
+
+
+def _merged(*families: list[frozenset[int]]) -> list[frozenset[int]]:
+    """The groups of several analyses, without repeats or groups inside a larger one."""
+    groups = list(dict.fromkeys(g for family in families for g in family))
+    return [g for g in groups if not any(g < other for other in groups)]
 
 
 def resolve_goal(domain: Domain, goal: str | Formula | None) -> Formula | None:

@@ -54,9 +54,11 @@ class _Namer:
 @dataclass
 class PddlNames:
     """The PDDL names given to a task's actions (``action`` maps PDDL name → task name, the
-    PDDL name in lower case as planners print it)."""
+    PDDL name in lower case as planners print it) and atoms (``atoms`` maps the lower-case
+    predicate and arguments, as the translator prints them, to the task's atom id)."""
 
     actions: dict[str, str] = field(default_factory=dict)
+    atoms: dict[tuple[str, ...], int] = field(default_factory=dict)
 
     def task_action(self, pddl_name: str) -> str:
         try:
@@ -101,6 +103,7 @@ def task_to_pddl(
 
     goal_text = _formula_text(formula, atom_text)
     names = PddlNames()
+    names.atoms = {tuple(text[1:-1].lower().split()): atom for atom, text in enumerate(atom_texts)}
     action_blocks = []
     for action in task.actions:
         cost = action.cost * cost_scale

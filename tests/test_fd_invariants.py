@@ -1,0 +1,68 @@
+"""Mutex groups from Fast Downward's invariant synthesis, merged with obtea's own analysis."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from obtea.bt import ActionNode, Condition, Sequence
+from obtea.domain import describe_group, ground, load_domain
+from obtea.domain.pddl.fd_invariants import fd_invariants_available, fd_mutex_groups
+from obtea.planning import plan
+
+EXAMPLES = Path(__file__).resolve().parent.parent / "examples" / "pddl"
+needs_fd = pytest.mark.skipif(not fd_invariants_available(), reason="up-fast-downward is not installed")
+
+
+def _pddl(domain, problem):
+    return ground(load_domain(EXAMPLES / domain / "domain.pddl", EXAMPLES / domain / f"{problem}.pddl"))
+
+
+@needs_fd
+@pytest.mark.parametrize(("domain", "problem", "expected"), [
+    ("blocksworld", "p02", "handempty | holding(*)"),
+    ("gripper", "p01", "free(left) | carry(*,left)"),
+])
+def test_the_translator_proves_the_hand_groups(domain, problem, expected):
+    task = _pddl(domain, problem)
+    assert expected in [describe_group(task, g) for g in fd_mutex_groups(task)]
+    assert expected in [describe_group(task, g) for g in task.mutex_groups]  # merged by ground()
+
+
+def test_the_cafe_knows_what_the_robot_holds_and_where_it_is():
+    task = ground(load_domain("cafe"))
+    described = [describe_group(task, g) for g in task.mutex_groups]
+    assert "RobotNear(*)" in described and "Holding(*)" in described
+
+
+def _branches(node, above=frozenset()):
+    """(literals checked on the way to an action, the action) for every action of the tree."""
+    if isinstance(node, ActionNode):
+        yield above, node.action
+        return
+    if isinstance(node, Sequence):
+        checked = set(above)
+        for child in node.children:
+            if isinstance(child, Condition):
+                checked |= set(child.literals)
+            else:
+                yield from _branches(child, frozenset(checked))
+        return
+    for child in getattr(node, "children", ()):
+        yield from _branches(child, above)
+
+
+@pytest.mark.parametrize(("source", "goal"), [
+    (("blocksworld", "p02"), None), (("gripper", "p02"), None),
+    ("cafe", "On_Coffee_Table1 & Holding_Nothing | Holding_VacuumCup & RobotNear_Table2"),
+])
+def test_no_tree_branch_needs_two_atoms_of_a_group(source, goal):
+    task = _pddl(*source) if isinstance(source, tuple) else ground(load_domain(source), goal=goal)
+    for search in ("dijkstra", "astar"):
+        tree = plan(task, search=search).tree
+        branches = list(_branches(tree))
+        assert branches
+        for literals, action in branches:
+            true = {lit >> 1 for lit in literals if not lit & 1}
+            assert all(len(group & true) <= 1 for group in task.mutex_groups), action.name
