@@ -26,8 +26,13 @@ def _pddl(domain, problem):
 ])
 def test_the_translator_proves_the_hand_groups(domain, problem, expected):
     task = _pddl(domain, problem)
-    assert expected in [describe_group(task, g) for g in fd_mutex_groups(task)]
-    assert expected in [describe_group(task, g) for g in task.mutex_groups]  # merged by ground()
+    assert _parts(expected) in [_parts(describe_group(task, g)) for g in fd_mutex_groups(task)]
+    assert _parts(expected) in [_parts(describe_group(task, g)) for g in task.mutex_groups]  # merged by ground()
+
+
+def _parts(description: str) -> frozenset[str]:
+    """A group's description without its order (which follows the atom numbering)."""
+    return frozenset(description.split(" | "))
 
 
 def test_the_cafe_knows_what_the_robot_holds_and_where_it_is():
