@@ -26,6 +26,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from ..bt import Condition, Metrics, Node, Status, tick, walk
+from ..check.sampling import random_walk
 from ..errors import LimitExceededError, UnreachableGoalError
 from ..strips import State, Task
 
@@ -128,13 +129,7 @@ def measure_robustness(
 
 def random_reachable_state(task: Task, rng: random.Random, length: int = RANDOM_WALK) -> State:
     """The end of a random walk of 0 to ``length`` applicable actions from the initial state."""
-    state = task.init
-    for _ in range(rng.randint(0, length)):
-        applicable = [action for action in task.actions if action.applicable(state)]
-        if not applicable:
-            break
-        state = rng.choice(applicable).apply(state)
-    return state
+    return random_walk(task, rng, rng.randint(0, length))
 
 
 def _run(task: Task, tree: Node, state: State, rng: random.Random, p: float, flippable: list[int],

@@ -20,13 +20,20 @@ def reachable_states(task: Task, count: int, seed: int = 0, max_walk: int = 12) 
     for _ in range(20 * count):
         if len(states) >= count:
             break
-        state = task.init
-        for _step in range(rng.randint(1, max_walk)):
-            applicable = [a for a in task.actions if a.applicable(state)]
-            if not applicable:
-                break
-            state = rng.choice(applicable).apply(state)
+        state = random_walk(task, rng, rng.randint(1, max_walk))
         if state not in seen:
             seen.add(state)
             states.append(state)
     return states
+
+
+def random_walk(task: Task, rng: random.Random, steps: int) -> State:
+    """The state after up to ``steps`` actions from ``task.init``, each chosen uniformly among
+    the applicable ones (the walk ends early where none applies)."""
+    state = task.init
+    for _ in range(steps):
+        applicable = [action for action in task.actions if action.applicable(state)]
+        if not applicable:
+            break
+        state = rng.choice(applicable).apply(state)
+    return state
