@@ -205,8 +205,7 @@ def to_btcpp_xml(
             parent = ET.SubElement(parent, "ReactiveFallback" if writer.reactive else "Fallback",
                                    {"name": "alternatives"})
         for number, (term, node) in enumerate(alternatives, 1):
-            name = " & ".join(task.condition_text(term.literals)) or "true"
-            writer.write(node, writer.subtree(parent, f"{ALTERNATIVE_TREE}{number}", name))
+            writer.write(node, writer.subtree(parent, f"{ALTERNATIVE_TREE}{number}", _conjunction(task, term.literals)))
     model = ET.SubElement(root, "TreeNodesModel")
     for node_type in types.all():
         declared = ET.SubElement(model, node_type.kind, {"ID": node_type.id})
@@ -216,6 +215,11 @@ def to_btcpp_xml(
         ET.SubElement(model, "SubTree", {"ID": node_id})
     ET.indent(root)
     return ET.tostring(root, encoding="unicode", xml_declaration=True) + "\n"
+
+
+def _conjunction(task: Task, literals: tuple[int, ...]) -> str:
+    """A sub-tree's name: its condition's literals joined by `` & `` (``true`` when there are none)."""
+    return " & ".join(task.condition_text(literals)) or "true"
 
 
 def guarded_tree(tree: Node, task: Task) -> Node:
@@ -287,8 +291,7 @@ class _Writer:
             return
         outer = self.current
         number = self.branches[outer] = self.branches.get(outer, 0) + 1
-        name = " & ".join(self.task.condition_text(node.children[0].literals)) or "true"
-        self.write(node, self.subtree(parent, f"{outer}_{number}", name))
+        self.write(node, self.subtree(parent, f"{outer}_{number}", _conjunction(self.task, node.children[0].literals)))
         self.current = outer
 
     def write(self, node: Node, parent: ET.Element) -> None:
