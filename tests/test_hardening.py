@@ -358,6 +358,15 @@ def test_a_string_instead_of_a_literal_list_is_named(capsys, tmp_path) -> None:
     assert code == 1 and "'literals' must be a list of strings" in error_line(err)
 
 
+@pytest.mark.parametrize("command", ["run", "view"])
+def test_a_bad_tree_file_is_named_in_the_error(capsys, tmp_path, command: str) -> None:
+    path = tmp_path / "tree.json"
+    path.write_text(json.dumps({"type": "weird"}))
+    code, _, err = run_cli(capsys, command, "--problem", COFFEE, "--tree", str(path), *(
+        ["--out", str(tmp_path / "page.html")] if command == "view" else []))
+    assert code == 1 and err == f"error: {path}: behavior tree JSON at $: unknown node type 'weird'\n"
+
+
 def _chain_problem(tmp_path: Path, length: int) -> str:
     actions = [{"name": f"Step{i}", "pre": [f"At{i}"], "add": [f"At{i + 1}"], "del": [f"At{i}"], "cost": 1}
                for i in range(length)]

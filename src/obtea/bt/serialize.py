@@ -29,17 +29,19 @@ def to_json(node: Node, task: Task) -> dict[str, Any]:
     return {"type": kind, "children": [to_json(child, task) for child in node.children]}
 
 
-def from_json(data: Any, task: Task) -> Node:
+def from_json(data: Any, task: Task, source: str | None = None) -> Node:
     """Rebuild a tree from its JSON object; names must exist in ``task``.
 
     Every field is checked (a node is an object with a known ``type``, ``literals`` a list
     of strings, ``children`` a list), and trees deeper than :data:`MAX_TREE_DEPTH` are
-    refused: ticking and printing walk the tree recursively.
+    refused: ticking and printing walk the tree recursively. Errors start with ``source``
+    (the file the JSON came from) when it is given.
     """
     actions = {action.name: action for action in task.actions}
+    prefix = f"{source}: " if source else ""
 
     def fail(path: str, message: str) -> ObteaError:
-        return ObteaError(f"behavior tree JSON at {abbreviate(path)}: {message}")
+        return ObteaError(f"{prefix}behavior tree JSON at {abbreviate(path)}: {message}")
 
     def build(item: Any, path: str, depth: int) -> Node:
         if depth > MAX_TREE_DEPTH:

@@ -88,7 +88,7 @@ def handle(args: argparse.Namespace) -> int:
 
 def tree_to_run(args: argparse.Namespace, task: Task) -> Node:
     """The saved tree of ``--tree``, else the planned one."""
-    return from_json(_read_json(args.tree), task) if args.tree else run_planner(task, args).tree
+    return from_json(_read_json(args.tree), task, args.tree) if args.tree else run_planner(task, args).tree
 
 
 def _start_state(text: str | None, task: Task) -> State | str | None:

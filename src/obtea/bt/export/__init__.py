@@ -164,7 +164,7 @@ def read_tree(path: str | Path, task: Task) -> Node:
     text = read_text_file(path, "the tree")
     if suffix == ".txt":
         return read_text(text, task, source=str(path))
-    return from_json(parse_json(text, str(path)), task)
+    return from_json(parse_json(text, str(path)), task, str(path))
 
 __all__ = [
     "FORMATS", "ExportOptions", "Format", "TreeTextError", "export_tree", "format_for_path",
