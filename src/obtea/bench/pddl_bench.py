@@ -5,15 +5,13 @@ process under a CPU-time and a memory limit (:func:`~obtea.processes.run_limited
 the limit; its plan is then replayed on the PDDL files (:mod:`obtea.domain.pddl.replay`), so a
 plan counts as solved only when it is valid; ``cost`` is the cost obtea reports, ``plan_cost``
 the plan's cost under the IPC semantics, and both must equal Fast Downward's optimum for
-``same_cost``. Fast
-Downward's job (``--check fd``) runs its optimal configuration on the same files under the same
-limits. Rows of the two solvers are merged per problem for the table.
+``same_cost``. Fast Downward's job (``--check fd``) runs its optimal configuration on the same
+files under the same limits. Rows of the two solvers are merged per problem for the table.
 """
 
 from __future__ import annotations
 
 import json
-import logging
 import os
 import sys
 from collections.abc import Iterable, Iterator, Sequence
@@ -25,10 +23,7 @@ from ..processes import run_limited
 from .pddl_pairs import PddlPair
 from .report import format_seconds, group, markdown_table
 
-log = logging.getLogger(__name__)
-
 Row = dict[str, Any]
-SOLVERS = ("obtea", "fd")
 DEFAULT_TIME_LIMIT = 60.0
 # The limit is on CPU time; the wall-clock deadline only catches a worker that hangs, and is
 # generous because a shared machine gives a worker a fraction of a core.
