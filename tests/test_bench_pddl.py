@@ -115,7 +115,8 @@ def test_check_fd_compares_with_the_optimum_and_resumes(capsys, tmp_path) -> Non
     assert "| prob01.pddl | yes    | yes    |   11 |" in out and "FD time" in out
     assert "- same cost: 2\n- different cost: 0\n" in out
     code, out, _ = run(capsys, *argv, "--by-domain")
-    assert code == 0 and "| gripper |         2 |            2 |         2 |         2 |              0 |" in out
+    assert code == 0
+    assert "| gripper |         2 |         2 |            2 |      2 |         2 |         2 |              0 |" in out
     # a rerun takes every row from the results file: change one and see it come back
     lines = [json.loads(line) for line in results.read_text().splitlines()]
     assert len(lines) == 4

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import sys
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
@@ -217,18 +218,23 @@ def domain_table(rows: Sequence[Row], root: str | None = None) -> str:
         return parent.absolute().name if shown == "." else shown
 
     groups = group(rows, folder)
-    headers = ["domain", "instances", "obtea solved", "FD solved", "same cost", "different cost",
-               "refused", "timeouts", "first reason obtea did not solve"]
+    headers = ["domain", "instances", "obtea run", "obtea solved", "FD run", "FD solved", "same cost",
+               "different cost", "refused", "timeouts", "first reason obtea did not solve"]
     body = []
     for name, members in groups.items():
         counts = totals(members)
         reasons = [r.get("error") for r in members if "parsed" in r and not r.get("solved") and r.get("error")]
-        reason = _strip_root(reasons[0] if reasons else "", root)
-        body.append([name, counts["instances"], counts.get("obtea_solved", "–"), counts.get("fd_solved", "–"),
+        reason = _FILE_PREFIX.sub("", _strip_root(reasons[0] if reasons else "", root))
+        body.append([name, counts["instances"], counts.get("obtea_run", 0), counts.get("obtea_solved", "–"),
+                     counts.get("fd_run", 0), counts.get("fd_solved", "–"),
                      counts.get("same_cost", "–"), counts.get("different_cost", "–"),
                      counts.get("obtea_refused", "–"), counts.get("obtea_timeouts", "–"), reason[:80]])
     lines = [f"- {name.replace('_', ' ')}: {value}" for name, value in totals(rows).items()]
     return markdown_table(headers, body) + "\n" + "\n".join(lines) + "\n"
+
+
+# "domain.pddl + p01.pddl: " or "p01.pddl:4:2: " at the start of a message
+_FILE_PREFIX = re.compile(r"^\S+\.pddl(:\d+)*( \+ \S+\.pddl(:\d+)*)?:\s*")
 
 
 def _strip_root(text: str, root: str | None) -> str:
