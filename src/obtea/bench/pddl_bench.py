@@ -41,10 +41,13 @@ class PddlJob:
     time_limit: float | None = DEFAULT_TIME_LIMIT
     memory_mb: int | None = None
     max_conditions: int | None = None
+    search: str = "dijkstra"  # obtea's search (planning.SEARCHES)
 
     @property
     def key(self) -> tuple:
-        return ("pddl", self.solver, self.problem)
+        """Rows of obtea's other searches are kept apart from the default's in a results file."""
+        other = (self.search,) if self.solver == "obtea" and self.search != "dijkstra" else ()
+        return ("pddl", self.solver, self.problem, *other)
 
     def run(self) -> list[Row]:
         row: Row = {"solver": self.solver, "domain": self.domain, "problem": self.problem,
@@ -60,7 +63,7 @@ class PddlJob:
 
     def _run_obtea(self) -> Row:
         command = [sys.executable, "-m", "obtea.bench.pddl_worker", self.domain, self.problem,
-                   str(self.max_conditions or 0)]
+                   str(self.max_conditions or 0), self.search]
         done = run_limited(command, time_limit=self.time_limit, memory_mb=self.memory_mb, wall_factor=WALL_FACTOR)
         events = {}
         for line in done.stdout.splitlines():
@@ -71,7 +74,7 @@ class PddlJob:
                 continue
         grounded, planned, failed = events.get("grounded"), events.get("planned"), events.get("error")
         row: Row = {"parsed": grounded is not None, "solved": False, "cost": None, "seconds": done.cpu_seconds,
-                    "wall_seconds": done.wall_seconds}
+                    "wall_seconds": done.wall_seconds, "search": self.search}
         if grounded:
             row.update(atoms=grounded["atoms"], actions=grounded["actions"],
                        ground_seconds=grounded["ground_seconds"])
@@ -125,12 +128,13 @@ class PddlJob:
 
 
 def pddl_jobs(pairs: Sequence[PddlPair], solvers: Sequence[str], time_limit: float | None,
-              memory_mb: int | None, max_conditions: int | None = None) -> Iterator[PddlJob]:
+              memory_mb: int | None, max_conditions: int | None = None,
+              search: str = "dijkstra") -> Iterator[PddlJob]:
     """The jobs of every pair and solver, problem by problem (``None``: no such limit)."""
     for pair in pairs:
         for solver in solvers:
             yield PddlJob(solver, None if pair.domain is None else str(pair.domain), str(pair.problem),
-                          time_limit, memory_mb, max_conditions)
+                          time_limit, memory_mb, max_conditions, search)
 
 
 def merge(rows: Iterable[Row]) -> list[Row]:

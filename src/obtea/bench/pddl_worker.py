@@ -1,6 +1,6 @@
 """The process that reads, grounds and plans one PDDL problem for ``obtea bench pddl``.
 
-``python -m obtea.bench.pddl_worker DOMAIN PROBLEM [MAX_CONDITIONS]`` prints one JSON object
+``python -m obtea.bench.pddl_worker DOMAIN PROBLEM [MAX_CONDITIONS [SEARCH]]`` prints one JSON object
 per stage it finishes, so that the parent knows how far a problem got when it kills the worker
 at its limit (time is limited from outside, on CPU time; ``MAX_CONDITIONS`` bounds each
 sub-goal's search from inside, :mod:`obtea.planning.limits`, so that it stops with a message
@@ -25,7 +25,8 @@ def _emit(event: dict[str, Any]) -> None:
     sys.stdout.flush()
 
 
-def solve(domain_file: str, problem_file: str, max_conditions: int | None = None) -> int:
+def solve(domain_file: str, problem_file: str, max_conditions: int | None = None,
+          search: str = "dijkstra") -> int:
     """Run the stages, emitting their events; the exit code is 0 when a plan was found."""
     from ..bt import tree_size
     from ..domain import ground, load_domain
@@ -47,7 +48,7 @@ def solve(domain_file: str, problem_file: str, max_conditions: int | None = None
     _emit({"stage": "grounded", "atoms": len(task.atoms), "actions": len(task.actions),
            "ground_seconds": time.perf_counter() - started})
     try:
-        result = plan(task, limits=SearchLimits(None, max_conditions))
+        result = plan(task, limits=SearchLimits(None, max_conditions), search=search)
     except UnreachableGoalError as err:
         _emit({"stage": "error", "during": "planning", "error": str(err).splitlines()[0], "unreachable": True})
         return 2
@@ -65,10 +66,11 @@ def solve(domain_file: str, problem_file: str, max_conditions: int | None = None
 
 def main(argv: list[str] | None = None) -> int:
     args = sys.argv[1:] if argv is None else argv
-    if len(args) not in (2, 3) or (len(args) == 3 and not args[2].isdigit()):
-        sys.stderr.write("usage: python -m obtea.bench.pddl_worker DOMAIN PROBLEM [MAX_CONDITIONS]\n")
+    if len(args) not in (2, 3, 4) or (len(args) >= 3 and not args[2].isdigit()):
+        sys.stderr.write("usage: python -m obtea.bench.pddl_worker DOMAIN PROBLEM [MAX_CONDITIONS [SEARCH]]\n")
         return 64
-    return solve(args[0], args[1], int(args[2]) or None if len(args) == 3 else None)
+    max_conditions = int(args[2]) or None if len(args) >= 3 else None
+    return solve(args[0], args[1], max_conditions, args[3] if len(args) == 4 else "dijkstra")
 
 
 if __name__ == "__main__":

@@ -306,7 +306,7 @@ def _handle_pddl(args: argparse.Namespace) -> int:
     solvers = (["obtea"] if not args.check_only else []) + ([args.check] if args.check else [])
     seconds = args.time_limit or None
     memory = None if args.memory_limit is None else int(args.memory_limit)
-    jobs = pddl_bench.pddl_jobs(pairs, solvers, seconds, memory, args.max_conditions or None)
+    jobs = pddl_bench.pddl_jobs(pairs, solvers, seconds, memory, args.max_conditions or None, args.search)
     if args.report:
         held = ResultsLog(args.results).load(repair=False)
         rows = [row for job in jobs for row in held.get(job.key, [])]
