@@ -29,6 +29,7 @@ from functools import lru_cache
 
 from ..domain.model import Domain
 from .grammar import goal_parameter_types, goal_predicates
+from .text import singular
 
 #: Parameter types with at most this many objects are kept whole when their predicate is named.
 SMALL_TYPE = 8
@@ -57,19 +58,6 @@ _CAMEL = re.compile(r"[A-Z]+(?=[A-Z][a-z])|[A-Z]?[a-z]+|[A-Z]+|\d+")
 _ORDINAL_DIGITS = re.compile(r"^(\d+)(st|nd|rd|th)$")
 
 
-def _singular(word: str) -> str:
-    """A crude singular: enough to match "curtains", "candies", "glasses", "boxes"."""
-    if len(word) <= 3 or word.isdigit():
-        return word
-    if word.endswith("ies") and len(word) > 4:
-        return word[:-3] + "y"
-    if word.endswith(("sses", "shes", "ches", "xes", "zes")):
-        return word[:-2]
-    if word.endswith("s") and not word.endswith(("ss", "us", "is")):
-        return word[:-1]
-    return word
-
-
 def _word_tokens(text: str) -> list[str]:
     """Lower-case words with digits split off letters ("bar2" -> "bar", "2")."""
     tokens: list[str] = []
@@ -92,13 +80,13 @@ def normalize(text: str) -> list[str]:
         elif token in _FILLERS:
             continue
         else:
-            words.append(_singular(token))
+            words.append(singular(token))
     return words
 
 
 def name_words(name: str) -> list[str]:
     """``WindowTable6`` -> ["window", "table", "6"]; ``ADMilk`` -> ["ad", "milk"]."""
-    return [_singular(w.lower()) for w in _CAMEL.findall(name)] or [name.lower()]
+    return [singular(w.lower()) for w in _CAMEL.findall(name)] or [name.lower()]
 
 
 def _object_phrases(name: str) -> set[tuple[str, ...]]:
@@ -114,7 +102,7 @@ def _object_phrases(name: str) -> set[tuple[str, ...]]:
 
 def compact(name: str) -> str:
     """An object name as one lower-case singular word: ``Softdrink`` and "soft drinks" agree."""
-    return _singular(name.lower())
+    return singular(name.lower())
 
 
 @dataclass(frozen=True)
