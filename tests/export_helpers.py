@@ -4,6 +4,8 @@ simulated world, and a checker of the TreeNodesModel rules."""
 
 from __future__ import annotations
 
+import gc
+
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -161,6 +163,12 @@ def run_flat_btcpp(
         if halt:
             tree.halt_tree()
     if logger is not None:
+        # Log the run, not the teardown, and destroy the tree before its logger: the tree sits
+        # in a reference cycle, and when the collector freed it after the logger, its halting
+        # nodes called back into the freed logger (stray IDLE records in later logs, crashes).
+        logger.set_enabled(False)
+        del tree
+        gc.collect()
         logger.flush()
         del logger  # the file is complete once the logger's writer thread has stopped
     return run
