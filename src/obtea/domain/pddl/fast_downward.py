@@ -1,6 +1,6 @@
 """Solving a ground task optimally with Fast Downward, to cross-check obtea's costs.
 
-Fast Downward comes from the ``up-fast-downward`` package (a development dependency), and is
+Fast Downward comes from the ``up-fast-downward`` package (a dependency of obtea), and is
 run the way its ``fast-downward-opt`` engine runs it: A* with the LM-cut heuristic, optimal for
 integer action costs. Two routes lead there:
 
