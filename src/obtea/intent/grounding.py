@@ -29,7 +29,7 @@ from functools import lru_cache
 
 from ..domain.model import Domain
 from .grammar import goal_parameter_types, goal_predicates
-from .text import singular
+from .text import NUMBER_WORDS, ORDINAL_WORDS, singular
 
 #: Parameter types with at most this many objects are kept whole when their predicate is named.
 SMALL_TYPE = 8
@@ -41,16 +41,6 @@ MAX_MODIFIER_OBJECTS = 3
 FUZZY_RATIO = 0.84
 FUZZY_MIN_LENGTH = 5
 
-_NUMBER_WORDS = {
-    "zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
-    "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13,
-    "fourteen": 14, "fifteen": 15, "sixteen": 16, "seventeen": 17, "eighteen": 18,
-    "nineteen": 19, "twenty": 20,
-}
-_ORDINAL_WORDS = {
-    "first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
-    "eighth": 8, "ninth": 9, "tenth": 10, "eleventh": 11, "twelfth": 12,
-}
 _FILLERS = {"number", "no", "nr", "num"}
 _LIST_WORDS = {"and", "or"}
 _PREDICATE_PREFIXES = {"is", "has", "can"}
@@ -73,10 +63,10 @@ def normalize(text: str) -> list[str]:
         ordinal = _ORDINAL_DIGITS.match(token)
         if ordinal:
             words.append(ordinal.group(1))
-        elif token in _NUMBER_WORDS:
-            words.append(str(_NUMBER_WORDS[token]))
-        elif token in _ORDINAL_WORDS:
-            words.append(str(_ORDINAL_WORDS[token]))
+        elif token in NUMBER_WORDS:
+            words.append(str(NUMBER_WORDS[token]))
+        elif token in ORDINAL_WORDS:
+            words.append(str(ORDINAL_WORDS[token]))
         elif token in _FILLERS:
             continue
         else:
