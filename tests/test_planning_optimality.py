@@ -10,11 +10,12 @@ from pathlib import Path
 
 from obtea.bt import Fallback, Metrics, execute, tick
 from obtea.errors import UnreachableGoalError
-from obtea.logic import dnf, dnf_formula
+from obtea.logic import Atom, dnf, dnf_formula
 from obtea.planning import plan
 from obtea.planning.compaction import compact
+from obtea.planning.heuristic import hmax_of
 from obtea.planning.obtea import plan_subgoal
-from obtea.strips import read_problem
+from obtea.strips import Action, AtomTable, Condition, Task, read_problem
 from random_tasks import all_states, brute_force_cost, random_task
 
 SEEDS = st.integers(min_value=0, max_value=2**32 - 1)
@@ -107,3 +108,35 @@ def test_cheapest_sub_goal_runs_whatever_its_position_in_the_goal() -> None:
     result = plan(task)
     assert result.plan[-1] == "PutDown(Coffee,Table1)"
     assert result.cost == 29
+
+
+def _bound_task(cheap_detour: bool) -> tuple[Task, Condition]:
+    """goal g: ``direct`` reaches it from init at cost 5, ``other`` needs q (false in init) at
+    the same cost; with ``cheap_detour``, ``make_q`` + ``via_q`` reach it at cost 2."""
+    table = AtomTable(["g", "q"])
+    g, q = 0, 1
+    actions = [Action("other", [q << 1], [g], [], 5), Action("direct", [], [g], [], 5)]
+    if cheap_detour:
+        actions += [Action("make_q", [], [q], [], 1), Action("via_q", [q << 1], [g], [], 1)]
+    task = Task(table, actions, frozenset(), Atom("g"))
+    return task, task.goal_terms()[0]
+
+
+@pytest.mark.parametrize("search", ["dijkstra", "astar"])
+def test_a_regressed_condition_holding_in_init_ends_the_search_once_nothing_queued_is_cheaper(search: str) -> None:
+    task, goal = _bound_task(cheap_detour=False)
+    heuristic = hmax_of(task) if search == "astar" else None
+    result = plan_subgoal(task, goal, heuristic=heuristic)
+    # the empty condition (``direct``) holds in init at cost 5; ``q`` costs 5 too and is never expanded
+    assert result.cost == 5
+    assert [action.name for _, action in result.pairs] == ["direct"]
+    assert result.expanded == 2
+
+
+@pytest.mark.parametrize("search", ["dijkstra", "astar"])
+def test_a_cheaper_path_found_after_the_first_incumbent_wins(search: str) -> None:
+    task, goal = _bound_task(cheap_detour=True)
+    heuristic = hmax_of(task) if search == "astar" else None
+    result = plan_subgoal(task, goal, heuristic=heuristic)
+    assert result.cost == 2
+    assert execute(result.tree, task.init).metrics.cost == 2

@@ -7,6 +7,13 @@ A Dijkstra search backward from the sub-goal over *conditions* (sets of signed l
 * popping the cheapest condition *expands* it: the pair ``Sequence(c, a)`` joins the
   sub-goal's fallback (``a`` being the action whose regression gave ``c`` its cost), and the
   search stops as soon as the expanded condition holds in the initial state;
+* a regressed condition that already holds in the initial state is an *incumbent*: its cost
+  bounds the optimum from above, so the search stops as soon as no queued condition is
+  cheaper, without expanding the conditions that cost the same. This is the paper's stopping
+  rule brought forward to generation: every condition cheaper than the incumbent has been
+  expanded by then, so the tree is just as optimal from every state it covers, and a search
+  where a cheap path into the initial state appears early (many actions, zero costs) stops
+  after a few expansions instead of exhausting every condition up to the optimum's cost;
 * exploring ``c`` regresses it through every action that achieves a literal of ``c`` and
   clobbers none; a regressed condition is dropped when an expanded condition is a subset of
   it (that one is never dearer), checked again when it is popped.
@@ -60,14 +67,23 @@ def plan_subgoal(
     via: dict[Condition, Action] = {}
     counter = itertools.count()
     start_h = heuristic(goal) if heuristic is not None else 0.0
-    # (priority, tie-break: the dearer g first under A*, insertion order, g, condition)
-    frontier: list[tuple[float, float, int, float, Condition]] = [(start_h, 0.0, next(counter), 0.0, goal)]
+    # (priority, literals false in init, the dearer g first under A*, insertion order, g, condition):
+    # among equally cheap conditions, the one closest to the initial state goes first
+    frontier: list[tuple[float, int, float, int, float, Condition]] = [
+        (start_h, 0, 0.0, next(counter), 0.0, goal)]
     expanded: set[Condition] = set()
     index = SubsetIndex()
     pairs: list[tuple[float, Condition, Action]] = []
     explored = 0
+    incumbent: Condition | None = None  # the cheapest regressed condition holding in init
     while frontier:
-        _, _, _, cost, condition = heapq.heappop(frontier)
+        if incumbent is not None and frontier[0][0] >= best[incumbent]:
+            # nothing queued is cheaper (its h is 0: it holds in init): expand it and stop
+            condition, cost = incumbent, best[incumbent]
+            expanded.add(condition)
+            pairs.append((cost, condition, via[condition]))
+            return _found(goal, cost, pairs, len(expanded), explored)
+        _, _, _, _, cost, condition = heapq.heappop(frontier)
         if budget is not None:
             budget.check(len(best))
         if condition in expanded or cost > best[condition]:
@@ -79,9 +95,7 @@ def plan_subgoal(
         if condition is not goal:
             pairs.append((cost, condition, via[condition]))
         if condition_holds(condition, init):
-            pairs.sort(key=lambda pair: pair[0])  # stable: Dijkstra's order is kept
-            ordered = [(c, a) for _, c, a in pairs]
-            return SubgoalSearch(goal, cost, _subgoal_tree(goal, ordered), len(expanded), explored, ordered)
+            return _found(goal, cost, pairs, len(expanded), explored)
         for action, regressed in regressions(task, condition, mutex):
             explored += 1
             new_cost = cost + action.cost
@@ -92,17 +106,33 @@ def plan_subgoal(
                 )
             if new_cost >= best.get(regressed, math.inf) or index.has_subset_of(regressed, new_cost):
                 continue
+            unmet = _false_in(regressed, init)
             if heuristic is None:
-                entry = (new_cost, 0.0, next(counter), new_cost, regressed)
+                entry = (new_cost, unmet, 0.0, next(counter), new_cost, regressed)
             else:
                 h = heuristic(regressed)
                 if h == math.inf:
                     continue  # needs a literal no relaxed path from the initial state reaches
-                entry = (new_cost + h, -new_cost, next(counter), new_cost, regressed)
+                entry = (new_cost + h, unmet, -new_cost, next(counter), new_cost, regressed)
             best[regressed] = new_cost
             via[regressed] = action
             heapq.heappush(frontier, entry)
+            if not unmet and (incumbent is None or new_cost < best[incumbent]):
+                incumbent = regressed
     return SubgoalSearch(goal, None, None, len(expanded), explored)
+
+
+def _false_in(condition: Condition, state) -> int:
+    """How many literals of ``condition`` do not hold in ``state``."""
+    return sum(((lit >> 1) in state) == bool(lit & 1) for lit in condition)
+
+
+def _found(goal: Condition, cost: float, pairs: list[tuple[float, Condition, Action]], expanded: int,
+           explored: int) -> SubgoalSearch:
+    """The result once the condition of cost ``cost`` holding in init is expanded."""
+    pairs.sort(key=lambda pair: pair[0])  # stable: Dijkstra's order is kept
+    ordered = [(c, a) for _, c, a in pairs]
+    return SubgoalSearch(goal, cost, _subgoal_tree(goal, ordered), expanded, explored, ordered)
 
 
 def _subgoal_tree(goal: Condition, pairs: list[tuple[Condition, Action]]) -> Node:
