@@ -21,7 +21,7 @@ from obtea.planning import plan
 out = []
 for goal in ["On_Coffee_Table1 | Active_AC & ~Holding_Nothing"]:
     task = cafe_task("paper", goal=goal)
-    for search in ("dijkstra", "astar"):
+    for search in ("dijkstra", "astar", "astar-h2"):
         result = plan(task, search=search)
         out.append([goal, search, result.cost, result.plan, to_json(result.tree, task)])
 for problem in generate(CASES[3], 5, 1):
@@ -39,5 +39,5 @@ def _run(seed: str) -> list:
 
 def test_two_processes_with_different_hash_seeds_build_the_same_trees():
     first, second = _run("1"), _run("2")
-    assert len(first) == 7
+    assert len(first) == 8
     assert first == second

@@ -30,7 +30,7 @@ def test_fast_downward_agrees_on_the_examples(domain, problem):
     task = ground(load_domain(EXAMPLES / domain / "domain.pddl", EXAMPLES / domain / f"{problem}.pddl"))
     result = solve_with_fast_downward(task)
     assert result.cost == OPTIMAL[domain, problem]
-    for search in ("dijkstra", "astar"):
+    for search in ("dijkstra", "astar", "astar-h2"):
         assert planner().plan(task, search=search).cost == result.cost
 
 
@@ -46,7 +46,8 @@ def test_fast_downward_agrees_on_single_term_cafe_goals(goal):
     task = cafe_task(goal=goal)
     expected = solve_with_fast_downward(task)
     result = planner().plan(task)
-    assert planner().plan(task, search="astar").cost == result.cost
+    for search in ("astar", "astar-h2"):
+        assert planner().plan(task, search=search).cost == result.cost
     assert result.cost == expected.cost, f"{goal}: obtea {result.cost}, Fast Downward {expected.cost} {expected.plan}"
 
 

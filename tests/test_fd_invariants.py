@@ -64,7 +64,7 @@ def _branches(node, above=frozenset()):
 ])
 def test_no_tree_branch_needs_two_atoms_of_a_group(source, goal):
     task = _pddl(*source) if isinstance(source, tuple) else ground(load_domain(source), goal=goal)
-    for search in ("dijkstra", "astar"):
+    for search in ("dijkstra", "astar", "astar-h2"):
         tree = plan(task, search=search).tree
         branches = list(_branches(tree))
         assert branches

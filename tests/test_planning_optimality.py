@@ -13,7 +13,7 @@ from obtea.errors import UnreachableGoalError
 from obtea.logic import Atom, dnf, dnf_formula
 from obtea.planning import plan
 from obtea.planning.compaction import compact
-from obtea.planning.heuristic import hmax_of
+from obtea.planning.heuristic import h2_of, hmax_of
 from obtea.planning.obtea import plan_subgoal
 from obtea.strips import Action, AtomTable, Condition, Task, read_problem
 from random_tasks import all_states, brute_force_cost, random_task
@@ -39,16 +39,17 @@ def test_executed_cost_equals_brute_force_optimum(seed: int) -> None:
     assert run.metrics.actions == result.plan
 
 
+@pytest.mark.parametrize("search", ["astar", "astar-h2"])
 @MANY
-@given(SEEDS)
-def test_astar_executes_the_brute_force_optimum(seed: int) -> None:
+@given(seed=SEEDS)
+def test_astar_executes_the_brute_force_optimum(search: str, seed: int) -> None:
     task = random_task(seed)
     optimum = brute_force_cost(task, task.goal)
     if optimum is None:
         with pytest.raises(UnreachableGoalError):
-            plan(task, search="astar")
+            plan(task, search=search)
         return
-    result = plan(task, search="astar")
+    result = plan(task, search=search)
     assert result.cost == pytest.approx(optimum)
     run = execute(result.tree, task.init)
     assert run.reached and run.metrics.cost == pytest.approx(optimum)
@@ -122,10 +123,10 @@ def _bound_task(cheap_detour: bool) -> tuple[Task, Condition]:
     return task, task.goal_terms()[0]
 
 
-@pytest.mark.parametrize("search", ["dijkstra", "astar"])
+@pytest.mark.parametrize("search", ["dijkstra", "astar", "astar-h2"])
 def test_a_regressed_condition_holding_in_init_ends_the_search_once_nothing_queued_is_cheaper(search: str) -> None:
     task, goal = _bound_task(cheap_detour=False)
-    heuristic = hmax_of(task) if search == "astar" else None
+    heuristic = {"dijkstra": None, "astar": hmax_of(task), "astar-h2": h2_of(task)}[search]
     result = plan_subgoal(task, goal, heuristic=heuristic)
     # the empty condition (``direct``) holds in init at cost 5; ``q`` costs 5 too and is never expanded
     assert result.cost == 5
@@ -133,10 +134,10 @@ def test_a_regressed_condition_holding_in_init_ends_the_search_once_nothing_queu
     assert result.expanded == 2
 
 
-@pytest.mark.parametrize("search", ["dijkstra", "astar"])
+@pytest.mark.parametrize("search", ["dijkstra", "astar", "astar-h2"])
 def test_a_cheaper_path_found_after_the_first_incumbent_wins(search: str) -> None:
     task, goal = _bound_task(cheap_detour=True)
-    heuristic = hmax_of(task) if search == "astar" else None
+    heuristic = {"dijkstra": None, "astar": hmax_of(task), "astar-h2": h2_of(task)}[search]
     result = plan_subgoal(task, goal, heuristic=heuristic)
     assert result.cost == 2
     assert execute(result.tree, task.init).metrics.cost == 2

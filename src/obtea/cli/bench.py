@@ -70,8 +70,9 @@ def _add_run_options(parser: argparse.ArgumentParser, *, plot: bool, time_limit:
                              "a rerun skips the problems already in it")
     parser.add_argument("--json", action="store_true", help='print one JSON object {"rows": [...]}')
     parser.add_argument("--search", choices=SEARCHES, default="dijkstra",
-                        help="OBTEA's search order: dijkstra (by cost, default) or astar (cost + "
-                             "h_max from the initial state; same costs, fewer conditions)")
+                        help="OBTEA's search order: dijkstra (by cost, default), astar (cost + "
+                             "h_max from the initial state) or astar-h2 (cost + h^2); same costs, "
+                             "fewer conditions")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     add_limit_arguments(parser, time_limit=time_limit)
     parser.add_argument("--executor", choices=EXECUTORS, default="local",

@@ -52,9 +52,11 @@ def add_planner_arguments(parser: argparse.ArgumentParser) -> None:
                         help="do not prune conditions with the task's mutex groups")
     add_limit_arguments(parser)
     parser.add_argument("--search", choices=SEARCHES, default="dijkstra",
-                        help="OBTEA's search order: dijkstra (by cost, default) or astar (cost + "
+                        help="OBTEA's search order: dijkstra (by cost, default), astar (cost + "
                              "h_max from the initial state: same plan cost, fewer conditions "
-                             "expanded, a tree covering fewer other states)")
+                             "expanded, a tree covering fewer other states) or astar-h2 (cost + h^2, "
+                             "the dearest pair of literals: fewer still, after a table of every "
+                             "literal pair; up to 2,000 atoms)")
     parser.add_argument("--assembly", choices=ASSEMBLIES, default="cost",
                         help="cost: sub-trees of a multi-term goal by ascending cost (default); "
                              "reference: in the paper's code's order (first reachable term runs)")

@@ -16,7 +16,9 @@ import math
 from collections import defaultdict
 from collections.abc import Iterable
 
+from ..errors import LimitExceededError
 from ..strips import Task
+from .limits import Budget
 
 
 def hmax_of(task: Task) -> "HMax":
@@ -83,3 +85,95 @@ class HMax:
             if found > value:
                 value = found
         return value
+
+
+#: h^2 keeps a value for every pair of signed literals; above this many literals (twice the
+#: atoms) the table would not fit comfortably in memory, and ``astar-h2`` is refused.
+H2_MAX_LITERALS = 4000
+
+
+def h2_of(task: Task, budget: "Budget | None" = None) -> "H2":
+    """The task's h^2 table, computed on first use and kept with the task; ``budget``'s time
+    limit is checked after every sweep over the actions."""
+    key = (task.init, id(task.actions), len(task.actions))
+    cached = task.derived.get("h2")
+    if cached is None or cached[0] != key:
+        cached = task.derived["h2"] = (key, H2(task, budget))
+    return cached[1]
+
+
+class H2:
+    """h^2 from the initial state (Haslum & Geffner 2000): the cost of the dearest *pair* of a
+    condition's literals, each pair's cost being that of the cheapest relaxed path that makes
+    both true together. It dominates h_max and is still admissible and consistent for
+    regression (HSPr*); a pair it rates unreachable is a mutex no invariant needed to name,
+    so every condition holding it is dropped.
+
+    The table is over signed literals (a negative literal is a proposition of its own, made
+    true by the deleting actions), computed by Bellman-Ford sweeps over the actions until no
+    value falls, with one numpy row operation per action and literal it achieves.
+    """
+
+    __slots__ = ("_pairs",)
+
+    def __init__(self, task: Task, budget: "Budget | None" = None):
+        import numpy as np
+
+        size = 2 * len(task.atoms)
+        if size > H2_MAX_LITERALS:
+            raise LimitExceededError(
+                f"h^2 needs a table of {size:,} x {size:,} literal pairs, more than the limit of "
+                f"{H2_MAX_LITERALS:,} literals; use --search astar (h_max) or dijkstra")
+        inf = np.inf
+        pairs = np.full((size, size), inf)
+        true = np.array([atom << 1 if atom in task.init else (atom << 1) | 1 for atom in range(len(task.atoms))],
+                        dtype=np.intp)
+        pairs[np.ix_(true, true)] = 0.0
+        compiled = []
+        for action in task.actions:
+            pre = np.array(sorted(action.pre), dtype=np.intp)
+            achieved = np.array(sorted(action.achieves), dtype=np.intp)
+            if not len(achieved):
+                continue
+            kept = np.ones(size, dtype=bool)
+            kept[achieved] = False
+            kept[np.array(sorted(action.clobbers), dtype=np.intp)] = False
+            compiled.append((pre, achieved, kept, float(action.cost)))
+        changed = True
+        while changed:
+            changed = False
+            if budget is not None:
+                budget.check_time(f"while computing h^2 ({size:,} literals, {len(compiled):,} actions)")
+            for pre, achieved, kept, cost in compiled:
+                if len(pre):
+                    before = pairs[np.ix_(pre, pre)].max()
+                    if before == inf:
+                        continue
+                    # a literal q that the action leaves alone must hold beside the precondition
+                    beside = np.maximum(pairs[pre].max(axis=0), before)
+                else:
+                    before = 0.0
+                    beside = pairs.diagonal().copy()
+                value = before + cost
+                block = pairs[np.ix_(achieved, achieved)]
+                if (block > value).any():
+                    pairs[np.ix_(achieved, achieved)] = np.minimum(block, value)
+                    changed = True
+                beside = np.where(kept, beside + cost, inf)
+                rows = pairs[achieved]
+                lower = rows > beside
+                if lower.any():
+                    rows = np.minimum(rows, beside)
+                    pairs[achieved] = rows
+                    pairs[:, achieved] = rows.T
+                    changed = True
+        self._pairs = pairs
+
+    def __call__(self, condition: Iterable[int]) -> float:
+        """h^2 of a condition: its dearest literal or pair (0 when empty, ``inf`` if unreachable)."""
+        import numpy as np
+
+        literals = np.fromiter(condition, dtype=np.intp)
+        if not len(literals):
+            return 0.0
+        return float(self._pairs[np.ix_(literals, literals)].max())

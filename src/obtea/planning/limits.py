@@ -84,3 +84,11 @@ class Budget:
                 f"planning stopped: the time limit of {self.limits.seconds:g} s was reached with "
                 f"{stored:,} conditions stored{self.where} (raise it with --time-limit)"
             )
+
+    def check_time(self, what: str) -> None:
+        """The time limit alone, for work before the search (``what`` says which)."""
+        if self.deadline is not None and time.monotonic() > self.deadline:
+            raise LimitExceededError(
+                f"planning stopped: the time limit of {self.limits.seconds:g} s was reached {what} "
+                "(raise it with --time-limit)"
+            )

@@ -28,7 +28,7 @@ from ..logic.sympy_order import sympy_term_order
 from ..strips import Task, condition_holds
 from . import bt_expansion, obtea
 from .compaction import compact
-from .heuristic import hmax_of
+from .heuristic import h2_of, hmax_of
 from .limits import SearchLimits, default_limits
 from .mutex import MutexIndex
 from .search import SubgoalSearch
@@ -39,8 +39,8 @@ Algorithm = Literal["obtea", "bt-expansion"]
 ALGORITHMS: tuple[str, ...] = ("obtea", "bt-expansion")
 #: How sub-trees are ordered under the root: by cost, or as the paper's code does.
 ASSEMBLIES: tuple[str, ...] = ("cost", "reference")
-#: OBTEA's search order: by cost (the paper's), or A* by cost + h_max.
-SEARCHES: tuple[str, ...] = ("dijkstra", "astar")
+#: OBTEA's search order: by cost (the paper's), or A* by cost + h_max, or by cost + h^2.
+SEARCHES: tuple[str, ...] = ("dijkstra", "astar", "astar-h2")
 #: The default compaction depth: unbounded. The ablation (docs/BENCHMARKS.md, ``bench
 #: compaction``) found deeper never worse, so the paper's 3 for one-term goals is not kept.
 DEFAULT_COMPACTION_DEPTH = 500
@@ -131,8 +131,9 @@ def plan(
     started = time.perf_counter()
     searches = []
     with _gc_paused():
-        if algorithm == "obtea" and search == "astar":
-            subgoal = partial(obtea.plan_subgoal, heuristic=hmax_of(task))
+        if algorithm == "obtea" and search != "dijkstra":
+            heuristic = hmax_of(task) if search == "astar" else h2_of(task, budget)
+            subgoal = partial(obtea.plan_subgoal, heuristic=heuristic)
         elif algorithm == "obtea":
             subgoal = obtea.plan_subgoal
         else:
