@@ -126,7 +126,8 @@ def plan(
     depth = DEFAULT_COMPACTION_DEPTH if compaction_depth is None else compaction_depth
     mutex = MutexIndex(task.mutex_groups) if use_mutexes and task.mutex_groups else None
 
-    task.achievers()  # the action index is part of the task, built once, outside the timing
+    with _gc_paused():
+        task.achievers()  # the action index is part of the task, built once, outside the timing
     budget = (limits or default_limits()).start()
     started = time.perf_counter()
     searches = []
@@ -147,8 +148,9 @@ def plan(
         raise UnreachableGoalError(f"the goal is unreachable from the initial state ({_none_reachable(dnf_text)})")
     if algorithm == "obtea" and assembly == "cost":
         reachable.sort(key=lambda s: s.cost)
-    tree = _assemble(_compacted(reachable, depth, mutex, algorithm))
-    uncompacted = _assemble([s.tree for s in reachable])
+    with _gc_paused():
+        tree = _assemble(_compacted(reachable, depth, mutex, algorithm))
+        uncompacted = _assemble([s.tree for s in reachable])
     seconds = time.perf_counter() - started
 
     if step_limit is None:
@@ -189,9 +191,10 @@ def plan(
 
 @contextmanager
 def _gc_paused() -> Iterator[None]:
-    """The cyclic garbage collector off during a search: the search allocates hundreds of
-    thousands of frozensets that form no cycles, and collections triggered by them only cost
-    time (a tenth of a second on 100,000-action tasks)."""
+    """The cyclic garbage collector off while the index, the searches and the compaction
+    allocate: hundreds of thousands of lists and frozensets that form no cycles, whose
+    collections only cost time, each walking the whole task (a tenth of a second on
+    100,000-action tasks, up to 2 s to index one 12,000-action random task)."""
     enabled = gc.isenabled()
     gc.disable()
     try:
