@@ -210,7 +210,7 @@ def test_conditional_effects_on_fluents_compile_into_one_action_per_case():
 
 @pytest.mark.skipif(not translator_available(), reason="needs up-fast-downward")
 def test_the_size_guard_refuses_by_action_and_count():
-    domain = parse_pddl(SWITCHES, switches_problem(10, "(pressed)"), "d.pddl", "p.pddl")
-    with pytest.raises(ObteaError, match=r"not supported: action press compiles into 1024 or more STRIPS actions "
-                                         r"\(derived predicates or conditional effects; the limit is 512\)"):
+    domain = parse_pddl(SWITCHES, switches_problem(13, "(pressed)"), "d.pddl", "p.pddl")
+    with pytest.raises(ObteaError, match=r"not supported: action press compiles into 8192 or more STRIPS actions "
+                                         r"\(derived predicates or conditional effects; the limit is 4096\)"):
         ground(domain)

@@ -36,7 +36,7 @@ from .formulas import conjoin, disjoin
 
 log = logging.getLogger(__name__)
 
-MAX_VARIANTS = 512  # STRIPS actions one ground action may compile into
+MAX_VARIANTS = 4096  # STRIPS actions one ground action may compile into
 Term = frozenset[int]  # a conjunction of signed literals (atom id << 1 | negated)
 
 
