@@ -8,8 +8,8 @@ decision tree with ``n`` leaves, and the literals tested over the whole episode 
 least that tree's external path length, which is smallest when the tree is balanced:
 ``n*q + 2*(n - 2**q)`` with ``q = floor(log2 n)`` (one test when the goal holds at once, since
 a tree that tests nothing answers SUCCESS everywhere). The paper's counter counts every
-literal of a visited condition node, at least as many as are tested, so no tree for the same
-plan can score below this on it.
+literal of a visited condition node, at least as many as are tested, so no tree that decides
+with condition nodes (as both planners' trees do) can score below this on it for the same plan.
 
 The script plans every café goal of the chosen difficulties with the paper's costs (one
 action list, no copies: ``obtea bench cafe --costs paper --lists 1 --copies 0``), executes
