@@ -20,31 +20,14 @@ import numpy  # noqa: F401 -- h^2's table needs it; imported here so no planning
 
 from obtea.bench.report import format_seconds, markdown_table
 from obtea.bt import execute, walk
+from obtea.check.sampling import every_reachable_state
 from obtea.domain import ground, load_domain
 from obtea.planning import plan
-from obtea.strips import State, Task
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples" / "pddl"
 PROBLEMS = ("blocksworld/p01", "blocksworld/p02", "blocksworld/p03", "gripper/p01", "gripper/p02")
 PLANNERS = (("Dijkstra", "obtea", "dijkstra"), ("A* h_max", "obtea", "astar"), ("A* h^2", "obtea", "astar-h2"),
             ("BT Expansion", "bt-expansion", "dijkstra"))
-
-
-def reachable_states(task: Task) -> list[State]:
-    """Every state reachable from the initial state, breadth first."""
-    seen = {task.init}
-    frontier = [task.init]
-    while frontier:
-        following = []
-        for state in frontier:
-            for action in task.actions:
-                if action.applicable(state):
-                    successor = action.apply(state)
-                    if successor not in seen:
-                        seen.add(successor)
-                        following.append(successor)
-        frontier = following
-    return sorted(seen, key=sorted)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -56,7 +39,7 @@ def main(argv: list[str] | None = None) -> int:
     for name in args.problem or PROBLEMS:
         domain, problem = name.split("/")
         task = ground(load_domain(EXAMPLES / domain / "domain.pddl", EXAMPLES / domain / f"{problem}.pddl"))
-        states = reachable_states(task)
+        states = every_reachable_state(task)
         cells = [f"{name} ({len(states)})"]
         for _, algorithm, search in PLANNERS:
             result = plan(task, algorithm=algorithm, search=search)

@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-from collections import deque
 from pathlib import Path
 
 import pytest
 
 from obtea.bt import Metrics, execute, tick
+from obtea.check.sampling import every_reachable_state
 from obtea.domain import ground, load_domain
 from obtea.planning.compaction import compact
 from obtea.planning.mutex import MutexIndex
@@ -16,28 +16,12 @@ from obtea.planning.obtea import plan_subgoal
 EXAMPLES = Path(__file__).parent.parent / "examples" / "pddl"
 
 
-def reachable_states(task, limit=20000):
-    """Every state reachable from the initial state (forward breadth-first search)."""
-    seen = {task.init}
-    queue = deque([task.init])
-    while queue:
-        state = queue.popleft()
-        for action in task.actions:
-            if action.applicable(state):
-                successor = action.apply(state)
-                if successor not in seen:
-                    seen.add(successor)
-                    queue.append(successor)
-        assert len(seen) <= limit
-    return seen
-
-
 @pytest.mark.parametrize(("domain", "problem"), [("gripper", "p01"), ("blocksworld", "p01"), ("blocksworld", "p02")])
 def test_mutex_compaction_fires_the_same_action_from_every_reachable_state(domain, problem):
     task = ground(load_domain(EXAMPLES / domain / "domain.pddl", EXAMPLES / domain / f"{problem}.pddl"))
     assert task.mutex_groups
     mutex = MutexIndex(task.mutex_groups)
-    states = reachable_states(task)
+    states = every_reachable_state(task, limit=20_000)
     for condition in task.goal_terms():
         search = plan_subgoal(task, condition, mutex)
         assert search.pairs

@@ -15,7 +15,7 @@ from obtea.planning import plan
 from obtea.planning.compaction import compact
 from obtea.planning.heuristic import h2_of, hmax_of
 from obtea.planning.obtea import plan_subgoal
-from obtea.strips import Action, AtomTable, Condition, Task, read_problem
+from obtea.strips import Action, AtomTable, Task, read_problem
 from random_tasks import all_states, brute_force_cost, random_task
 
 SEEDS = st.integers(min_value=0, max_value=2**32 - 1)
@@ -111,23 +111,23 @@ def test_cheapest_sub_goal_runs_whatever_its_position_in_the_goal() -> None:
     assert result.cost == 29
 
 
-def _bound_task(cheap_detour: bool) -> tuple[Task, Condition]:
-    """goal g: ``direct`` reaches it from init at cost 5, ``other`` needs q (false in init) at
-    the same cost; with ``cheap_detour``, ``make_q`` + ``via_q`` reach it at cost 2."""
+def _bound_search(cheap_detour: bool, search: str):
+    """OBTEA's search for goal g: ``direct`` reaches it from init at cost 5, ``other`` needs q
+    (false in init) at the same cost; with ``cheap_detour``, ``make_q`` + ``via_q`` reach it at
+    cost 2."""
     table = AtomTable(["g", "q"])
     g, q = 0, 1
     actions = [Action("other", [q << 1], [g], [], 5), Action("direct", [], [g], [], 5)]
     if cheap_detour:
         actions += [Action("make_q", [], [q], [], 1), Action("via_q", [q << 1], [g], [], 1)]
     task = Task(table, actions, frozenset(), Atom("g"))
-    return task, task.goal_terms()[0]
+    heuristic = {"dijkstra": None, "astar": hmax_of(task), "astar-h2": h2_of(task)}[search]
+    return task, plan_subgoal(task, task.goal_terms()[0], heuristic=heuristic)
 
 
 @pytest.mark.parametrize("search", ["dijkstra", "astar", "astar-h2"])
 def test_a_regressed_condition_holding_in_init_ends_the_search_once_nothing_queued_is_cheaper(search: str) -> None:
-    task, goal = _bound_task(cheap_detour=False)
-    heuristic = {"dijkstra": None, "astar": hmax_of(task), "astar-h2": h2_of(task)}[search]
-    result = plan_subgoal(task, goal, heuristic=heuristic)
+    _, result = _bound_search(False, search)
     # the empty condition (``direct``) holds in init at cost 5; ``q`` costs 5 too and is never expanded
     assert result.cost == 5
     assert [action.name for _, action in result.pairs] == ["direct"]
@@ -136,8 +136,6 @@ def test_a_regressed_condition_holding_in_init_ends_the_search_once_nothing_queu
 
 @pytest.mark.parametrize("search", ["dijkstra", "astar", "astar-h2"])
 def test_a_cheaper_path_found_after_the_first_incumbent_wins(search: str) -> None:
-    task, goal = _bound_task(cheap_detour=True)
-    heuristic = {"dijkstra": None, "astar": hmax_of(task), "astar-h2": h2_of(task)}[search]
-    result = plan_subgoal(task, goal, heuristic=heuristic)
+    task, result = _bound_search(True, search)
     assert result.cost == 2
     assert execute(result.tree, task.init).metrics.cost == 2

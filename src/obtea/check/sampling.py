@@ -1,9 +1,11 @@
-"""Start states for checking a tree: states reachable from the initial state by random walks."""
+"""Start states for checking a tree: states reachable from the initial state, drawn by random
+walks, or all of them for a small task."""
 
 from __future__ import annotations
 
 import random
 
+from ..errors import LimitExceededError
 from ..strips import State, Task
 
 
@@ -37,3 +39,20 @@ def random_walk(task: Task, rng: random.Random, steps: int) -> State:
             break
         state = rng.choice(applicable).apply(state)
     return state
+
+
+def every_reachable_state(task: Task, limit: int = 100_000) -> list[State]:
+    """Every state reachable from ``task.init`` (breadth first, in discovery order); more than
+    ``limit`` of them is an error, since they are all kept."""
+    seen = {task.init}
+    order = [task.init]
+    for state in order:  # the list grows while it is walked: a breadth-first queue
+        for action in task.actions:
+            if action.applicable(state):
+                successor = action.apply(state)
+                if successor not in seen:
+                    if len(seen) >= limit:
+                        raise LimitExceededError(f"more than {limit:,} states are reachable from the initial state")
+                    seen.add(successor)
+                    order.append(successor)
+    return order
