@@ -11,6 +11,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from obtea.check.sampling import walk_states
 from obtea.domain import describe_group, ground, load_domain, parse_native, verify_mutex_group
 from obtea.domain.cafe import cafe_task
 from obtea.domain.mutex import violated_groups
@@ -59,22 +60,10 @@ def test_the_pddl_examples_get_their_invariants():
     assert parts(["at-robby(*)", "at(ball1,*) | carry(ball1,*)", "free(left) | carry(*,left)"]) <= gripper
 
 
-def random_walk_states(task, seed: int, steps: int):
-    rng = random.Random(seed)
-    state = task.init
-    yield state
-    for _ in range(steps):
-        applicable = [a for a in task.actions if a.applicable(state)]
-        if not applicable:
-            return
-        state = rng.choice(applicable).apply(state)
-        yield state
-
-
 @settings(max_examples=25, deadline=None)
 @given(seed=st.integers(0, 10**6))
 def test_no_state_on_a_random_walk_violates_a_cafe_group(cafe, seed):
-    for state in random_walk_states(cafe, seed, 40):
+    for state in walk_states(cafe, random.Random(seed), 40):
         assert violated_groups(cafe, state) == []
 
 
@@ -83,7 +72,7 @@ def test_no_state_on_random_walks_violates_an_example_group(domain, problem):
     task = example(domain, problem)
     assert task.mutex_groups
     for seed in range(20):
-        for state in random_walk_states(task, seed, 60):
+        for state in walk_states(task, random.Random(seed), 60):
             assert violated_groups(task, state) == []
 
 

@@ -4,6 +4,7 @@ walks, or all of them for a small task."""
 from __future__ import annotations
 
 import random
+from collections.abc import Iterator
 
 from ..errors import LimitExceededError
 from ..strips import State, Task
@@ -32,13 +33,21 @@ def reachable_states(task: Task, count: int, seed: int = 0, max_walk: int = 12) 
 def random_walk(task: Task, rng: random.Random, steps: int) -> State:
     """The state after up to ``steps`` actions from ``task.init``, each chosen uniformly among
     the applicable ones (the walk ends early where none applies)."""
+    for state in walk_states(task, rng, steps):
+        pass
+    return state
+
+
+def walk_states(task: Task, rng: random.Random, steps: int) -> Iterator[State]:
+    """``task.init`` and every state of a random walk of up to ``steps`` actions from it."""
     state = task.init
+    yield state
     for _ in range(steps):
         applicable = [action for action in task.actions if action.applicable(state)]
         if not applicable:
-            break
+            return
         state = rng.choice(applicable).apply(state)
-    return state
+        yield state
 
 
 def every_reachable_state(task: Task, limit: int = 100_000) -> list[State]:

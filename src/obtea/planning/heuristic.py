@@ -14,21 +14,29 @@ from __future__ import annotations
 import heapq
 import math
 from collections import defaultdict
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
+from typing import TypeVar
 
 from ..errors import LimitExceededError
 from ..strips import Task
 from .limits import Budget
 
+T = TypeVar("T")
+
+
+def _kept_with(task: Task, name: str, build: Callable[[], T]) -> T:
+    """``build()``'s table, computed on first use and kept with the task under ``name``
+    (recomputed if its initial state or actions were replaced)."""
+    key = (task.init, id(task.actions), len(task.actions))
+    cached = task.derived.get(name)
+    if cached is None or cached[0] != key:
+        cached = task.derived[name] = (key, build())
+    return cached[1]
+
 
 def hmax_of(task: Task) -> "HMax":
-    """The task's h_max table, computed on first use and kept with the task (recomputed if
-    its initial state or actions were replaced)."""
-    key = (task.init, id(task.actions), len(task.actions))
-    cached = task.derived.get("hmax")
-    if cached is None or cached[0] != key:
-        cached = task.derived["hmax"] = (key, HMax(task))
-    return cached[1]
+    """The task's h_max table, kept with the task."""
+    return _kept_with(task, "hmax", lambda: HMax(task))
 
 
 class HMax:
@@ -93,13 +101,9 @@ H2_MAX_LITERALS = 4000
 
 
 def h2_of(task: Task, budget: "Budget | None" = None) -> "H2":
-    """The task's h^2 table, computed on first use and kept with the task; ``budget``'s time
-    limit is checked after every sweep over the actions."""
-    key = (task.init, id(task.actions), len(task.actions))
-    cached = task.derived.get("h2")
-    if cached is None or cached[0] != key:
-        cached = task.derived["h2"] = (key, H2(task, budget))
-    return cached[1]
+    """The task's h^2 table, kept with the task; ``budget``'s time limit is checked after
+    every sweep over the actions."""
+    return _kept_with(task, "h2", lambda: H2(task, budget))
 
 
 class H2:
@@ -114,7 +118,7 @@ class H2:
     value falls, with one numpy row operation per action and literal it achieves.
     """
 
-    __slots__ = ("_pairs",)
+    __slots__ = ("_pairs", "_np")
 
     def __init__(self, task: Task, budget: "Budget | None" = None):
         import numpy as np
@@ -168,11 +172,11 @@ class H2:
                     pairs[:, achieved] = rows.T
                     changed = True
         self._pairs = pairs
+        self._np = np  # imported on first use only: numpy costs start-up time elsewhere
 
     def __call__(self, condition: Iterable[int]) -> float:
         """h^2 of a condition: its dearest literal or pair (0 when empty, ``inf`` if unreachable)."""
-        import numpy as np
-
+        np = self._np
         literals = np.fromiter(condition, dtype=np.intp)
         if not len(literals):
             return 0.0

@@ -128,10 +128,8 @@ def plan(
 
     with _gc_paused():
         task.achievers()  # the action index is part of the task, built once, outside the timing
-    budget = (limits or default_limits()).start()
-    started = time.perf_counter()
-    searches = []
-    with _gc_paused():
+        budget = (limits or default_limits()).start()
+        started = time.perf_counter()
         if algorithm == "obtea" and search != "dijkstra":
             heuristic = hmax_of(task) if search == "astar" else h2_of(task, budget)
             subgoal = partial(obtea.plan_subgoal, heuristic=heuristic)
@@ -139,16 +137,16 @@ def plan(
             subgoal = obtea.plan_subgoal
         else:
             subgoal = bt_expansion.plan_subgoal
+        searches = []
         for number, condition in enumerate(conditions, 1):
             budget.where = f" for sub-goal {number} of {len(conditions)}" if len(conditions) > 1 else ""
             searches.append(subgoal(task, condition, mutex, budget))
-    reachable = [s for s in searches if s.cost is not None]
-    _warn_unreachable([text for s, text in zip(searches, dnf_text) if s.cost is None], len(searches))
-    if not reachable:
-        raise UnreachableGoalError(f"the goal is unreachable from the initial state ({_none_reachable(dnf_text)})")
-    if algorithm == "obtea" and assembly == "cost":
-        reachable.sort(key=lambda s: s.cost)
-    with _gc_paused():
+        reachable = [s for s in searches if s.cost is not None]
+        _warn_unreachable([text for s, text in zip(searches, dnf_text) if s.cost is None], len(searches))
+        if not reachable:
+            raise UnreachableGoalError(f"the goal is unreachable from the initial state ({_none_reachable(dnf_text)})")
+        if algorithm == "obtea" and assembly == "cost":
+            reachable.sort(key=lambda s: s.cost)
         tree = _assemble(_compacted(reachable, depth, mutex, algorithm))
         uncompacted = _assemble([s.tree for s in reachable])
     seconds = time.perf_counter() - started
