@@ -128,8 +128,10 @@ def plan(
 
     with _gc_paused():
         task.achievers()  # the action index is part of the task, built once, outside the timing
-        budget = (limits or default_limits()).start()
-        started = time.perf_counter()
+    budget = (limits or default_limits()).start()
+    started = time.perf_counter()
+    searches = []
+    with _gc_paused():
         if algorithm == "obtea" and search != "dijkstra":
             heuristic = hmax_of(task) if search == "astar" else h2_of(task, budget)
             subgoal = partial(obtea.plan_subgoal, heuristic=heuristic)
@@ -137,16 +139,19 @@ def plan(
             subgoal = obtea.plan_subgoal
         else:
             subgoal = bt_expansion.plan_subgoal
-        searches = []
         for number, condition in enumerate(conditions, 1):
             budget.where = f" for sub-goal {number} of {len(conditions)}" if len(conditions) > 1 else ""
             searches.append(subgoal(task, condition, mutex, budget))
-        reachable = [s for s in searches if s.cost is not None]
-        _warn_unreachable([text for s, text in zip(searches, dnf_text) if s.cost is None], len(searches))
-        if not reachable:
-            raise UnreachableGoalError(f"the goal is unreachable from the initial state ({_none_reachable(dnf_text)})")
-        if algorithm == "obtea" and assembly == "cost":
-            reachable.sort(key=lambda s: s.cost)
+    reachable = [s for s in searches if s.cost is not None]
+    _warn_unreachable([text for s, text in zip(searches, dnf_text) if s.cost is None], len(searches))
+    if not reachable:
+        raise UnreachableGoalError(f"the goal is unreachable from the initial state ({_none_reachable(dnf_text)})")
+    if algorithm == "obtea" and assembly == "cost":
+        reachable.sort(key=lambda s: s.cost)
+    # two pauses, not one: a single pause from the searches through the compaction measured
+    # 2-4x slower on random case 9 (benchmarks/planning_speed.py), the collector then
+    # catching up on everything the searches allocated
+    with _gc_paused():
         tree = _assemble(_compacted(reachable, depth, mutex, algorithm))
         uncompacted = _assemble([s.tree for s in reachable])
     seconds = time.perf_counter() - started
