@@ -149,8 +149,7 @@ def plan(
     if algorithm == "obtea" and assembly == "cost":
         reachable.sort(key=lambda s: s.cost)
     # two pauses, not one: a single pause from the searches through the compaction measured
-    # 2-4x slower on random case 9 (benchmarks/planning_speed.py), the collector then
-    # catching up on everything the searches allocated
+    # 2-4x slower on random case 9 (benchmarks/planning_speed.py; the cause was not traced)
     with _gc_paused():
         tree = _assemble(_compacted(reachable, depth, mutex, algorithm))
         uncompacted = _assemble([s.tree for s in reachable])
