@@ -48,29 +48,50 @@ def _guard(condition: Condition, body: Node) -> Node:
 
 
 def _part(key: Condition, branches: Sequence[_Branch], depth: int, mutex: MutexIndex | None) -> Node:
-    """``Seq(key, Fallback(branches without key))``, or the branch itself when alone."""
+    """``Seq(key, Fallback(branches without key))``, or the branch itself when alone.
+
+    A literal every branch holds would be the key of the next level down (no run is longer),
+    then the next such literal, smallest first, one level each: they are taken off here at
+    once, which gives the same ``Seq(l1, Seq(l2, ...))`` without recomputing the runs per
+    literal.
+    """
     if len(branches) == 1:
         condition, body = branches[0]
         return _guard(condition | key, body)
-    inner = _factor([(c - key, body) for c, body in branches], depth - 1, mutex)
-    return _guard(key, inner[0] if len(inner) == 1 else Fallback(inner))
+    shared = sorted(frozenset.intersection(*(c for c, _ in branches)) - key)[:max(depth - 1, 0)]
+    removed = key.union(shared)
+    inner = _factor([(c - removed, body) for c, body in branches], depth - 1 - len(shared), mutex)
+    node = inner[0] if len(inner) == 1 else Fallback(inner)
+    for lit in reversed(shared):
+        node = _guard(frozenset((lit,)), node)
+    return _guard(key, node)
 
 
-def _runs(branches: Sequence[_Branch], mutex: MutexIndex | None) -> list[dict[tuple, int]]:
+# A key is one int: ``value << 2 | kind``, the kind being what the branches share (the order
+# of the kinds is the order of preference among equally long runs).
+_LITERAL, _ATOM, _GROUP = 0, 1, 2
+
+
+def _runs(branches: Sequence[_Branch], mutex: MutexIndex | None) -> list[dict[int, int]]:
     """For each position, the keys of its branch and how many consecutive branches from
     there share each key (computed from the right, linear in the literals)."""
-    runs: list[dict[tuple, int]] = [{} for _ in branches]
-    following: dict[tuple, int] = {}
+    runs: list[dict[int, int]] = [{} for _ in branches]
+    following: dict[int, int] = {}
     for i in range(len(branches) - 1, -1, -1):
         condition = branches[i][0]
-        keys: set[tuple] = {("lit", lit) for lit in condition}
-        keys.update(("atom", lit >> 1) for lit in condition)
+        keys: set[int] = {lit << 2 for lit in condition}  # _LITERAL
+        keys.update((lit >> 1) << 2 | _ATOM for lit in condition)
         if mutex:
-            keys.update(("group", g) for lit in condition if not lit & 1 for g in mutex.groups_of(lit >> 1))
+            keys.update(g << 2 | _GROUP for lit in condition if not lit & 1 for g in mutex.groups_of(lit >> 1))
         current = {key: following.get(key, 0) + 1 for key in keys}
         runs[i] = current
         following = current
     return runs
+
+
+def _longest_run(keys: dict[int, int]) -> tuple[int | None, int]:
+    """The key of the longest run; a shared literal before an atom split before a group split."""
+    return min(keys.items(), key=lambda kv: (-kv[1], kv[0] & 3, kv[0] >> 2), default=(None, 1))
 
 
 def _factor(branches: list[_Branch], depth: int, mutex: MutexIndex | None) -> list[Node]:
@@ -81,17 +102,14 @@ def _factor(branches: list[_Branch], depth: int, mutex: MutexIndex | None) -> li
     nodes: list[Node] = []
     i = 0
     while i < len(branches):
-        # The longest run; a shared literal before an atom split before a group split.
-        priority = {"lit": 0, "atom": 1, "group": 2}
-        key, length = min(runs[i].items(), key=lambda kv: (-kv[1], priority[kv[0][0]], kv[0][1]),
-                          default=(None, 1))
+        key, length = _longest_run(runs[i])
         if key is None or length < 2:
             nodes.append(_guard(*branches[i]))
             i += 1
             continue
         run = branches[i:i + length]
-        kind, value = key
-        if kind == "lit":
+        kind, value = key & 3, key >> 2
+        if kind == _LITERAL:
             nodes.append(_part(frozenset((value,)), run, depth, mutex))
         else:
             parts: dict[int, list[_Branch]] = {}
@@ -103,9 +121,9 @@ def _factor(branches: list[_Branch], depth: int, mutex: MutexIndex | None) -> li
     return nodes
 
 
-def _split_literal(condition: Condition, kind: str, value: int, mutex: MutexIndex | None) -> int:
+def _split_literal(condition: Condition, kind: int, value: int, mutex: MutexIndex | None) -> int:
     """The literal of ``condition`` that decides its part of an atom or group split."""
-    if kind == "atom":
+    if kind == _ATOM:
         return value << 1 if (value << 1) in condition else (value << 1) | 1
     assert mutex is not None
     return next(lit for lit in sorted(condition) if not lit & 1 and value in mutex.groups_of(lit >> 1))
