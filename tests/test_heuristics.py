@@ -47,6 +47,41 @@ def test_h2_lies_between_h_max_and_the_true_cost_from_the_initial_state(seed: in
         assert h2(condition) <= true_cost + 1e-9
 
 
+def _relaxed_costs(task) -> dict[int, float]:
+    """h_max by its definition: repeat ``h(l) = min(h(l), cost(a) + max h(pre(a)))`` over
+    every action until nothing changes, one literal at a time."""
+    cost = {atom << 1 if atom in task.init else (atom << 1) | 1: 0.0 for atom in range(len(task.atoms))}
+    changed = True
+    while changed:
+        changed = False
+        for action in task.actions:
+            if all(lit in cost for lit in action.pre):
+                reached = action.cost + max((cost[lit] for lit in action.pre), default=0.0)
+                for lit in action.achieves:
+                    if reached < cost.get(lit, math.inf):
+                        cost[lit] = reached
+                        changed = True
+    return cost
+
+
+@settings(max_examples=200, deadline=None)
+@given(SEEDS, st.integers(min_value=3, max_value=8), st.integers(min_value=0, max_value=25))
+def test_h_max_is_the_fixpoint_of_its_definition(seed: int, atoms: int, actions: int) -> None:
+    task = random_task(seed, atoms=atoms, actions=actions)
+    expected = _relaxed_costs(task)
+    hmax = HMax(task)
+    for lit in range(2 * atoms):
+        assert hmax.literal(lit) == expected.get(lit, math.inf)
+
+
+def test_h_max_follows_a_new_initial_state_of_the_same_actions() -> None:
+    table = AtomTable(["a", "b"])
+    task = Task(table, [Action("make_b", [0], [1], [], 3)], frozenset(), Atom("b"))
+    assert heuristic.hmax_of(task).literal(1 << 1) == math.inf  # a is false: b is never made
+    task.init = frozenset([0])
+    assert heuristic.hmax_of(task).literal(1 << 1) == 3
+
+
 def test_h2_finds_a_mutex_h_max_misses() -> None:
     """One hand: after the first pick the hand is full, so holding both blocks is unreachable,
     although each alone is reachable (h_max says 1 for the pair)."""

@@ -139,3 +139,17 @@ def test_a_cheaper_path_found_after_the_first_incumbent_wins(search: str) -> Non
     task, result = _bound_search(True, search)
     assert result.cost == 2
     assert execute(result.tree, task.init).metrics.cost == 2
+
+
+@pytest.mark.parametrize("search", ["dijkstra", "astar", "astar-h2"])
+def test_the_search_never_regresses_through_achievers_dearer_than_the_optimum(search: str) -> None:
+    """Fifty dear achievers of the goal beside one cheap one: the cheap one settles the search
+    and the dear ones are never regressed through (the search takes achievers cheapest first)."""
+    table = AtomTable(["g"])
+    actions = [Action(f"dear{k}", [], [0], [], 100 + k) for k in range(50)] + [Action("cheap", [], [0], [], 1)]
+    task = Task(table, actions, frozenset(), Atom("g"))
+    heuristic = {"dijkstra": None, "astar": hmax_of(task), "astar-h2": h2_of(task)}[search]
+    result = plan_subgoal(task, task.goal_terms()[0], heuristic=heuristic)
+    assert result.cost == 1
+    assert result.explored == 1
+    assert [action.name for _, action in result.pairs] == ["cheap"]

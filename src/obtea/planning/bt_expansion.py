@@ -53,7 +53,7 @@ def plan_subgoal(
         index.add(condition)
         expanded += 1
         reached = False
-        for action, regressed in regressions(task, condition, mutex, in_list_order=True):
+        for action, regressed in regressions(task, condition, mutex):
             explored += 1
             if index.has_subset_of(regressed):
                 continue

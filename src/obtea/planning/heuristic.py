@@ -11,9 +11,8 @@ no relaxed path reaches: a condition holding one can never be reached from the i
 
 from __future__ import annotations
 
-import heapq
+import itertools
 import math
-from collections import defaultdict
 from collections.abc import Callable, Iterable
 from typing import TypeVar
 
@@ -39,45 +38,75 @@ def hmax_of(task: Task) -> "HMax":
     return _kept_with(task, "hmax", lambda: HMax(task))
 
 
+class Relaxation:
+    """The task's actions as flat arrays for the relaxed fixpoint: every action's preconditions
+    (led by an always-true literal, so that none is empty) and the achievers of every literal,
+    grouped by literal. They depend on the actions only, not on the initial state, so they are
+    built once per task, beside its achiever index (:func:`relaxation_of`)."""
+
+    __slots__ = ("literals", "pre", "pre_starts", "cost", "achiever", "targets", "target_starts")
+
+    def __init__(self, task: Task):
+        import numpy as np
+
+        actions = task.actions
+        self.literals = 2 * len(task.atoms)
+        true = self.literals
+        sizes = np.fromiter((len(a.pre) + 1 for a in actions), dtype=np.intp, count=len(actions))
+        self.pre = np.fromiter(itertools.chain.from_iterable(itertools.chain((true,), a.pre) for a in actions),
+                               dtype=np.intp, count=int(sizes.sum()))
+        self.pre_starts = np.zeros(len(actions), dtype=np.intp)
+        np.cumsum(sizes[:-1], out=self.pre_starts[1:])
+        self.cost = np.fromiter((a.cost for a in actions), dtype=float, count=len(actions))
+        achievers = sorted(task.achievers().items())
+        counts = np.fromiter((len(found) for _, found in achievers), dtype=np.intp, count=len(achievers))
+        self.achiever = np.fromiter(itertools.chain.from_iterable(found for _, found in achievers),
+                                    dtype=np.intp, count=int(counts.sum()))
+        self.targets = np.fromiter((lit for lit, _ in achievers), dtype=np.intp, count=len(achievers))
+        self.target_starts = np.zeros(len(achievers), dtype=np.intp)
+        np.cumsum(counts[:-1], out=self.target_starts[1:])
+
+
+def relaxation_of(task: Task) -> Relaxation:
+    """The task's :class:`Relaxation`, kept with the task (rebuilt if its actions were replaced)."""
+    key = (id(task.actions), len(task.actions), len(task.atoms))
+    cached = task.derived.get("relaxation")
+    if cached is None or cached[0] != key:
+        cached = task.derived["relaxation"] = (key, Relaxation(task))
+    return cached[1]
+
+
 class HMax:
-    """The h_max value of every signed literal of a task, computed once, forward from init."""
+    """The h_max value of every signed literal of a task, computed once, forward from init.
+
+    The table is the fixpoint of ``h(l) = min(h0(l), min over achievers a of l of
+    cost(a) + max(h(p) for p in pre(a)))`` (``h0`` = 0 for the literals of the initial state,
+    ``inf`` otherwise), reached by Bellman-Ford rounds that are whole-array numpy operations
+    on the task's :class:`Relaxation`: a gather and segment maximum over all preconditions, a
+    gather and segment minimum over all achievers. A round costs a few array passes instead
+    of a Python step per precondition, and the rounds needed are the depth of the cheapest
+    relaxed plans, not their length.
+    """
 
     __slots__ = ("_cost",)
 
     def __init__(self, task: Task):
-        cost: dict[int, float] = {}
-        frontier: list[tuple[float, int]] = []
-        for atom in range(len(task.atoms)):
-            lit = atom << 1 if atom in task.init else (atom << 1) | 1
-            cost[lit] = 0.0
-            frontier.append((0.0, lit))
-        waiting: defaultdict[int, list[int]] = defaultdict(list)  # literal -> actions needing it
-        missing = []
-        for index, action in enumerate(task.actions):
-            missing.append(len(action.pre))
-            for lit in action.pre:
-                waiting[lit].append(index)
-            if not action.pre:
-                frontier.extend((action.cost, lit) for lit in action.achieves)
-        heapq.heapify(frontier)
-        done: set[int] = set()
-        actions = task.actions
-        while frontier:
-            value, lit = heapq.heappop(frontier)
-            if lit in done:
-                continue
-            done.add(lit)
-            cost[lit] = value
-            for index in waiting.get(lit, ()):
-                missing[index] -= 1
-                if missing[index] == 0:  # every precondition reached; this one was the dearest
-                    action = actions[index]
-                    reached = value + action.cost
-                    for achieved in action.achieves - done:  # most already hold initially
-                        if reached < cost.get(achieved, math.inf):
-                            cost[achieved] = reached
-                            heapq.heappush(frontier, (reached, achieved))
-        self._cost = {lit: cost[lit] for lit in done}
+        import numpy as np
+
+        arrays = relaxation_of(task)
+        value = np.full(arrays.literals + 1, np.inf)
+        value[arrays.literals] = 0.0  # the always-true literal
+        value[[atom << 1 if atom in task.init else (atom << 1) | 1 for atom in range(len(task.atoms))]] = 0.0
+        targets = arrays.targets
+        while len(targets):
+            reached = np.maximum.reduceat(value[arrays.pre], arrays.pre_starts) + arrays.cost
+            lowest = np.minimum.reduceat(reached[arrays.achiever], arrays.target_starts)
+            improved = lowest < value[targets]
+            if not improved.any():
+                break
+            value = value.copy()
+            value[targets[improved]] = lowest[improved]
+        self._cost = dict(zip(range(arrays.literals), value[:arrays.literals].tolist()))
 
     def literal(self, lit: int) -> float:
         return self._cost.get(lit, math.inf)

@@ -15,8 +15,11 @@ A Dijkstra search backward from the sub-goal over *conditions* (sets of signed l
   where a cheap path into the initial state appears early (many actions, zero costs) stops
   after a few expansions instead of exhausting every condition up to the optimum's cost;
 * exploring ``c`` regresses it through every action that achieves a literal of ``c`` and
-  clobbers none; a regressed condition is dropped when an expanded condition is a subset of
-  it (that one is never dearer), checked again when it is popped.
+  clobbers none, *lazily*, cheapest action first: the achievers not yet used wait in the
+  queue at the least cost a regression through them can have, so those dearer than the
+  optimum are never regressed through (with thousands of relevant actions, most of them);
+  a regressed condition is dropped when an expanded condition is a subset of it (that one
+  is never dearer), checked again when it is popped.
 
 The fallback ``[goal, Seq(c1,a1), Seq(c2,a2), ...]`` lists conditions in ascending ``D``: from
 any state satisfying an expanded condition, the first condition that holds fires an action
@@ -40,7 +43,7 @@ from ..strips import Action, Condition, Task, condition_holds
 from .limits import Budget
 from .heuristic import HMax
 from .mutex import MutexIndex
-from .search import SubgoalSearch, regressions
+from .search import SubgoalSearch, regressed as _regressed
 from .subset_index import SubsetIndex
 
 
@@ -53,7 +56,7 @@ def plan_subgoal(
 ) -> SubgoalSearch:
     """Run OBTEA for one sub-goal from ``task.init``; all search state is local to the call.
 
-    ``budget`` (see :mod:`.limits`) is checked once per popped condition. With ``heuristic``
+    ``budget`` (see :mod:`.limits`) is checked once per popped entry. With ``heuristic``
     (h_max from the initial state) the search is A*: conditions it rates unreachable are
     dropped and the frontier is ordered by ``g + h`` instead of ``g``; fewer conditions are
     expanded, and the pairs are sorted by ``g`` afterwards, so the fallback still lists them
@@ -63,16 +66,20 @@ def plan_subgoal(
     init = task.init
     if condition_holds(goal, init):
         return SubgoalSearch(goal, 0.0, ConditionNode(goal))
+    by_cost = task.achievers_by_cost()
     best: dict[Condition, float] = {goal: 0.0}
     via: dict[Condition, Action] = {}
     counter = itertools.count()
-    start_h = heuristic(goal) if heuristic is not None else 0.0
-    # (priority, literals false in init, the dearer g first under A*, insertion order, g, condition):
-    # among equally cheap conditions, the one closest to the initial state goes first
-    frontier: list[tuple[float, int, float, int, float, Condition]] = [
-        (start_h, 0, 0.0, next(counter), 0.0, goal)]
-    expanded: set[Condition] = set()
+    # Entries (priority, rank, the dearer g first under A*, insertion order, g, item). An item is
+    # a condition (rank: its literals false in init, so that among equally cheap conditions the
+    # one closest to the initial state goes first) or the achievers an expanded condition has
+    # not yet been regressed through (rank -1: at equal priority they are regressed first, so
+    # every condition of that priority is queued before one is chosen).
+    frontier: list[tuple[float, int, float, int, float, Condition | _Achievers]] = []
+    _queue_achievers(frontier, counter, _Achievers(goal, 0.0, heuristic(goal) if heuristic else 0.0, by_cost))
+    expanded: set[Condition] = {goal}
     index = SubsetIndex()
+    index.add(goal, 0.0)
     pairs: list[tuple[float, Condition, Action]] = []
     explored = 0
     incumbent: Condition | None = None  # the cheapest regressed condition holding in init
@@ -83,43 +90,96 @@ def plan_subgoal(
             expanded.add(condition)
             pairs.append((cost, condition, via[condition]))
             return _found(goal, cost, pairs, len(expanded), explored)
-        _, _, _, _, cost, condition = heapq.heappop(frontier)
+        _, _, _, _, cost, item = heapq.heappop(frontier)
         if budget is not None:
             budget.check(len(best))
+        if type(item) is _Achievers:
+            parent = item.condition
+            for action in item.take_cheapest():
+                regressed = _regressed(action, parent, mutex)
+                if regressed is None:
+                    continue
+                explored += 1
+                new_cost = cost + action.cost
+                if new_cost == math.inf:
+                    raise LimitExceededError(
+                        f"the cost of a plan overflows ({cost:g} + {action.cost:g} for {action.name}): "
+                        "the action costs are too large to add up; scale them down"
+                    )
+                if new_cost >= best.get(regressed, math.inf) or index.has_subset_of(regressed, new_cost):
+                    continue
+                unmet = _false_in(regressed, init)
+                if heuristic is None:
+                    entry = (new_cost, unmet, 0.0, next(counter), new_cost, regressed)
+                else:
+                    h = heuristic(regressed)
+                    if h == math.inf:
+                        continue  # needs a literal no relaxed path from the initial state reaches
+                    entry = (new_cost + h, unmet, -new_cost, next(counter), new_cost, regressed)
+                best[regressed] = new_cost
+                via[regressed] = action
+                heapq.heappush(frontier, entry)
+                if not unmet and (incumbent is None or new_cost < best[incumbent]):
+                    incumbent = regressed
+            _queue_achievers(frontier, counter, item)
+            continue
+        condition = item
         if condition in expanded or cost > best[condition]:
             continue  # a stale heap entry
-        if condition is not goal and index.has_subset_of(condition, cost):
+        if index.has_subset_of(condition, cost):
             continue  # dominated by a condition expanded after this one was queued
         expanded.add(condition)
         index.add(condition, cost)
-        if condition is not goal:
-            pairs.append((cost, condition, via[condition]))
+        pairs.append((cost, condition, via[condition]))
         if condition_holds(condition, init):
             return _found(goal, cost, pairs, len(expanded), explored)
-        for action, regressed in regressions(task, condition, mutex):
-            explored += 1
-            new_cost = cost + action.cost
-            if new_cost == math.inf:
-                raise LimitExceededError(
-                    f"the cost of a plan overflows ({cost:g} + {action.cost:g} for {action.name}): "
-                    "the action costs are too large to add up; scale them down"
-                )
-            if new_cost >= best.get(regressed, math.inf) or index.has_subset_of(regressed, new_cost):
-                continue
-            unmet = _false_in(regressed, init)
-            if heuristic is None:
-                entry = (new_cost, unmet, 0.0, next(counter), new_cost, regressed)
-            else:
-                h = heuristic(regressed)
-                if h == math.inf:
-                    continue  # needs a literal no relaxed path from the initial state reaches
-                entry = (new_cost + h, unmet, -new_cost, next(counter), new_cost, regressed)
-            best[regressed] = new_cost
-            via[regressed] = action
-            heapq.heappush(frontier, entry)
-            if not unmet and (incumbent is None or new_cost < best[incumbent]):
-                incumbent = regressed
+        h = heuristic(condition) if heuristic is not None else 0.0
+        _queue_achievers(frontier, counter, _Achievers(condition, cost, h, by_cost))
     return SubgoalSearch(goal, None, None, len(expanded), explored)
+
+
+class _Achievers:
+    """The achievers of an expanded condition that it has not been regressed through yet,
+    cheapest first: the search regresses a condition lazily, one action cost at a time, and
+    never through the achievers whose cost already exceeds the optimum.
+
+    A regression through an action of cost ``c`` costs at least ``g + c`` and, the heuristic
+    being consistent, at least ``g + h`` (the condition's own priority), so the pending
+    achievers are queued at ``g + max(h, c)``: no condition they give is cheaper. They are
+    kept as a heap of the task's action ranks (:meth:`~obtea.strips.Task.achievers_by_cost`),
+    so gathering them and taking the cheapest are C-level set and heap operations.
+    """
+
+    __slots__ = ("condition", "g", "h", "_ranks", "_ranked")
+
+    def __init__(self, condition: Condition, g: float, h: float,
+                 by_cost: tuple[dict[int, list[int]], list[Action]]):
+        by_literal, self._ranked = by_cost
+        self.condition, self.g, self.h = condition, g, h
+        self._ranks = list(set().union(*[by_literal.get(lit, ()) for lit in condition]))
+        heapq.heapify(self._ranks)
+
+    def priority(self) -> float | None:
+        """Where the pending achievers queue (``None`` when there are none left)."""
+        if not self._ranks:
+            return None
+        return self.g + max(self.h, self._ranked[self._ranks[0]].cost)
+
+    def take_cheapest(self) -> list[Action]:
+        """The pending achievers of the lowest cost, removed from the pending."""
+        ranks, ranked = self._ranks, self._ranked
+        taken = [ranked[heapq.heappop(ranks)]]
+        cost = taken[0].cost
+        while ranks and ranked[ranks[0]].cost == cost:
+            taken.append(ranked[heapq.heappop(ranks)])
+        return taken
+
+
+def _queue_achievers(frontier: list, counter: itertools.count, achievers: _Achievers) -> None:
+    """Queue the pending achievers of an expanded condition, if any are left."""
+    priority = achievers.priority()
+    if priority is not None:
+        heapq.heappush(frontier, (priority, -1, 0.0, next(counter), achievers.g, achievers))
 
 
 def _false_in(condition: Condition, state) -> int:

@@ -28,7 +28,7 @@ from ..logic.sympy_order import sympy_term_order
 from ..strips import Task, condition_holds
 from . import bt_expansion, obtea
 from .compaction import compact
-from .heuristic import h2_of, hmax_of
+from .heuristic import h2_of, hmax_of, relaxation_of
 from .limits import SearchLimits, default_limits
 from .mutex import MutexIndex
 from .search import SubgoalSearch
@@ -127,7 +127,13 @@ def plan(
     mutex = MutexIndex(task.mutex_groups) if use_mutexes and task.mutex_groups else None
 
     with _gc_paused():
-        task.achievers()  # the action index is part of the task, built once, outside the timing
+        # the action indexes are part of the task, built once, outside the timing
+        if algorithm == "obtea":
+            task.achievers_by_cost()
+            if search == "astar":
+                relaxation_of(task)
+        else:
+            task.achievers()
     budget = (limits or default_limits()).start()
     started = time.perf_counter()
     searches = []

@@ -26,8 +26,9 @@ class SubgoalSearch:
     pairs: list[tuple[Condition, Action]] = field(default_factory=list)
 
 
-def regressions(task: Task, condition: Condition, mutex: MutexIndex | None, in_list_order: bool = False):
-    """Yield ``(action, regressed condition)`` for every action that can lead into ``condition``.
+def regressions(task: Task, condition: Condition, mutex: MutexIndex | None):
+    """Yield ``(action, regressed condition)`` for every action that can lead into ``condition``,
+    in the task's action order.
 
     Only the achievers of the condition's literals are visited (the task's index), and
     results that need a literal and its negation, or two atoms of one mutex group, are
@@ -40,13 +41,22 @@ def regressions(task: Task, condition: Condition, mutex: MutexIndex | None, in_l
         found = achievers.get(lit)
         if found:
             candidates.update(found)
-    for index in sorted(candidates) if in_list_order else candidates:
+    for index in sorted(candidates):
         action = actions[index]
-        if not action.clobbers.isdisjoint(condition):
-            continue
-        result = action.pre | (condition - action.achieves)
-        if any((lit | 1) in result for lit in result if not lit & 1):
-            continue
-        if mutex and mutex.violated(result):
-            continue
-        yield action, result
+        result = regressed(action, condition, mutex)
+        if result is not None:
+            yield action, result
+
+
+def regressed(action: Action, condition: Condition, mutex: MutexIndex | None) -> Condition | None:
+    """``pre ∪ (condition \\ achieves)`` for an achiever of ``condition``, or ``None`` when the
+    action clobbers a literal of the condition or the result needs a literal and its negation
+    or two atoms of one mutex group."""
+    if not action.clobbers.isdisjoint(condition):
+        return None
+    result = action.pre | (condition - action.achieves)
+    if any((lit | 1) in result for lit in result if not lit & 1):
+        return None
+    if mutex and mutex.violated(result):
+        return None
+    return result

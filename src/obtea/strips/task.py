@@ -171,6 +171,8 @@ class Task:
     #: Data other layers derive from the task once and keep with it (the planner's h_max).
     derived: dict[str, object] = field(default_factory=dict, repr=False, compare=False)
     _achievers: dict[int, list[int]] | None = field(default=None, repr=False, compare=False)
+    _achievers_by_cost: tuple[dict[int, list[int]], list[Action]] | None = field(
+        default=None, repr=False, compare=False)
 
     def with_actions(self, actions: list[Action], name: str | None = None) -> "Task":
         """The same task (own atom table) with other actions, e.g. other costs."""
@@ -215,6 +217,20 @@ class Task:
                     index[lit].append(i)
             self._achievers = dict(index)
         return self._achievers
+
+    def achievers_by_cost(self) -> tuple[dict[int, list[int]], list[Action]]:
+        """Index (built once): the actions ranked cheapest first (ties in task order), and for
+        every signed literal the ranks of its achievers. OBTEA takes a condition's achievers in
+        rank order, so that it can stop before the dear ones once the search is decided."""
+        if self._achievers_by_cost is None:
+            order = sorted(range(len(self.actions)), key=lambda i: (self.actions[i].cost, i))
+            ranked = [self.actions[i] for i in order]
+            index: defaultdict[int, list[int]] = defaultdict(list)
+            for rank, action in enumerate(ranked):
+                for lit in action.achieves:
+                    index[lit].append(rank)
+            self._achievers_by_cost = (dict(index), ranked)
+        return self._achievers_by_cost
 
     def condition_text(self, condition: Iterable[int]) -> list[str]:
         """A condition's literals as sorted strings."""
