@@ -45,11 +45,13 @@ class RandomJob:
                 *search_key(self.search))
 
     def run(self) -> list[dict[str, Any]]:
-        task = self.problem.to_task()
         goal = self.problem.goal_formula()
         figures = self.problem.figures()
         rows = []
         for algorithm in self.algorithms:
+            # a task of its own for each planner: the first to touch a task's literal sets
+            # pays for hashing them, which would count against whichever planner ran first
+            task = self.problem.to_task()
             measured = measure(task, goal, algorithm, compaction_depth=self.compaction_depth,
                                with_uncompacted=algorithm == "obtea", search=self.search)
             rows.append({"case": self.case, "seed": self.problem.seed,
