@@ -49,14 +49,9 @@ def regressions(task: Task, condition: Condition, mutex: MutexIndex | None):
 
 
 def regressed(action: Action, condition: Condition, mutex: MutexIndex | None) -> Condition | None:
-    """``pre ∪ (condition \\ achieves)`` for an achiever of ``condition``, or ``None`` when the
-    action clobbers a literal of the condition or the result needs a literal and its negation
-    or two atoms of one mutex group."""
-    if not action.clobbers.isdisjoint(condition):
-        return None
-    result = action.pre | (condition - action.achieves)
-    if any((lit | 1) in result for lit in result if not lit & 1):
-        return None
-    if mutex and mutex.violated(result):
+    """:meth:`Action.regress <obtea.strips.Action.regress>` of ``condition``, also ``None``
+    when the result needs two atoms of one mutex group."""
+    result = action.regress(condition)
+    if result is None or (mutex and mutex.violated(result)):
         return None
     return result
