@@ -49,7 +49,9 @@ class Relaxation:
     def __init__(self, task: Task):
         import numpy as np
 
-        actions = task.actions
+        # the actions in the order of the ranked achiever index OBTEA builds anyway, whose
+        # literal lists then give the achievers by position (h_max needs no particular order)
+        by_literal, actions = task.achievers_by_cost()
         self.literals = 2 * len(task.atoms)
         true = self.literals
         sizes = np.fromiter((len(a.pre) + 1 for a in actions), dtype=np.intp, count=len(actions))
@@ -58,7 +60,7 @@ class Relaxation:
         self.pre_starts = np.zeros(len(actions), dtype=np.intp)
         np.cumsum(sizes[:-1], out=self.pre_starts[1:])
         self.cost = np.fromiter((a.cost for a in actions), dtype=float, count=len(actions))
-        achievers = sorted(task.achievers().items())
+        achievers = sorted(by_literal.items())
         counts = np.fromiter((len(found) for _, found in achievers), dtype=np.intp, count=len(achievers))
         self.achiever = np.fromiter(itertools.chain.from_iterable(found for _, found in achievers),
                                     dtype=np.intp, count=int(counts.sum()))

@@ -223,8 +223,7 @@ class Task:
         every signed literal the ranks of its achievers. OBTEA takes a condition's achievers in
         rank order, so that it can stop before the dear ones once the search is decided."""
         if self._achievers_by_cost is None:
-            order = sorted(range(len(self.actions)), key=lambda i: (self.actions[i].cost, i))
-            ranked = [self.actions[i] for i in order]
+            ranked = sorted(self.actions, key=lambda action: action.cost)  # stable: ties keep task order
             index: defaultdict[int, list[int]] = defaultdict(list)
             for rank, action in enumerate(ranked):
                 for lit in action.achieves:
