@@ -42,7 +42,8 @@ class Relaxation:
     """The task's actions as flat arrays for the relaxed fixpoint: every action's preconditions
     (led by an always-true literal, so that none is empty) and the achievers of every literal,
     grouped by literal. They depend on the actions only, not on the initial state, so they are
-    built once per task, beside its achiever index (:func:`relaxation_of`)."""
+    built once per task, from its ranked achiever index (:func:`relaxation_of`), and serve
+    every initial state the task is planned from."""
 
     __slots__ = ("literals", "pre", "pre_starts", "cost", "achiever", "targets", "target_starts")
 

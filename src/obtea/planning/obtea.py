@@ -76,7 +76,8 @@ def plan_subgoal(
     # not yet been regressed through (rank -1: at equal priority they are regressed first, so
     # every condition of that priority is queued before one is chosen).
     frontier: list[tuple[float, int, float, int, float, Condition | _Achievers]] = []
-    _queue_achievers(frontier, counter, _Achievers(goal, 0.0, heuristic(goal) if heuristic else 0.0, by_cost))
+    goal_h = heuristic(goal) if heuristic is not None else 0.0
+    _queue_achievers(frontier, counter, _Achievers(goal, 0.0, goal_h, by_cost))
     expanded: set[Condition] = {goal}
     index = SubsetIndex()
     index.add(goal, 0.0)
