@@ -44,6 +44,9 @@ SEARCHES: tuple[str, ...] = ("dijkstra", "astar", "astar-h2")
 #: The default compaction depth: unbounded. The ablation (docs/BENCHMARKS.md, ``bench
 #: compaction``) found deeper never worse, so the paper's 3 for one-term goals is not kept.
 DEFAULT_COMPACTION_DEPTH = 500
+#: From this many actions, the first plan on a task runs the garbage collector once after
+#: building its indexes (see :func:`_index`).
+COLLECT_AFTER_INDEXING = 10_000
 
 
 @dataclass
@@ -126,14 +129,7 @@ def plan(
     depth = DEFAULT_COMPACTION_DEPTH if compaction_depth is None else compaction_depth
     mutex = MutexIndex(task.mutex_groups) if use_mutexes and task.mutex_groups else None
 
-    with _gc_paused():
-        # the action indexes are part of the task, built once, outside the timing
-        if algorithm == "obtea":
-            task.achievers_by_cost()
-            if search == "astar":
-                relaxation_of(task)
-        else:
-            task.achievers()
+    _index(task, algorithm, search)
     budget = (limits or default_limits()).start()
     started = time.perf_counter()
     searches = []
@@ -195,6 +191,30 @@ def plan(
         stats=stats,
         mutex=mutex,
     )
+
+
+def _index(task: Task, algorithm: str, search: str) -> None:
+    """Build the action indexes the planner needs: part of the task, built once, outside the
+    timing.
+
+    The first time, on a task of :data:`COLLECT_AFTER_INDEXING` actions or more, the cyclic
+    garbage collector then runs once. The task's objects and its indexes (millions, the indexes
+    allocated with the collector paused) are still young to it, so its first full collection
+    after them walks them all: 0.3 s on a 100,000-action task. Run here, that collection
+    belongs to building the task; left alone, it lands inside the first search or compaction
+    that allocates enough to trigger it. On smaller tasks it would cost more than it saves
+    (a collection walks every object of the process, not only the task's).
+    """
+    with _gc_paused():
+        if algorithm == "obtea":
+            task.achievers_by_cost()
+            if search == "astar":
+                relaxation_of(task)
+        else:
+            task.achievers()
+    if len(task.actions) >= COLLECT_AFTER_INDEXING and not task.derived.get("collected"):
+        gc.collect()
+        task.derived["collected"] = True
 
 
 @contextmanager
