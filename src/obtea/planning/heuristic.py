@@ -107,7 +107,6 @@ class HMax:
             improved = lowest < value[targets]
             if not improved.any():
                 break
-            value = value.copy()
             value[targets[improved]] = lowest[improved]
         self._cost = dict(zip(range(arrays.literals), value[:arrays.literals].tolist()))
 
