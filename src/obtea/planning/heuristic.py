@@ -23,10 +23,11 @@ from .limits import Budget
 T = TypeVar("T")
 
 
-def _kept_with(task: Task, name: str, build: Callable[[], T]) -> T:
+def _kept_with(task: Task, name: str, build: Callable[[], T], of_init: bool = True) -> T:
     """``build()``'s table, computed on first use and kept with the task under ``name``
-    (recomputed if its initial state or actions were replaced)."""
-    key = (task.init, id(task.actions), len(task.actions))
+    (recomputed if its actions or atoms were replaced or added to, or, for a table ``of_init``,
+    its initial state)."""
+    key = (task.init if of_init else None, id(task.actions), len(task.actions), len(task.atoms))
     cached = task.derived.get(name)
     if cached is None or cached[0] != key:
         cached = task.derived[name] = (key, build())
@@ -71,12 +72,13 @@ class Relaxation:
 
 
 def relaxation_of(task: Task) -> Relaxation:
-    """The task's :class:`Relaxation`, kept with the task (rebuilt if its actions were replaced)."""
-    key = (id(task.actions), len(task.actions), len(task.atoms))
-    cached = task.derived.get("relaxation")
-    if cached is None or cached[0] != key:
-        cached = task.derived["relaxation"] = (key, Relaxation(task))
-    return cached[1]
+    """The task's :class:`Relaxation`, kept with the task whatever its initial state."""
+    return _kept_with(task, "relaxation", lambda: Relaxation(task), of_init=False)
+
+
+def _init_literals(task: Task) -> list[int]:
+    """The signed literal of every atom that holds in the initial state (closed world)."""
+    return [atom << 1 if atom in task.init else (atom << 1) | 1 for atom in range(len(task.atoms))]
 
 
 class HMax:
@@ -99,7 +101,7 @@ class HMax:
         arrays = relaxation_of(task)
         value = np.full(arrays.literals + 1, np.inf)
         value[arrays.literals] = 0.0  # the always-true literal
-        value[[atom << 1 if atom in task.init else (atom << 1) | 1 for atom in range(len(task.atoms))]] = 0.0
+        value[_init_literals(task)] = 0.0
         targets = arrays.targets
         while len(targets):
             reached = np.maximum.reduceat(value[arrays.pre], arrays.pre_starts) + arrays.cost
@@ -161,8 +163,7 @@ class H2:
                 f"{H2_MAX_LITERALS:,} literals; use --search astar (h_max) or dijkstra")
         inf = np.inf
         pairs = np.full((size, size), inf)
-        true = np.array([atom << 1 if atom in task.init else (atom << 1) | 1 for atom in range(len(task.atoms))],
-                        dtype=np.intp)
+        true = np.array(_init_literals(task), dtype=np.intp)
         pairs[np.ix_(true, true)] = 0.0
         compiled = []
         for action in task.actions:
