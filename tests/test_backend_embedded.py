@@ -14,7 +14,7 @@ from obtea.domain.model import Domain, Parameter, Predicate
 from obtea.errors import BackendError
 from obtea.intent.backends import EmbeddedBackend, completion_prompt, make_backend
 from obtea.intent.grammar import goal_grammar, type_domains
-from obtea.intent.grounding import candidate_objects
+from obtea.intent.object_resolution import candidate_objects
 from obtea.logic import Atom, atoms, parse_goal
 
 SYSTEM = (

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from obtea.domain.model import Domain, Parameter, Predicate
-from obtea.intent.grounding import candidate_objects, normalize
+from obtea.intent.object_resolution import candidate_objects, normalize
 
 
 def cafe() -> Domain:

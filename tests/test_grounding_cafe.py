@@ -14,7 +14,7 @@ from conftest import cafe_dataset_dir
 
 from obtea.domain.cafe import load_cafe_domain
 from obtea.intent.grammar import goal_parameter_types, type_domains
-from obtea.intent.grounding import candidate_objects
+from obtea.intent.object_resolution import candidate_objects
 from obtea.logic import atoms, parse_goal
 
 

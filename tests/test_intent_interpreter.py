@@ -13,7 +13,7 @@ from obtea.domain.cafe import load_cafe_domain
 from obtea.errors import BackendError
 from obtea.intent.backends import make_backend, read_transcript
 from obtea.intent.grammar import goal_grammar
-from obtea.intent.grounding import candidate_objects
+from obtea.intent.object_resolution import candidate_objects
 from obtea.intent.interpreter import interpret as _interpret
 from obtea.logic import Atom, parse_goal
 

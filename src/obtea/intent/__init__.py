@@ -2,7 +2,7 @@
 
 :func:`interpret` is the entry point: it builds the prompt (:mod:`.prompt`), asks a language
 model (:mod:`.backends`, optionally under a grammar from :mod:`.grammar` narrowed by
-:mod:`.grounding`), checks the answer (:mod:`.checker`) and sends reflective feedback
+:mod:`.object_resolution`), checks the answer (:mod:`.checker`) and sends reflective feedback
 (:mod:`.feedback`) until the goal is valid. :mod:`.evaluation` scores it on the café dataset
 (:mod:`.dataset`).
 """

@@ -21,7 +21,7 @@ The problems feed the reflective feedback like syntax and name errors
 from __future__ import annotations
 
 from ..logic import And, Atom, Formula, Not, Or, nnf, to_text
-from .analysis import Anchor, Reading
+from .reading import Anchor, Reading
 from .checker import Problem
 
 

@@ -220,7 +220,7 @@ def goal_grammar(
 
     Each predicate takes only the objects of its parameter types (its ``goal_types`` where the
     domain gives them); ``objects`` (e.g. from
-    :func:`obtea.intent.grounding.candidate_objects`) narrows every type to those objects, and
+    :func:`obtea.intent.object_resolution.candidate_objects`) narrows every type to those objects, and
     a type none of whose objects remain keeps all of them (with ``fallback=False`` the
     predicates over such a type are left out instead, unless that leaves none). ``predicates``
     defaults to the

@@ -28,7 +28,7 @@ answer or after ``max_feedback`` feedback rounds.
 
 With ``grammar=True`` the model's output is constrained by a GBNF grammar generated from the
 domain (:func:`obtea.intent.grammar.goal_grammar`); with ``narrow_objects=True`` that grammar
-only offers the objects the instruction mentions (:func:`obtea.intent.grounding.candidate_objects`),
+only offers the objects the instruction mentions (:func:`obtea.intent.object_resolution.candidate_objects`),
 or every object when none is recognised.
 """
 
@@ -42,14 +42,15 @@ from enum import Enum
 
 from ..domain.model import Domain
 from ..logic import DNF, Formula, dnf, term_text, to_text
-from .analysis import Anchor, Reading, analyse
+from .analysis import analyse
+from .reading import Anchor, Reading
 from .anchoring import anchor_goal
 from .backends import Backend
 from .checker import Problem, check_goal
 from .dataset import Example, demonstration_pool, retrieval_pool
 from .feedback import Blacklists, feedback_message
 from .grammar import goal_grammar, goal_predicates
-from .grounding import candidate_objects
+from .object_resolution import candidate_objects
 from .prompt import Message, build_messages, fixed_demonstrations
 from .retrieval import TfidfRetriever
 

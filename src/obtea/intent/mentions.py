@@ -1,6 +1,6 @@
 """Where an instruction names objects: :class:`Mention` spans over its tokens.
 
-The same phrase index as object narrowing (:mod:`obtea.intent.grounding`: names split at case
+The same phrase index as object narrowing (:mod:`obtea.intent.object_resolution`: names split at case
 changes and digits, numbers in any spelling before or after the noun, plurals, misspellings of
 long words, the domain's synonyms), but with token spans, so that every literal built from a
 mention can point at the words that ask for it. Lists of numbers after one noun ("tables 1
@@ -18,7 +18,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..domain.model import Domain
-from .grounding import _index, _spell, name_words
+from .object_resolution import name_index, name_words, spell
 from .text import Token, singular
 
 _FILLERS = {"number", "no", "nr", "num", "."}
@@ -63,9 +63,9 @@ def _content(tokens: list[Token]) -> list[int]:
 
 def find_mentions(tokens: list[Token], domain: Domain) -> list[Mention]:
     """The object mentions of ``tokens``, longest phrase first, in order."""
-    index = _index(domain)
+    index = name_index(domain)
     positions = _content(tokens)
-    words = _spell([singular(tokens[i].text) for i in positions], index.vocabulary)
+    words = spell([singular(tokens[i].text) for i in positions], index.vocabulary)
     mentions: list[Mention] = []
     numbered: dict[int, list[str]] = {}
     covered = [False] * len(words)

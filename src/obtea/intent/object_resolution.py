@@ -1,4 +1,4 @@
-"""Object grounding: which of a domain's objects does an instruction plausibly mention?
+"""Object resolution: which of a domain's objects does an instruction plausibly mention?
 
 A small model cannot pick the right names among eighty objects, but it can among five. This
 module narrows the object list by matching the instruction against phrases derived from each
@@ -96,7 +96,7 @@ def compact(name: str) -> str:
 
 
 @dataclass(frozen=True)
-class _Index:
+class NameIndex:
     phrases: dict[tuple[str, ...], frozenset[str]]  # phrase -> objects it names
     heads: dict[str, frozenset[str]]  # head noun -> objects whose name ends with it
     modifiers: dict[str, frozenset[str]]  # distinctive non-head name word -> its objects
@@ -107,7 +107,7 @@ class _Index:
 
 
 @lru_cache(maxsize=16)
-def _index_cached(objects: tuple[str, ...], synonyms: tuple, predicates: tuple) -> _Index:
+def _name_index_cached(objects: tuple[str, ...], synonyms: tuple, predicates: tuple) -> NameIndex:
     phrases: dict[tuple[str, ...], set[str]] = {}
     heads: dict[str, set[str]] = {}
     modifiers: dict[str, set[str]] = {}
@@ -137,7 +137,7 @@ def _index_cached(objects: tuple[str, ...], synonyms: tuple, predicates: tuple) 
         for word in name_words(predicate_name):
             if len(word) >= 3 and word not in _PREDICATE_PREFIXES and types:
                 keywords.setdefault(word, set()).update(*types)
-    return _Index(
+    return NameIndex(
         phrases={p: frozenset(o) for p, o in phrases.items()},
         heads={h: frozenset(o) for h, o in heads.items() if len(o) <= MAX_HEAD_OBJECTS},
         modifiers={
@@ -151,7 +151,7 @@ def _index_cached(objects: tuple[str, ...], synonyms: tuple, predicates: tuple) 
     )
 
 
-def _index(domain: Domain) -> _Index:
+def name_index(domain: Domain) -> NameIndex:
     """The (cached) phrase index of ``domain``, rebuilt only when its names change."""
     predicates = []
     for name in goal_predicates(domain):
@@ -162,7 +162,7 @@ def _index(domain: Domain) -> _Index:
                 types.append(tuple(members))
         predicates.append((name, tuple(types)))
     synonyms = tuple(sorted((p, o) for p, o in domain.synonyms.items() if o in domain.objects))
-    return _index_cached(tuple(domain.objects), synonyms, tuple(predicates))
+    return _name_index_cached(tuple(domain.objects), synonyms, tuple(predicates))
 
 
 def _swapped(word: str, vocabulary: frozenset[str]) -> str | None:
@@ -174,7 +174,7 @@ def _swapped(word: str, vocabulary: frozenset[str]) -> str | None:
     return None
 
 
-def _spell(words: list[str], vocabulary: frozenset[str]) -> list[str]:
+def spell(words: list[str], vocabulary: frozenset[str]) -> list[str]:
     """Map words onto the vocabulary where they plainly mean one of its words:
     "flooring" -> "floor", "yoghurt" -> "yogurt", "tabel" -> "table" (long words only, or two
     swapped letters, to avoid false friends)."""
@@ -201,7 +201,7 @@ def _stem_match(keyword: str, word: str) -> bool:
     return word.startswith(stem)
 
 
-def _mentions(words: list[str], index: _Index) -> tuple[set[str], list[bool]]:
+def _mentions(words: list[str], index: NameIndex) -> tuple[set[str], list[bool]]:
     """Objects named by phrases (longest match first), and which words those phrases cover."""
     found: set[str] = set()
     covered = [False] * len(words)
@@ -229,8 +229,8 @@ def _mentions(words: list[str], index: _Index) -> tuple[set[str], list[bool]]:
 
 def candidate_objects(instruction: str, domain: Domain) -> list[str]:
     """The objects ``instruction`` plausibly mentions, in domain order; ``[]`` if none."""
-    index = _index(domain)
-    words = _spell(normalize(instruction), index.vocabulary)
+    index = name_index(domain)
+    words = spell(normalize(instruction), index.vocabulary)
     found, covered = _mentions(words, index)
     for position, word in enumerate(words):
         if not covered[position]:

@@ -1,0 +1,380 @@
+"""Reading one clause of an instruction as one request.
+
+:class:`ClauseReader` holds what every part of the reading shares (the instruction's tokens,
+its object mentions, the domain's phrases and parameter domains, the :class:`Reading` being
+built) and reads each clause (a :class:`~obtea.intent.reading.Unit`): the lexicon phrase that
+reads it best (:mod:`obtea.intent.lexicon`) gives its predicate and polarity, the object
+mentions (:mod:`obtea.intent.mentions`) fill the predicate's parameters by type. A negating
+word of the unit flips the polarity, except in "don't forget" and "no matter", and in
+complaints ("not too cold" = "too cold"); conditions ("if ...") and reports ("I dropped my
+cup") ask for nothing; "I am at table 3" sets the place of requests that name none; pronouns
+stand for earlier mentions.
+
+The passes across clauses (:mod:`obtea.intent.passes`) use its helpers (``adopt``, ``fits``,
+``complete``, ``match``) to move phrases and arguments between units.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from ..domain.model import Domain
+from .clauses import AND
+from .cues import (ANAPHORS, CANCEL_NEGATION, CONDITIONS, EVERY, NEGATORS, NOT_NEGATING_AFTER_NO, OPENERS, PAST,
+                   PLURAL_ANAPHORS, PRONOUNS, SPEAKER, SUBJECTS, WEAK_WORDS, WRAPPERS)
+from .grammar import goal_parameter_types, goal_predicates
+from .lexicon import Phrase, Slot, Word, domain_phrases
+from .mentions import Mention, find_mentions, find_unknowns
+from .reading import Anchor, Reading, Unit, Value
+from .text import SENTENCE_END, span_text, tokenize
+
+MAX_GAP = 3  # tokens a phrase may skip between two of its elements
+
+
+class ClauseReader:
+    """The shared state of one instruction's reading, and the reader of its single clauses."""
+
+    def __init__(self, instruction: str, domain: Domain):
+        self.text = instruction
+        self.domain = domain
+        self.tokens = tokenize(instruction)
+        self.mentions = find_mentions(self.tokens, domain)
+        self.unknowns = [u for u in find_unknowns(self.tokens, domain)
+                         if not any(m.first <= u.last and u.first <= m.last for m in self.mentions if m.exact)]
+        self.mentions = _resolve_heads(self.mentions)
+        self.in_mention = {i for m in self.mentions for i in range(m.first, m.last + 1)}
+        self.wrapped = self._wrapped()
+        self.phrases = [p for p in domain_phrases(domain) if p.words]
+        self.reading = Reading(instruction)
+        self.param_domains = {
+            name: [set(domain.objects_of_type(t)) for t in goal_parameter_types(domain, name)]
+            for name in goal_predicates(domain)
+        }
+        # where things can be: the last parameter of a relation ("On(item, place)")
+        relations = [d for d in self.param_domains.values() if len(d) >= 2]
+        self.places = set().union(*(d[-1] - d[0] for d in relations)) if relations else set()
+        self.context: str | None = None  # where the speaker is ("I'm at table 3")
+
+    def anchor(self, first: int, last: int) -> Anchor:
+        return Anchor(self.tokens[first].start, self.tokens[last].end, span_text(self.text, self.tokens, first, last))
+
+    def raw(self, index: int) -> str:
+        token = self.tokens[index]
+        return self.text[token.start : token.end].lower()
+
+    def _wrapped(self) -> set[int]:
+        """Positions of words that only wrap a request ("make" of "make sure")."""
+        words = [t.text for t in self.tokens]
+        wrapped = set()
+        for i in range(len(words)):
+            for pair in WRAPPERS:
+                if tuple(words[i : i + len(pair)]) == pair:
+                    wrapped.update(range(i, i + len(pair)))
+        return wrapped
+
+    def read_unit(self, unit: Unit) -> list[Unit]:
+        """Phrase, polarity and arguments of ``unit``; a second request in the same words
+        ("go to the exit with empty hands") comes back as a further unit."""
+        best = self.best_phrase(unit, set(), set())
+        if best is not None:
+            unit.phrase, unit.bound, unit.cue = best
+        negators = [i for i in self._negators(unit) if i not in unit.cue]  # "no {makable}" is its own
+        unit.negated = bool(negators)
+        if unit.phrase is not None and unit.phrase.complaint and unit.phrase.text.startswith("too"):
+            unit.negated = False  # "not too cold" asks what "too cold" asks
+        unit.negated ^= unit.negated_by_connective
+        self.reading.negations += [self.anchor(i, i) for i in negators]
+        if unit.phrase is None:
+            return [unit]
+        self.adopt(unit, unit.phrase, unit.negated)
+        if unit.phrase.negative:
+            self.reading.negations.append(self.anchor(min(unit.cue), max(unit.cue)))
+        extra = self.second_request(unit)
+        return [unit] if extra is None else [unit, extra]
+
+    def adopt(self, unit: Unit, phrase: Phrase, negated: bool) -> None:
+        unit.phrase, unit.predicate, unit.negated = phrase, phrase.predicate, negated
+        unit.negative = phrase.negative ^ negated
+        self.reading.cued.add(phrase.predicate)
+        unit.values = {}
+        self.fill(unit)
+
+    def best_phrase(self, unit: Unit, used: set, cue_taken: set) -> tuple[Phrase, dict, set] | None:
+        """The phrase that reads ``unit`` best: one that can fill its predicate, with the most
+        words matched, then the most arguments bound (the domain's own phrases before derived ones)."""
+        best: tuple | None = None
+        real = [m for m in self.real_mentions(unit) if m not in used]
+        for phrase in self.phrases:
+            found = self.match(phrase, unit, used, cue_taken)
+            if found is None:
+                continue
+            bound, cue = found
+            domains = self.param_domains[phrase.predicate]
+            complete = self.fillable(phrase, unit, bound, used)
+            fits = not real or any(o in allowed for m in real for allowed in domains for o in m.objects) \
+                or all(self.default(phrase, i) is not None for i in range(len(domains)))  # "turn the AC down"
+            score = (fits, complete, len(bound), len(cue), not phrase.derived)
+            if fits and not used:
+                unit.options.append((phrase, bound, cue))
+            if best is None or score > best[0]:
+                best = (score, phrase, bound, cue)
+        if best is None:
+            return None
+        if not best[0][0]:  # "wipe the bar": the phrase does not take what the unit names
+            if not used:
+                unit.rejected = best[1]
+            return None
+        return best[1], best[2], best[3]
+
+    def second_request(self, unit: Unit) -> Unit | None:
+        """A further phrase in the unit over mentions the first left unused."""
+        used = {v.mention for v in unit.values.values() if v.mention is not None}
+        spare = [m for m in self.real_mentions(unit) if m not in used]
+        found = self.best_phrase(unit, used, unit.cue)
+        if found is None:
+            return None
+        phrase, bound, cue = found
+        if not (set(bound.values()) & set(spare)) and len(cue) < 2:
+            return None
+        extra = Unit(unit.first, unit.last, AND, None, False, unit.sentence)
+        extra.mentions = [m for m in unit.mentions if m not in used]
+        extra.bound, extra.cue = bound, cue
+        self.adopt(extra, phrase, unit.negated)
+        if not self.complete(extra):
+            return None
+        if phrase.negative:
+            self.reading.negations.append(self.anchor(min(cue), max(cue)))
+        return extra
+
+    def not_a_request(self, unit: Unit) -> bool:
+        """A condition ("if you are holding chips") or a report of the past ("I dropped my
+        cup") asks for nothing; its objects stay for the pronouns after it."""
+        words = [t.text for t in self.tokens[unit.first : unit.last + 1]]
+        while words and words[0] in OPENERS:
+            words = words[1:]
+        if not words:
+            return False
+        if words[0] in CONDITIONS:
+            return True
+        if words[0] in SUBJECTS and len(words) > 1:
+            verb = words[1]
+            return verb in PAST or verb.endswith("ed") and verb not in ("need", "feed", "seed")
+        return False
+
+    def _negators(self, unit: Unit) -> list[int]:
+        """Positions of the unit's negating words, unless they cancel ("don't forget")."""
+        found = []
+        for i in range(unit.first, unit.last + 1):
+            word = self.tokens[i].text
+            if word not in NEGATORS or i in self.in_mention:
+                continue
+            following = self.tokens[i + 1].text if i + 1 < len(self.tokens) else ""
+            if word == "no" and following in NOT_NEGATING_AFTER_NO:
+                continue
+            found.append(i)
+        if any(t.text in CANCEL_NEGATION for t in self.tokens[unit.first : unit.last + 1]):
+            return []
+        return found
+
+    def speaker_place(self, unit: Unit, words: list[str]) -> bool:
+        """"I am at table 3", "we're by the window table 6": remember the place."""
+        for start in range(min(len(words), 3)):
+            for pattern in SPEAKER:
+                if tuple(words[start : start + len(pattern)]) == pattern:
+                    places = [m for m in unit.mentions if m.exact and len(m.objects) == 1]
+                    if places and all(m.objects[0] in self.places for m in places):
+                        unit.context = places[-1].objects[0]
+                        return True
+        return False
+
+    def match(self, phrase: Phrase, unit: Unit, used: set = frozenset(), cue_taken: set = frozenset(),
+              supplied: int = 0) -> tuple[dict[int, Mention], set[int]] | None:
+        """Match ``phrase`` inside ``unit``: its words in order (gaps of at most
+        :data:`MAX_GAP` tokens), slots bound to well-typed mentions where there are some. A
+        word before a later slot may be missing with its slot ("bring {item} to {place}"
+        matches "bring a coffee"), to be filled from the unit's neighbours."""
+        starts = {m.first: m for m in unit.mentions if m not in used and not m.weak}
+        domains = self.param_domains[phrase.predicate]
+        elements = phrase.elements
+        best: tuple | None = None
+
+        def step(index: int, pos: int, first: bool, bound: dict, cue: set) -> None:
+            nonlocal best
+            if index == len(elements):
+                key = (len(bound), -max(cue, default=0))
+                if best is None or key > best[0]:
+                    best = (key, dict(bound), set(cue))
+                return
+            element = elements[index]
+            limit = unit.last if first else min(unit.last, pos + MAX_GAP)
+            if isinstance(element, Word):
+                if (cue and index + 1 < len(elements) and isinstance(elements[index + 1], Slot)
+                        and any(isinstance(e, Slot) for e in elements[:index])):
+                    step(index + 2, pos, False, bound, cue)  # "bring {item} [to {place}]"
+                for j in range(pos, limit + 1):
+                    token = self.tokens[j]
+                    if j in self.in_mention or j in self.wrapped or j in cue_taken:
+                        continue
+                    if token.form in element.stems or token.text in element.stems:
+                        step(index + 1, j + 1, False, bound, cue | {j})
+                        if first:
+                            continue
+                        break
+                return
+            assert isinstance(element, Slot)
+            for j in range(pos, limit + 1):
+                mention = starts.get(j)
+                if mention is None or mention in bound.values():
+                    continue
+                if any(o in domains[element.parameter] for o in mention.objects):
+                    step(index + 1, mention.last + 1, False, {**bound, element.parameter: mention}, cue)
+                    break
+            step(index + 1, pos, first, bound, cue)  # the slot may stay open
+
+        step(0, unit.first, True, {}, set())
+        if best is None or not best[2]:
+            return None
+        bound, cue = best[1], best[2]
+        slots = sum(isinstance(e, Slot) for e in elements)
+        if all(self.tokens[j].text in WEAK_WORDS for j in cue) and len(bound) + supplied < slots:
+            return None  # "the chips are tasty" is no "{item} are on {place}"
+        return bound, cue
+
+    def fillable(self, phrase: Phrase, unit: Unit, bound: dict[int, Mention], used: set = frozenset()) -> bool:
+        """Can every parameter of the phrase's predicate be filled within the unit?"""
+        domains = self.param_domains[phrase.predicate]
+        taken = set(bound.values()) | set(used)
+        for index, allowed in enumerate(domains):
+            if index in bound:
+                continue
+            mention = next((m for m in sorted(unit.mentions, key=lambda m: m.weak)
+                            if m not in taken and any(o in allowed for o in m.objects)), None)
+            if mention is not None:
+                taken.add(mention)
+            elif self.default(phrase, index) is None and self.antecedent(unit, allowed) is None \
+                    and self.context not in allowed:
+                return False
+        return True
+
+    def default(self, phrase: Phrase | None, index: int) -> Value | None:
+        if phrase is not None:
+            for element in phrase.elements:
+                if isinstance(element, Slot) and element.parameter == index and element.defaults:
+                    return Value(element.defaults, "or" if len(element.defaults) > 1 else "one")
+        if phrase is not None:
+            allowed = self.param_domains[phrase.predicate][index]
+            if len(allowed) == 1:
+                return Value(tuple(allowed))
+        return None
+
+    def antecedent(self, unit: Unit, allowed: set[str]) -> Mention | None:
+        """What "it", "them" or "one" of the unit stands for: the last earlier mention that fits."""
+        said = {self.raw(i) for i in range(unit.first, unit.last + 1) if i not in self.in_mention}
+        if not said & ANAPHORS:
+            return None
+        if said & ANAPHORS == {"there"}:  # "bring a yogurt there": a place named before
+            allowed = allowed & self.places
+        earlier = [m for m in self.mentions if m.last < unit.first and m.exact
+                   and self.tokens[m.first].text not in PRONOUNS and any(o in allowed for o in m.objects)]
+        return earlier[-1] if earlier else None
+
+    def antecedents(self, unit: Unit, allowed: set[str]) -> tuple[str, ...]:
+        """The objects a pronoun of the unit stands for: "them" after "the coffee nor the
+        dessert" is both, "it" the last one."""
+        last = self.antecedent(unit, allowed)
+        if last is None:
+            return ()
+        said = {self.raw(i) for i in range(unit.first, unit.last + 1) if i not in self.in_mention}
+        if not said & PLURAL_ANAPHORS:
+            return tuple(o for o in last.objects if o in allowed)
+        sentence = [t for t in self.tokens[: last.first] if t.text in SENTENCE_END]
+        start = self.tokens.index(sentence[-1]) if sentence else -1
+        group = [m for m in self.mentions if start < m.first and m.last < unit.first and m.exact
+                 and self.tokens[m.first].text not in PRONOUNS and any(o in allowed for o in m.objects)]
+        return tuple(dict.fromkeys(o for m in group for o in m.objects if o in allowed))
+
+    def fill(self, unit: Unit) -> None:
+        """Parameters from the bound slots, then from the unit's other mentions by type, then
+        from the phrase's defaults or what a pronoun stands for."""
+        domains = self.param_domains[unit.predicate]
+        for index, mention in list(unit.bound.items()):
+            if self.tokens[mention.first].text in PRONOUNS:  # "join me at the bar": the bar
+                other = [m for m in self.real_mentions(unit) if m not in unit.bound.values()
+                         and any(o in domains[index] for o in m.objects)]
+                if other:
+                    unit.bound[index] = other[0]
+        used = set(unit.bound.values())
+        for index, mention in unit.bound.items():
+            unit.values[index] = self.value(mention, domains[index], unit)
+        for index, allowed in enumerate(domains):
+            if index in unit.values:
+                continue
+            candidates = [m for m in unit.mentions if m not in used and any(o in allowed for o in m.objects)]
+            candidates.sort(key=lambda m: (m.weak, self.tokens[m.first].text in PRONOUNS))
+            if candidates:
+                used.add(candidates[0])
+                unit.values[index] = self.value(candidates[0], allowed, unit)
+                continue
+            default = self.default(unit.phrase, index)
+            earlier = self.antecedents(unit, allowed)
+            if earlier and (default is None or len(allowed) > 1):
+                unit.values[index] = Value(earlier, "and", None)
+            elif default is not None:
+                unit.values[index] = default
+
+    def value(self, mention: Mention, allowed: set[str], unit: Unit | None = None) -> Value:
+        objects = tuple(o for o in mention.objects if o in allowed)
+        if not mention.exact and unit is not None:  # "the light in the hall": the hall light
+            for other in unit.mentions:
+                narrowed = tuple(o for o in objects if o in other.objects)
+                if other.weak and other is not mention and narrowed:
+                    objects = narrowed
+                    break
+        if len(objects) == 1:
+            return Value(objects, "one", mention)
+        if mention.exact:
+            return Value(objects, mention.joiner, mention)
+        every = mention.first > 0 and self.tokens[mention.first - 1].text in EVERY  # "every light"
+        return Value(objects, "and" if mention.plural or every else "ambiguous", mention)
+
+    def settle(self, unit: Unit) -> None:
+        """Under a negating word "the light" means any light: "without turning on the light"."""
+        if unit.negated:
+            for value in unit.values.values():
+                if value.mode == "ambiguous":
+                    value.mode = "and"
+
+    def is_hint(self, unit: Unit) -> bool:
+        """A complaint that names nothing ("it is too dark"): a request only when nothing
+        else in the instruction is one."""
+        return (unit.phrase is not None and unit.phrase.complaint and not unit.negated
+                and not self.real_mentions(unit) and all(v.mention is None for v in unit.values.values()))
+
+    def real_mentions(self, unit: Unit) -> list[Mention]:
+        """The unit's mentions other than pronouns ("me" names the customer)."""
+        return [m for m in unit.mentions if self.tokens[m.first].text not in PRONOUNS and not m.weak]
+
+    def complete(self, unit: Unit) -> bool:
+        if unit.predicate is None:
+            return False
+        return all(i in unit.values for i in range(len(self.param_domains[unit.predicate])))
+
+    def fits(self, unit: Unit, predicate: str | None) -> bool:
+        """Does some mention of the unit fit a parameter of ``predicate``?"""
+        if predicate is None:
+            return False
+        domains = self.param_domains[predicate]
+        return any(o in allowed for m in self.real_mentions(unit) for allowed in domains for o in m.objects)
+
+
+def _resolve_heads(mentions: list[Mention]) -> list[Mention]:
+    """A bare head noun means the object of its kind the instruction names exactly: "my
+    table at table 3", "bring it to table 2 ... the table"."""
+    resolved = []
+    for mention in mentions:
+        if not mention.exact and not mention.weak and not mention.plural:  # "the lights" stay all
+            named = [o for m in mentions if m.exact for o in m.objects if o in mention.objects]
+            if named:
+                mention = replace(mention, objects=tuple(dict.fromkeys(named)))
+        resolved.append(mention)
+    return resolved

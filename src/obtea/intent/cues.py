@@ -1,0 +1,51 @@
+"""The cue words of the clause reading: which words negate, condition, report, refer back.
+
+Plain word sets (lower-case token texts) that :mod:`obtea.intent.clause_reader` and the
+cross-clause passes (:mod:`obtea.intent.passes`) test tokens against. They are the language
+of requests in general, not of one domain: a domain's own words come from its lexicon
+(:mod:`obtea.intent.lexicon`).
+"""
+
+from __future__ import annotations
+
+from .clauses import CONNECTIVE_WORDS
+
+NEGATORS = {"not", "never", "no", "avoid", "refrain", "stop", "nothing", "neither", "nor", "prevent"}
+CANCEL_NEGATION = {"forget", "fail", "hesitate"}  # "don't forget to ..." asks for it
+#: "no matter what", "no problem": a "no" that negates nothing.
+NOT_NEGATING_AFTER_NO = {"matter", "problem", "worries", "worry", "rush", "hurry", "doubt"}
+#: Words opening a clause that is no request: a condition, and subjects of a report.
+CONDITIONS = {"if", "when", "whenever", "unless", "because"}
+SUBJECTS = {"i", "we", "someone", "somebody", "he", "she", "they", "you"}
+PAST = {"dropped", "left", "spilled", "spilt", "forgot", "lost", "broke", "made", "got", "had", "was",
+         "were", "did", "put", "took", "brought", "came", "went", "saw", "finished", "already"}
+OPENERS = {"oh", "so", "well", "hey", "hi", "hello", "um", "and", "ok", "okay", "also", "by"}
+#: Prepositions before a place ("to the patio": a place the domain may not have).
+PLACE_PREPOSITIONS = {"to", "at", "on", "onto", "into", "in", "inside"}
+#: Quantifiers before a singular noun that mean all its objects.
+EVERY = {"every", "each", "all", "both"}
+#: Words that stand for several things named earlier.
+PLURAL_ANAPHORS = {"them", "both", "those", "these"}
+#: Words that stand for something named earlier ("put it down", "whip one up").
+ANAPHORS = {"it", "them", "one", "those", "these", "both", "there"}
+#: Words that wrap a request without changing it ("make sure", "please"): never phrase words.
+WRAPPERS = {("make", "sure"), ("make", "certain"), ("see", "to")}
+DETERMINERS = {"a", "an", "some", "the", "my", "any", "this", "that", "our", "your", "more"}
+SPEAKER = {("i", "am"), ("we", "are"), ("i", "will", "be"), ("we", "will", "be"), ("i", "sit"), ("my", "table", "is")}
+PRONOUNS = {"me", "us", "i", "you", "it", "them"}
+#: Words that never name an object the domain lacks (for "no object '...'" reports).
+COMMON = {
+    "moment", "minute", "second", "while", "time", "bit", "lot", "way", "thing", "something", "one",
+    "area", "place", "spot", "side", "good", "nice", "little", "favor", "favour", "hand", "heads",
+    "please", "thanks", "sure", "same", "other", "rest", "order", "serving", "cup", "glass", "bottle",
+    "bag", "piece", "plate", "bowl", "can", "box", "couple", "few", "pair", "quick", "look", "chance",
+    "room", "here", "there", "now", "today", "again", "too", "very", "fresh", "hot", "cold", "new",
+    "clean", "treat", "kind", "sort", "type", "delivery", "help", "favourite", "favorite",
+    "least", "most", "case", "all", "once", "end", "front", "back", "middle", "corner", "top", "general",
+    "addition", "particular", "fact", "mind", "future", "meantime", "morning", "evening", "afternoon",
+}
+FUNCTION_WORDS = CONNECTIVE_WORDS | {"what", "which"}
+#: Words too common to make a phrase match on their own, unless every slot is bound.
+WEAK_WORDS = {"is", "are", "be", "to", "at", "on", "for", "in", "of", "from", "with", "by", "off",
+              "over", "stays", "stay", "away", "up", "down", "the", "it", "there", "out", "into", "onto"}
+

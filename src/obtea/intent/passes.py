@@ -1,0 +1,299 @@
+"""The passes across clauses: each takes the units (one request per clause, as
+:class:`~obtea.intent.clause_reader.ClauseReader` read them) and returns them completed.
+
+In order (:data:`PASSES`, run by :func:`obtea.intent.analysis.analyse`):
+
+* :func:`lend_triggers` — a request word with nothing to act on passes its phrase on;
+* :func:`inherit` — a unit without a phrase continues the request before it ("clean the floor
+  and the chairs"), with its negation, or shares the phrase after it ("a coffee and a cake to
+  table two");
+* :func:`align` — a verb read one way alone joins the request the next unit completes;
+* :func:`share_arguments` — a parameter a unit leaves open is shared with its neighbours
+  ("a milk or a yogurt at the bar"), or set by "I am at table 3";
+* :func:`repair` — an incomplete request takes a neighbour's predicate its mentions complete.
+
+After them, once the units have predicates, :func:`drop_steps` drops a held object delivered
+later (a step, not a goal) and :func:`drop_contradicted` a request a later one undoes.
+"""
+
+from __future__ import annotations
+
+import itertools
+import logging
+from collections.abc import Callable
+
+from ..domain.model import Domain
+from .clause_reader import ClauseReader
+from .clauses import AND, OR, merge_join
+from .reading import Unit, Value
+from .text import span_text
+
+log = logging.getLogger(__name__)
+
+
+def lend_triggers(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
+    """A request word with nothing to act on ("pick up and hold the water", "bring either
+    coffee or tea") passes its phrase to the next unit and is dropped."""
+    kept: list[Unit] = []
+    for index, unit in enumerate(units):
+        empty = not reader.real_mentions(unit) and not reader.complete(unit)
+        if not empty:
+            kept.append(unit)
+            continue
+        following = units[index + 1] if index + 1 < len(units) else None
+        if unit.phrase is not None and following is not None and following.phrase is None \
+                and not following.excepted \
+                and reader.real_mentions(following) and reader.fits(following, unit.predicate):
+            following.cue = set(unit.cue)
+            reader.adopt(following, unit.phrase, following.negated or unit.negated)
+        if following is not None:  # keep the connective and group marker of the dropped unit
+            following.join = following.join if unit.join is None else merge_join(unit.join, following.join)
+            following.marker = following.marker or unit.marker
+            following.strong = following.strong or unit.strong
+    return kept
+
+
+def inherit(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
+    """A unit without a phrase continues the request before it ("clean the floor and the
+    chairs"), or else shares the phrase after it ("the chips and the cake to table 2",
+    "neither the tube light nor the hall light should be on"); with neither, it takes the
+    only relation its mentions fit."""
+    previous: Unit | None = None
+    for index, unit in enumerate(units):
+        later = _next_phrase(reader, units, index) if unit.phrase is None else None
+        if unit.rejected is not None and later is not None and not _first_role(reader, unit, later.predicate):
+            later = None  # "wipe the bar and put the cake on the table": the bar is no cake
+        if unit.phrase is None and unit.rejected is not None and later is None:
+            names = ", ".join(o for m in reader.real_mentions(unit) for o in m.objects)
+            reader.reading.warnings.append(
+                f"'{span_text(reader.text, reader.tokens, unit.first, unit.last)}' reads as "
+                f"{unit.rejected.predicate}, which does not apply to {names}")
+            reader.reading.complete = False
+        elif unit.phrase is None and reader.real_mentions(unit):
+            if previous is not None and unit.rejected is None and reader.fits(unit, previous.predicate):
+                unit.inherited = True
+                if unit.excepted:  # "switch the lights off, except the tube light"
+                    listed = {o for v in previous.values.values() for o in v.objects}
+                    if reader.complete(previous) and any(set(m.objects) & listed for m in reader.real_mentions(unit)):
+                        # an exception from the objects the request lists (not "clean everything")
+                        reader.adopt(unit, previous.phrase, not previous.negated)
+                        _except(reader, previous, unit)
+                else:
+                    reader.adopt(unit, previous.phrase, previous.negated or unit.negated)
+            elif later is not None:
+                unit.inherited = True
+                reader.adopt(unit, later.phrase, unit.negated or later.negated)
+                if unit.negated and not later.negated and later.join == OR:
+                    # "I don't want the hall light or the tube light on": neither
+                    later.join = AND
+                    reader.adopt(later, later.phrase, True)
+            elif not elliptic_relation(reader, unit, previous):
+                by_types(reader, unit)
+        if unit.phrase is not None:
+            previous = unit
+    return units
+
+
+def _except(reader: ClauseReader, request: Unit, exception: Unit) -> None:
+    """Take the excepted objects out of the request ("the lights ... except the tube light")."""
+    for param, value in exception.values.items():
+        mine = request.values.get(param)
+        if mine is None or value.mention is None:
+            continue
+        left = tuple(o for o in mine.objects if o not in value.objects)
+        if left and left != mine.objects:
+            request.values[param] = Value(left, mine.mode if len(left) > 1 else "one", mine.mention)
+
+
+def align(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
+    """A verb read one way alone may belong to the request the next unit completes:
+    "take a cake and a coffee over to table 1" is a delivery of both, not a cake held."""
+    for unit, following in zip(units, units[1:]):
+        if (unit.phrase is None or unit.inherited or following.sentence != unit.sentence
+                or following.join not in (AND, OR) or following.predicate in (None, unit.predicate)
+                or not (following.inherited or following.phrase is not None and following.phrase.bare)):
+            continue
+        for phrase, bound, cue in unit.options:
+            if phrase.predicate == following.predicate and cue & unit.cue and not phrase.bare:
+                unit.bound, unit.cue = dict(bound), set(cue)
+                reader.adopt(unit, phrase, unit.negated)
+                break
+    return units
+
+
+def _first_role(reader: ClauseReader, unit: Unit, predicate: str | None) -> bool:
+    """Does the unit's first mention fit the first parameter of ``predicate``?"""
+    real = reader.real_mentions(unit)
+    return predicate is not None and bool(real) and bool(set(real[0].objects) & reader.param_domains[predicate][0])
+
+
+def _next_phrase(reader: ClauseReader, units: list[Unit], index: int) -> Unit | None:
+    unit = units[index]
+    for other in units[index + 1 :]:
+        if other.sentence != unit.sentence:
+            return None
+        if other.phrase is not None:
+            return other if reader.fits(unit, other.predicate) else None
+    return None
+
+
+def elliptic_relation(reader: ClauseReader, unit: Unit, previous: Unit | None) -> bool:
+    """"dessert is available but not on the bar": a place with a relation word, about the
+    object of the request before."""
+    if previous is None or previous.sentence != unit.sentence:
+        return False
+    before = {o for v in previous.values.values() for o in v.objects}
+    for phrase in reader.phrases:
+        domains = reader.param_domains[phrase.predicate]
+        if not phrase.bare or len(domains) != 2 or not before & domains[0]:
+            continue
+        found = reader.match(phrase, unit, supplied=1)
+        if found is None or 1 not in found[0] or 0 in found[0]:
+            continue
+        unit.bound, unit.cue = {1: found[0][1]}, found[1]
+        reader.adopt(unit, phrase, unit.negated)
+        unit.values[0] = Value(tuple(o for o in before if o in domains[0]), "and", None)
+        return True
+    return False
+
+
+def by_types(reader: ClauseReader, unit: Unit) -> None:
+    """The one goal relation whose parameters the unit's mentions fill exactly."""
+    fits = []
+    mentions = reader.real_mentions(unit)
+    for name, domains in reader.param_domains.items():
+        # only relations: "milk to the kitchen" is at(milk,kitchen), but "the door" alone
+        # says nothing of whether it should be open
+        if len(domains) != len(mentions) or len(domains) < 2:
+            continue
+        if all(any(o in allowed for o in m.objects) for m, allowed in zip(mentions, domains)):
+            fits.append(name)
+    if len(fits) != 1:
+        return
+    unit.predicate = fits[0]
+    unit.negative = unit.negated
+    for index, (mention, allowed) in enumerate(zip(mentions, reader.param_domains[fits[0]])):
+        unit.values[index] = reader.value(mention, allowed)
+
+
+def share_arguments(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
+    """Open parameters from the neighbours that ask for the same predicate (the nearest
+    after first, "coffee and dessert to table 3"; then before), then from "I am at ..."."""
+    context = reader.context
+    for index, unit in enumerate(units):
+        if unit.predicate is None:
+            continue
+        for param in range(len(reader.param_domains[unit.predicate])):
+            if param in unit.values:
+                continue
+            value = _neighbour_value(reader, units, index, param)
+            if value is None and context is not None and context in reader.param_domains[unit.predicate][param]:
+                value = Value((context,))
+            if value is not None:
+                unit.values[param] = value
+    return units
+
+
+def _neighbour_value(reader: ClauseReader, units: list[Unit], index: int, param: int,
+                     predicate: str | None = None) -> Value | None:
+    unit = units[index]
+    predicate = predicate or unit.predicate
+    after = []
+    for other in units[index + 1 :]:
+        if other.phrase is not None and not other.inherited and not other.phrase.bare \
+                and other.phrase is not unit.phrase:
+            break
+        after.append(other)
+    for other in [*after, *reversed(units[:index])]:
+        if other.sentence == unit.sentence and other.predicate == predicate and param in other.values:
+            return other.values[param]
+    return None
+
+
+def repair(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
+    """A request left incomplete takes the predicate of a neighbour its mentions complete
+    ("get a coffee and a dessert made": both are to be made)."""
+    for index, unit in enumerate(units):
+        if unit.predicate is None or reader.complete(unit):
+            continue
+        neighbours = [u for u in [*units[index + 1 : index + 2], *units[max(index - 1, 0) : index]]
+                      if u.sentence == unit.sentence and u.predicate not in (None, unit.predicate)
+                      and u.phrase is not None and reader.complete(u)]
+        for other in neighbours:
+            if not reader.fits(unit, other.predicate):
+                continue
+            saved = (unit.phrase, unit.predicate, unit.negated, unit.negative, unit.values, unit.bound)
+            unit.bound = {}
+            reader.adopt(unit, other.phrase, unit.negated)
+            for param in range(len(reader.param_domains[unit.predicate])):
+                if param not in unit.values:
+                    value = _neighbour_value(reader, units, index, param)
+                    if value is not None:
+                        unit.values[param] = value
+            if reader.complete(unit):
+                break
+            unit.phrase, unit.predicate, unit.negated, unit.negative, unit.values, unit.bound = saved
+    return units
+
+
+def drop_steps(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
+    """"Grab the yogurt and bring it to table 3": holding the yogurt is a step, undone by
+    the delivery (an action adding the later literal deletes the earlier one over the same
+    object), so only the delivery is the goal."""
+    consumed = _consumed_pairs(reader.domain)
+    kept = []
+    for index, unit in enumerate(units):
+        objects = {o for v in unit.values.values() for o in v.objects}
+        later = units[index + 1 :]
+        step = not unit.negative and any(
+            other.sentence == unit.sentence and not other.negative and other.join != OR
+            and (unit.predicate, other.predicate) in consumed
+            and objects & {o for v in other.values.values() for o in v.objects}
+            for other in later)
+        if step:
+            log.debug("dropped %s: a step of a later request", unit.predicate)
+        else:
+            kept.append(unit)
+    return kept
+
+
+def drop_contradicted(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
+    """A request undone by a later one over the same literal ("hold the mug ... put the
+    mug down") is dropped: the later words win, and the goal stays satisfiable."""
+    def signed(unit: Unit) -> set[tuple[tuple, bool]]:
+        domains = len(reader.param_domains[unit.predicate])
+        if any(i not in unit.values for i in range(domains)):
+            return set()
+        args = itertools.product(*(unit.values[i].objects for i in range(domains)))
+        return {((unit.predicate, a), not unit.negative) for a in args}
+
+    kept = []
+    for index, unit in enumerate(units):
+        mine = signed(unit)
+        later = set().union(*(signed(u) for u in units[index + 1 :] if u.join != OR)) if index + 1 < len(units) else set()
+        if any((atom, not sign) in later for atom, sign in mine):
+            reader.reading.warnings.append(
+                f"'{span_text(reader.text, reader.tokens, unit.first, unit.last)}' is undone by a later request; "
+                "the later one is kept")
+        else:
+            kept.append(unit)
+    return kept
+
+
+
+def _consumed_pairs(domain: Domain) -> set[tuple[str, str]]:
+    """(earlier, later): some action adds a ``later`` atom and deletes an ``earlier`` atom
+    that shares a parameter with it (PutDown adds ``On(?o,?p)``, deletes ``Holding(?o)``)."""
+    pairs = set()
+    for schema in domain.actions:
+        deletes = [*schema.delete, *(d for f in schema.foralls for d in f.delete)]
+        for added in schema.add:
+            for deleted in deletes:
+                if deleted.predicate != added.predicate and set(deleted.args) & set(added.args):
+                    pairs.add((deleted.predicate, added.predicate))
+    return pairs
+
+
+#: The passes that complete the units, in the order they run.
+PASSES: tuple[Callable[[ClauseReader, list[Unit]], list[Unit]], ...] = (
+    lend_triggers, inherit, align, share_arguments, repair)
