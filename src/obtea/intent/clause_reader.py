@@ -16,12 +16,13 @@ The passes across clauses (:mod:`obtea.intent.passes`) use its helpers (``adopt`
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import replace
 
 from ..domain.model import Domain
 from .clauses import AND
 from .cues import (ANAPHORS, CANCEL_NEGATION, CONDITIONS, EVERY, NEGATORS, NOT_NEGATING_AFTER_NO, OPENERS, PAST,
-                   PLURAL_ANAPHORS, PRONOUNS, SPEAKER, SUBJECTS, WEAK_WORDS, WRAPPERS)
+                   PLURAL_ANAPHORS, PRONOUNS, QUANTIFIER_GAP, SPEAKER, SUBJECTS, WEAK_WORDS, WRAPPERS)
 from .grammar import goal_parameter_types, goal_predicates
 from .lexicon import Phrase, Slot, Word, domain_phrases
 from .mentions import Mention, find_mentions, find_unknowns
@@ -54,6 +55,7 @@ class ClauseReader:
         relations = [d for d in self.param_domains.values() if len(d) >= 2]
         self.places = set().union(*(d[-1] - d[0] for d in relations)) if relations else set()
         self.context: str | None = None  # where the speaker is ("I'm at table 3")
+        self.init = set(domain.init)
 
     def anchor(self, first: int, last: int) -> Anchor:
         return Anchor(self.tokens[first].start, self.tokens[last].end, span_text(self.text, self.tokens, first, last))
@@ -89,8 +91,9 @@ class ClauseReader:
         self.adopt(unit, unit.phrase, unit.negated)
         if unit.phrase.negative:
             self.reading.negations.append(self.anchor(min(unit.cue), max(unit.cue)))
+        readings = self.same_words(unit)
         extra = self.second_request(unit)
-        return [unit] if extra is None else [unit, extra]
+        return readings if extra is None else [*readings, extra]
 
     def adopt(self, unit: Unit, phrase: Phrase, negated: bool) -> None:
         unit.phrase, unit.predicate, unit.negated = phrase, phrase.predicate, negated
@@ -125,6 +128,36 @@ class ClauseReader:
                 unit.rejected = best[1]
             return None
         return best[1], best[2], best[3]
+
+    def same_words(self, unit: Unit) -> list[Unit]:
+        """Every state the unit's very words ask for, where the domain has several actions of
+        one name ("clean" removes both stains and dust): the unit, and a copy of it for each
+        further predicate. Of these, the ones that change the initial state of the named objects
+        are kept ("clean the stained tub" is about the stains); all of them when none does."""
+        group = [unit]
+        if len(self.param_domains[unit.predicate]) != 1:
+            return group
+        for phrase, bound, cue in unit.options:
+            if (phrase.predicate in {u.predicate for u in group} or phrase.negative != unit.phrase.negative
+                    or cue != unit.cue or set(bound.values()) != set(unit.bound.values()) or not phrase.derived):
+                continue
+            copy = Unit(unit.first, unit.last, AND, sentence=unit.sentence)
+            copy.mentions, copy.bound, copy.cue = unit.mentions, dict(bound), set(cue)
+            self.adopt(copy, phrase, unit.negated)
+            if self.complete(copy):
+                group.append(copy)
+        if len(group) == 1:
+            return group
+        return [u for u in group if self.changes_init(u)] or group
+
+    def changes_init(self, unit: Unit) -> bool:
+        """Does the unit's literal differ from the initial state for some of its objects?"""
+        arity = len(self.param_domains[unit.predicate])
+        for args in itertools.product(*(unit.values[i].objects for i in range(arity))):
+            holds = f"{unit.predicate}({','.join(args)})" in self.init
+            if holds == unit.negative:
+                return True
+        return False
 
     def second_request(self, unit: Unit) -> Unit | None:
         """A further phrase in the unit over mentions the first left unused."""
@@ -334,8 +367,16 @@ class ClauseReader:
             return Value(objects, "one", mention)
         if mention.exact:
             return Value(objects, mention.joiner, mention)
-        every = mention.first > 0 and self.tokens[mention.first - 1].text in EVERY  # "every light"
+        every = self.quantified(mention.first)  # "every light", "all the lights", "each of the jars"
         return Value(objects, "and" if mention.plural or every else "ambiguous", mention)
+
+    def quantified(self, position: int) -> bool:
+        """Does a word meaning "all of them" come before the noun at ``position``, over
+        determiners and "of" ("all the fruit", "each of my jars")?"""
+        before = position - 1
+        while before >= 0 and self.tokens[before].text in QUANTIFIER_GAP:
+            before -= 1
+        return before >= 0 and self.tokens[before].text in EVERY
 
     def settle(self, unit: Unit) -> None:
         """Under a negating word "the light" means any light: "without turning on the light"."""

@@ -24,6 +24,8 @@ OPENERS = {"oh", "so", "well", "hey", "hi", "hello", "um", "and", "ok", "okay", 
 PLACE_PREPOSITIONS = {"to", "at", "on", "onto", "into", "in", "inside"}
 #: Quantifiers before a singular noun that mean all its objects.
 EVERY = {"every", "each", "all", "both"}
+#: Words that may stand between such a quantifier and its noun ("all of the", "each of my").
+QUANTIFIER_GAP = {"the", "of", "my", "our", "your", "these", "those", "this", "that"}
 #: Words that stand for several things named earlier.
 PLURAL_ANAPHORS = {"them", "both", "those", "these"}
 #: Words that stand for something named earlier ("put it down", "whip one up").

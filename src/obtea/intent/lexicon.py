@@ -30,10 +30,10 @@ from dataclasses import dataclass
 
 from ..domain.model import Domain, PredicatePhrases
 from .grammar import goal_predicates
+from .induction import name_words, opposites, split_name, verb_alternatives
 from .text import normal_word, stem
 
 _SLOT = re.compile(r"^\{([^}=]*)(?:=([^}]*))?\}$")
-_NAME_WORDS = re.compile(r"[A-Z]+(?=[A-Z][a-z])|[A-Z]?[a-z]+|[A-Z]+|\d+")
 #: Words of a complaint ("it is too dark", "so hot in here"): a reason for a request, and a
 #: request only when the instruction makes no other.
 _COMPLAINT_WORDS = {stem(w) for w in (
@@ -56,6 +56,12 @@ _STATES = {"on": "off", "off": "on", "open": "closed|shut", "closed": "open", "c
 _AGENTS = {"robot", "robby", "agent", "rover", "me", "self"}
 #: Name words of a relation of place.
 _PLACE_WORDS = {"at", "in", "on", "inside", "into"}
+#: Relations of place named by their words ("ontop" is "on top"): what people say for each.
+_RELATIONS = {
+    ("inside",): "in|into|inside", ("on", "top"): "on|onto|atop", ("next", "to"): "next to|beside|near|by",
+    ("nextto",): "next to|beside|near|by", ("under",): "under|beneath|below|underneath",
+    ("on", "floor"): "on|onto", ("near",): "near|beside|by|next to",
+}
 #: Name words that carry no meaning of their own in a derived phrase.
 _NAME_FILLERS = {"is", "has", "robot", "the", "a"}
 
@@ -95,15 +101,6 @@ class Phrase:
         """A phrase that starts with its argument ("{item} at {place}") describes a state
         rather than naming a request verb; it does not end a shared-argument list."""
         return bool(self.elements) and isinstance(self.elements[0], Slot)
-
-
-def name_words(name: str) -> list[str]:
-    """``switch-on`` -> ["switch", "on"]; ``RobotNear`` -> ["robot", "near"]; ``is_open`` ->
-    ["is", "open"]."""
-    words: list[str] = []
-    for part in re.split(r"[-_\s]+", name):
-        words += [w.lower() for w in _NAME_WORDS.findall(part)]
-    return words
 
 
 def _slot_index(key: str, predicate: str, domain: Domain) -> int:
@@ -150,19 +147,32 @@ def _derived(domain: Domain, predicate: str) -> PredicatePhrases:
     if pred.arity == 0:
         positive.append(said)
     elif pred.arity == 1:
+        changed = any(a.predicate == predicate for schema in domain.actions for a in (*schema.add, *schema.delete))
         if not set(words) <= _PLACE_WORDS:  # a bare "in {0}" would read "a thing in the pantry"
-            positive += [f"{slots[0]} {said}", f"{said} {slots[0]}"]
+            positive.append(f"{slots[0]} {said}")
+            if not changed or not _is_state(words[-1]):  # "the stained tub" names the tub: no request
+                positive.append(f"{said} {slots[0]}")
         positive.append(f"{slots[0]} is|are|be {said}")
         state = words[-1]
-        if state in _STATES:
-            positive += [f"{slots[0]} is|are|be|stay|stays {state}", f"leave|keep {slots[0]} {state}"]
-            opposite = _STATES[state]
+        opposite = _STATES.get(state) or "|".join(opposites(state))
+        if opposite:
+            positive += [f"{slots[0]} is|are|be|stay|stays {state}", f"leave|keep|make {slots[0]} {state}"]
             negative += [f"{slots[0]} is|are|be|stay|stays {opposite}", f"leave|keep {slots[0]} {opposite}",
                          f"{slots[0]} {opposite}"]
         if set(all_words) & _AGENTS:  # where the robot is
             positive += [f"go|move|walk|head|come|get to|into|over {slots[0]}",
                          f"wait|stay|stand|be|remain at|in|by|near {slots[0]}", f"go out into {slots[0]}"]
             negative += [f"leave {slots[0]}", f"stay|keep|get away from {slots[0]}", f"out of {slots[0]}"]
+    elif pred.arity == 2 and tuple(words) in _RELATIONS:  # "put {0} on top of {1}"
+        for preposition in _RELATIONS[tuple(words)].split("|"):
+            positive += [f"{slots[0]} {preposition} {slots[1]}", f"{slots[0]} is|are|be {preposition} {slots[1]}",
+                         f"bring|take|put|carry|move|place|leave|set|store|keep {slots[0]} {preposition} {slots[1]}",
+                         f"{slots[0]} end|ends up {preposition} {slots[1]}", f"{slots[0]} belongs {preposition} {slots[1]}"]
+            negative += [f"{slots[0]} not {preposition} {slots[1]}"]
+        if words == ["on", "top"]:
+            positive += [f"{slots[0]} on top of {slots[1]}", f"put|place|set|leave {slots[0]} on top of {slots[1]}"]
+        negative += [f"remove {slots[0]} from {slots[1]}", f"take {slots[0]} out of|from|off {slots[1]}",
+                     f"keep {slots[0]} out of|off|away from {slots[1]}"]
     else:
         positive.append(" ".join([slots[0], said, *slots[1:]]))
         positive.append(" ".join([said, *slots]))
@@ -172,20 +182,52 @@ def _derived(domain: Domain, predicate: str) -> PredicatePhrases:
             negative += [f"remove {slots[0]} from {slots[1]}", f"take {slots[0]} out of|from|off {slots[1]}",
                          f"keep {slots[0]} out of|off {slots[1]}"]
     for schema in domain.actions:
-        kinds = {t for p in schema.parameters for t in p.types}  # "close-door ?d - door": "close {d}"
-        verb = " ".join(_ALTERNATIVES.get(w, w) for w in name_words(schema.name)
-                        if w not in _NAME_FILLERS and w not in kinds)
+        verb, whole = _action_verb(domain, schema)
         names = [p.name for p in schema.parameters]
-        for effects, sign in ((schema.add, positive), (schema.delete, negative)):
+        # what the action is for: its additions; a deletion only when it adds nothing to ask
+        # for ("close" deletes open; "place" deletes holding, but is for where things go)
+        adds = [a for a in schema.add if a.predicate in goal_predicates(domain)]
+        for effects, sign in ((schema.add, positive), (() if adds else schema.delete, negative)):
             for atom in effects:
-                if atom.predicate != predicate or not verb:
-                    continue
+                if atom.predicate != predicate or not verb or (len(atom.args) > 1 and not whole):
+                    continue  # "place_nextto" without its "next to" is no relation
                 objects = [f"{{{atom.args.index(n)}}}" for n in names if n in atom.args]
                 sign.append(" ".join([verb, *objects]))
                 verb_words = verb.split()
                 if len(verb_words) == 2 and len(objects) == 1:  # "switch on {0}": "switch {0} on"
                     sign.append(f"{verb_words[0]} {objects[0]} {verb_words[1]}")
     return PredicatePhrases(tuple(dict.fromkeys(positive)), tuple(dict.fromkeys(negative)))
+
+
+def _is_state(word: str) -> bool:
+    """A participle or adjective naming a state ("stained", "dusty", "open", "toggled")."""
+    return word in _STATES or word.endswith(("ed", "en", "y")) or bool(opposites(word))
+
+
+def _action_verb(domain: Domain, schema) -> tuple[str, bool]:
+    """What people say for an action, from its name: its words up to the first that names a
+    state or a kind of object (``clean_stained_rag`` -> "clean", ``close-door ?d - door`` ->
+    "close"), each with its everyday and WordNet alternatives ("clean|wipe|wash|dust|..."),
+    and whether that kept every word of the name but the kinds."""
+    kinds = {w for p in schema.parameters for t in p.types for w in (t, *split_name(t).words)}
+    states = {w for name in domain.predicates for w in name_words(name) if len(w) >= 4}
+    words: list[str] = []
+    whole = True
+    for word in name_words(schema.name):
+        if word in kinds:
+            break
+        if word in states and words:
+            whole = False
+            break
+        if word not in _NAME_FILLERS:
+            words.append(word)
+    said = []
+    for index, word in enumerate(words):
+        alternatives = _ALTERNATIVES.get(word, word)
+        if index == 0 and len(words) == 1:
+            alternatives = "|".join(dict.fromkeys([*alternatives.split("|"), *verb_alternatives(word)]))
+        said.append(alternatives)
+    return " ".join(said), whole
 
 
 _cache: dict[tuple, tuple[Domain, tuple[Phrase, ...]]] = {}

@@ -76,16 +76,18 @@ def find_mentions(tokens: list[Token], domain: Domain) -> list[Mention]:
             span = words[start : start + length]
             if any(tokens[positions[start + k]].is_punct for k in range(length)):
                 continue
-            names = index.phrases.get(tuple(span))
+            key = tuple(span)
+            names = index.phrases.get(key)
             if names is None and length > 1:  # "soft drink" names Softdrink
-                names = index.phrases.get(("".join(span),))
+                key = ("".join(span),)
+                names = index.phrases.get(key)
             if names is not None:
-                found = (length, names)
+                found = (length, names, key not in index.kinds)
                 break
         if found is None:
             start += 1
             continue
-        length, names = found
+        length, names, exact = found
         end = start + length
         objects = list(_ordered(names, domain))
         if len(objects) > 1:  # "mug" names Mug, not also Mugs
@@ -104,7 +106,7 @@ def find_mentions(tokens: list[Token], domain: Domain) -> list[Mention]:
         covered[start:end] = [True] * (end - start)
         raw = tokens[positions[start]].text
         mentions.append(Mention(positions[start], positions[end - 1], tuple(objects), joiner,
-                                plural=raw != singular(raw)))
+                                exact=exact or len(objects) == 1, plural=raw != singular(raw)))
         if len(objects) == 1:  # "the second table": Table2's words, for "... and the third"
             numbered[positions[end - 1]] = name_words(objects[0])
         start = end

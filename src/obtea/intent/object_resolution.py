@@ -10,6 +10,9 @@ object's name and from the domain's synonym table:
   "second table", "2nd table", "table number 2" all mean ``Table2``);
 * simple plurals ("curtains", "coffees", "candies");
 * near-misses of one long word ("yoghurt" -> ``Yogurt``);
+* names with a WordNet sense suffix and an instance id (``sweater_n_01_3``) as "sweater 3",
+  and every object of the kind as "the sweaters", as the kind's WordNet synonyms and as its
+  nearer hypernyms ("clothes", "vegetables"; :func:`obtea.intent.induction.kind_phrases`);
 * the domain's synonyms (``Domain.synonyms``: "air conditioner" -> ``AC``), also inside longer
   names (a synonym "larder" of ``pantry`` names ``pantry-door`` as "larder door");
 * a bare head noun mentions every object named by it ("the lights" -> ``TubeLight``,
@@ -29,6 +32,7 @@ from functools import lru_cache
 
 from ..domain.model import Domain
 from .grammar import goal_parameter_types, goal_predicates
+from .induction import kind_phrases, split_name
 from .text import NUMBER_WORDS, ORDINAL_WORDS, singular
 
 #: Parameter types with at most this many objects are kept whole when their predicate is named.
@@ -44,7 +48,6 @@ FUZZY_MIN_LENGTH = 5
 _FILLERS = {"number", "no", "nr", "num"}
 _LIST_WORDS = {"and", "or"}
 _PREDICATE_PREFIXES = {"is", "has", "can"}
-_CAMEL = re.compile(r"[A-Z]+(?=[A-Z][a-z])|[A-Z]?[a-z]+|[A-Z]+|\d+")
 _ORDINAL_DIGITS = re.compile(r"^(\d+)(st|nd|rd|th)$")
 
 
@@ -75,8 +78,11 @@ def normalize(text: str) -> list[str]:
 
 
 def name_words(name: str) -> list[str]:
-    """``WindowTable6`` -> ["window", "table", "6"]; ``ADMilk`` -> ["ad", "milk"]."""
-    return [singular(w.lower()) for w in _CAMEL.findall(name)] or [name.lower()]
+    """``WindowTable6`` -> ["window", "table", "6"]; ``ADMilk`` -> ["ad", "milk"];
+    ``sweater_n_01_3`` -> ["sweater", "3"] (the WordNet sense suffix is no word anyone says;
+    :func:`obtea.intent.induction.split_name`)."""
+    parts = split_name(name)
+    return [*parts.words, parts.instance] if parts.instance is not None else list(parts.words)
 
 
 def _object_phrases(name: str) -> set[tuple[str, ...]]:
@@ -98,6 +104,7 @@ def compact(name: str) -> str:
 @dataclass(frozen=True)
 class NameIndex:
     phrases: dict[tuple[str, ...], frozenset[str]]  # phrase -> objects it names
+    kinds: frozenset[tuple[str, ...]]  # phrases that name every object of a kind, not one
     heads: dict[str, frozenset[str]]  # head noun -> objects whose name ends with it
     modifiers: dict[str, frozenset[str]]  # distinctive non-head name word -> its objects
     vocabulary: frozenset[str]  # every word of every phrase (for misspellings)
@@ -129,6 +136,12 @@ def _name_index_cached(objects: tuple[str, ...], synonyms: tuple, predicates: tu
                 prefix = named[name]
                 if other != name and len(other_words) > len(prefix) and other_words[: len(prefix)] == prefix:
                     phrases.setdefault(words + other_words[len(prefix):], set()).add(other)
+    # "the sweaters", "vegetables": phrases naming every object of a kind (induced)
+    kinds = set()
+    for phrase, members in kind_phrases(objects).items():
+        if phrase not in phrases:
+            phrases[phrase] = set(members)
+            kinds.add(phrase)
     whole_names = {p[0] for p in phrases if len(p) == 1}
     keywords: dict[str, set[str]] = {}
     small_types = []
@@ -139,6 +152,7 @@ def _name_index_cached(objects: tuple[str, ...], synonyms: tuple, predicates: tu
                 keywords.setdefault(word, set()).update(*types)
     return NameIndex(
         phrases={p: frozenset(o) for p, o in phrases.items()},
+        kinds=frozenset(p for p in kinds if len(phrases[p]) > 1),
         heads={h: frozenset(o) for h, o in heads.items() if len(o) <= MAX_HEAD_OBJECTS},
         modifiers={
             m: frozenset(o) for m, o in modifiers.items()
