@@ -81,10 +81,15 @@ def split_name(name: str) -> NameParts:
 def name_words(name: str) -> list[str]:
     """A predicate's or action's name as words, run-together particles split off:
     ``toggled_on`` -> ["toggled", "on"], ``ontop`` -> ["on", "top"], ``nextto`` -> ["next", "to"]."""
+    return list(_name_words(name))
+
+
+@lru_cache(maxsize=8192)
+def _name_words(name: str) -> tuple[str, ...]:
     words: list[str] = []
     for word in _split(name):
         words += _unglue(word)
-    return words
+    return tuple(words)
 
 
 def _unglue(word: str) -> list[str]:

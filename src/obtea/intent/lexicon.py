@@ -132,7 +132,7 @@ def compile_phrase(text: str, predicate: str, negative: bool, domain: Domain, de
     return Phrase(predicate, negative, tuple(elements), text, complaint, derived)
 
 
-def _derived(domain: Domain, predicate: str) -> PredicatePhrases:
+def _derived(domain: Domain, predicate: str, verbs: dict[str, tuple[str, bool, bool]]) -> PredicatePhrases:
     """Phrases from the predicate's name and from the names of actions that change it, with
     the everyday English around such names: an agent's place ("robot-at": "go to", "wait
     in"), a state word ("switched-on": "{0} is on", "leave {0} on", negated "{0} is off"), a
@@ -182,11 +182,10 @@ def _derived(domain: Domain, predicate: str) -> PredicatePhrases:
             negative += [f"remove {slots[0]} from {slots[1]}", f"take {slots[0]} out of|from|off {slots[1]}",
                          f"keep {slots[0]} out of|off {slots[1]}"]
     for schema in domain.actions:
-        verb, whole = _action_verb(domain, schema)
+        verb, whole, adds = verbs[schema.name]
         names = [p.name for p in schema.parameters]
         # what the action is for: its additions; a deletion only when it adds nothing to ask
         # for ("close" deletes open; "place" deletes holding, but is for where things go)
-        adds = [a for a in schema.add if a.predicate in goal_predicates(domain)]
         for effects, sign in ((schema.add, positive), (() if adds else schema.delete, negative)):
             for atom in effects:
                 if atom.predicate != predicate or not verb or (len(atom.args) > 1 and not whole):
@@ -204,13 +203,21 @@ def _is_state(word: str) -> bool:
     return word in _STATES or word.endswith(("ed", "en", "y")) or bool(opposites(word))
 
 
-def _action_verb(domain: Domain, schema) -> tuple[str, bool]:
+def _action_verbs(domain: Domain) -> dict[str, tuple[str, bool, bool]]:
+    """Per action: what people say for it, whether that keeps its whole name, and whether it
+    adds some goal predicate (:func:`_action_verb`)."""
+    goals = set(goal_predicates(domain))
+    states = {w for name in domain.predicates for w in name_words(name) if len(w) >= 4}
+    return {schema.name: (*_action_verb(schema, states), any(a.predicate in goals for a in schema.add))
+            for schema in domain.actions}
+
+
+def _action_verb(schema, states: set[str]) -> tuple[str, bool]:
     """What people say for an action, from its name: its words up to the first that names a
     state or a kind of object (``clean_stained_rag`` -> "clean", ``close-door ?d - door`` ->
     "close"), each with its everyday and WordNet alternatives ("clean|wipe|wash|dust|..."),
     and whether that kept every word of the name but the kinds."""
     kinds = {w for p in schema.parameters for t in p.types for w in (t, *split_name(t).words)}
-    states = {w for name in domain.predicates for w in name_words(name) if len(w) >= 4}
     words: list[str] = []
     whole = True
     for word in name_words(schema.name):
@@ -253,11 +260,12 @@ def domain_phrases(domain: Domain) -> tuple[Phrase, ...]:
     if cached is not None and cached[0] is domain:
         return cached[1]
     phrases: list[Phrase] = []
+    verbs = _action_verbs(domain)
     for predicate in goal_predicates(domain):
         entry = domain.lexicon.get(predicate)
         derived = entry is None
         if entry is None:
-            entry = _derived(domain, predicate)
+            entry = _derived(domain, predicate, verbs)
         for negative, texts in ((False, entry.positive), (True, entry.negative)):
             for text in texts:
                 phrase = compile_phrase(text, predicate, negative, domain, derived)
