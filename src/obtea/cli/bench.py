@@ -3,7 +3,8 @@
 Subcommands: ``cafe`` (the café goals, Table 3), ``random`` (random test sets, cases 0-9),
 ``compaction`` (condition ticks against compaction depth), ``scaling`` (planning time
 against problem size), ``pddl`` (PDDL benchmark folders, optionally against Fast Downward),
-and ``intent`` (goal interpretation) when that module is installed.
+``intent`` (goal interpretation) when that module is installed, and ``eai`` (EAI's goal
+interpretation sets, :mod:`obtea.cli.bench_eai`).
 Every run uses a process pool (or a dask cluster), shows a progress bar on stderr, can resume
 from a results file, and prints a markdown table, or with ``--json`` one object ``{"rows": [...]}``.
 """
@@ -25,6 +26,7 @@ from ..planning import ASSEMBLIES, SEARCHES
 from ..errors import ObteaError
 from ..intent.dataset import DIFFICULTIES
 from ..planning.limits import limits_as_default
+from .bench_eai import register as register_eai
 from .common import add_command, add_limit_arguments, apply_limits, print_json
 
 log = logging.getLogger(__name__)
@@ -51,6 +53,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     _register_compaction(benches)
     _register_scaling(benches)
     _register_pddl(benches)
+    register_eai(benches)
     if importlib.util.find_spec(f"{__package__}.bench_intent") is not None:
         from .bench_intent import register as register_intent
 
