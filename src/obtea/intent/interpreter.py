@@ -43,7 +43,6 @@ from enum import Enum
 from ..domain.model import Domain
 from ..logic import DNF, Formula, dnf, term_text, to_text
 from .analysis import analyse
-from .reading import Anchor, Reading
 from .anchoring import anchor_goal
 from .backends import Backend
 from .checker import Problem, check_goal
@@ -51,7 +50,9 @@ from .dataset import Example, demonstration_pool, retrieval_pool
 from .feedback import Blacklists, feedback_message
 from .grammar import goal_grammar, goal_predicates
 from .object_resolution import candidate_objects
+from .procedures import adopt_procedure
 from .prompt import Message, build_messages, fixed_demonstrations
+from .reading import Anchor, Reading
 from .retrieval import TfidfRetriever
 
 log = logging.getLogger(__name__)
@@ -205,6 +206,8 @@ def interpret(
     """
     pipeline = Pipeline(pipeline)
     reading = analyse(instruction, domain) if pipeline.anchors else None
+    if reading is not None and pipeline.uses_structure:
+        adopt_procedure(reading, domain)  # "I walk to ..., take ... and drink": the end state
     if pool is None:
         pool = retrieval_pool(domain.name) if retrieve else demonstration_pool(domain.name)
     demonstrations = choose_demonstrations(instruction, pool, shots, retrieve, difficulty)

@@ -1,0 +1,220 @@
+"""The steps of a described procedure: each verb that names an action of the domain, with the
+objects its words name.
+
+"I walk to the kitchen, take a cup and drink" is three steps: ``walk_*`` to the kitchen,
+``grab`` the cup, ``drink`` it. A step starts at a verb that is the first word of an action's
+name (``switch_on`` → "switch") or an everyday synonym of it (:data:`VERB_SYNONYMS`: "take"
+for "grab"/"grasp", "turn" for "switch"/"toggle"), and runs to the next such verb or the end
+of the sentence. Among the actions a verb may name, the one whose other name words appear in
+the step ("switch *on*", "put ... *inside*" for "in"), whose parameters the step's objects
+fill, and whose role parameters (``?room``) the objects can play wins. A parameter whose type
+has a single object (the agent) takes it; a parameter no object of the step fills takes the
+object of a pronoun ("it", "them") or of the step before ("walk to the sofa and sit").
+
+Which objects can play a role is read from the problem: the objects that stand at a predicate
+position whose parameter bears the role's name (``inside_room ?obj ?room`` makes every room of
+the initial state a ``room``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..domain.model import Domain
+from .mentions import Mention, find_mentions
+from .text import SENTENCE_END, Token, tokenize
+
+#: Everyday verbs and the first words of action names they may stand for (general English,
+#: for domains whose action names use other verbs); an action's own first word always counts.
+VERB_SYNONYMS: dict[str, tuple[str, ...]] = {
+    "go": ("walk", "navigate"), "walk": ("navigate",), "head": ("walk", "navigate"),
+    "come": ("walk", "navigate"), "run": ("walk", "navigate"), "move": ("walk", "navigate"),
+    "enter": ("walk", "navigate"), "approach": ("walk", "navigate"), "navigate": ("walk",),
+    "take": ("grab", "grasp"), "pick": ("grab", "grasp"), "get": ("grab", "grasp"),
+    "fetch": ("grab", "grasp"), "hold": ("grab", "grasp"), "lift": ("grab", "grasp"),
+    "carry": ("grab", "grasp"), "collect": ("grab", "grasp"), "grab": ("grasp",), "grasp": ("grab",),
+    "turn": ("switch", "toggle"), "switch": ("toggle",), "toggle": ("switch",), "power": ("switch", "toggle"),
+    "shut": ("close",), "place": ("put",), "put": ("place",), "set": ("put", "place"),
+    "leave": ("put", "place", "drop"), "lay": ("put", "place", "lie"), "store": ("put", "place"),
+    "load": ("put", "place"), "stack": ("put", "place"), "hang": ("put", "place"),
+    "seat": ("sit",), "rest": ("sit", "lie"), "look": ("watch",), "view": ("watch", "look"),
+    "see": ("watch", "look"), "watch": ("look",), "face": ("turn",), "scrub": ("wash", "wipe", "clean"),
+    "rinse": ("wash", "clean"), "clean": ("wash", "wipe"), "wash": ("clean",), "wipe": ("clean",),
+    "unplug": ("plug",), "chop": ("cut", "slice"), "dice": ("cut", "slice"), "cut": ("slice",),
+    "slice": ("cut",), "sip": ("drink",), "release": ("drop",), "drop": ("release",),
+    "stand": ("standup",), "fill": ("pour",), "dry": ("wipe",),
+}
+#: Words people use for the other words of an action's name ("in" for ``put_inside``).
+PARTICLES: dict[str, frozenset[str]] = {
+    "towards": frozenset({"to", "toward", "towards", "over"}),
+    "to": frozenset({"to", "toward", "towards"}),
+    "into": frozenset({"into", "in", "inside", "enter"}),
+    "inside": frozenset({"in", "into", "inside"}),
+    "in": frozenset({"in", "into", "inside"}),
+    "on": frozenset({"on", "onto"}),
+    "ontop": frozenset({"on", "onto", "top"}),
+    "off": frozenset({"off", "unplug"}),
+    "out": frozenset({"out", "unplug"}),
+    "up": frozenset({"up"}),
+    "at": frozenset({"at"}),
+    "nextto": frozenset({"next", "beside", "near", "by"}),
+    "under": frozenset({"under", "below", "beneath", "underneath"}),
+    "onfloor": frozenset({"floor", "ground"}),
+}
+PRONOUNS = frozenset({"it", "them", "this", "that", "these", "those", "one"})
+#: Words that name nothing: a step of only these (and particles) names no object of its own.
+FUNCTION_WORDS = frozenset({"the", "a", "an", "my", "your", "his", "her", "our", "their", "some", "down",
+                            "there", "here", "again", "back", "now", "then", "for", "while", "with",
+                            "and", "of", "from", "so", "just", "all", "around", "away", "too"})
+_ALL_PARTICLES = frozenset().union(*PARTICLES.values())
+
+
+@dataclass(frozen=True)
+class Step:
+    """One step: the action, its arguments by parameter, and the characters ``start``..``end``
+    of the instruction that describe it (``text``)."""
+
+    action: str
+    args: tuple[str, ...]
+    start: int
+    end: int
+    text: str
+
+
+@dataclass
+class StepReading:
+    """The steps of an instruction, and the parts that name no action of the domain."""
+
+    steps: list[Step] = field(default_factory=list)
+    unread: list[str] = field(default_factory=list)
+
+
+def action_words(name: str) -> list[str]:
+    """The words of an action's name: ``put_on_character`` → ``["put", "on", "character"]``."""
+    return [w for w in name.lower().replace("-", "_").split("_") if w]
+
+
+def _verb_index(domain: Domain) -> dict[str, list[str]]:
+    """Each verb (a first name word or a synonym of one) → the actions it may name."""
+    by_first: dict[str, list[str]] = {}
+    for schema in domain.actions:
+        words = action_words(schema.name)
+        if words:
+            by_first.setdefault(words[0], []).append(schema.name)
+    index: dict[str, list[str]] = {verb: list(names) for verb, names in by_first.items()}
+    for verb, meanings in VERB_SYNONYMS.items():
+        for meaning in meanings:
+            for name in by_first.get(meaning, ()):
+                if name not in index.setdefault(verb, []):
+                    index[verb].append(name)
+    return index
+
+
+def role_objects(domain: Domain) -> dict[str, set[str]]:
+    """Parameter name → the objects the initial state puts at a position of that name."""
+    roles: dict[str, set[str]] = {}
+    for text in domain.init:
+        predicate, _, rest = text.partition("(")
+        entry = domain.predicates.get(predicate)
+        if entry is None:
+            continue
+        args = [a.strip() for a in rest.rstrip(")").split(",") if a.strip()]
+        for parameter, arg in zip(entry.parameters, args):
+            roles.setdefault(parameter.name.lstrip("?").lower(), set()).add(arg)
+    return roles
+
+
+class StepReader:
+    """Reads the steps of instructions over one domain (its verb index, roles and agent)."""
+
+    def __init__(self, domain: Domain):
+        self.domain = domain
+        self.verbs = _verb_index(domain)
+        self.schemas = {schema.name: schema for schema in domain.actions}
+        self.roles = role_objects(domain)
+        self.singletons = {kind: objects[0] for kind in set(domain.objects.values())
+                           if len(objects := domain.objects_of_type(kind)) == 1}
+
+    def read(self, instruction: str) -> StepReading:
+        tokens = tokenize(instruction)
+        mentions = find_mentions(tokens, self.domain)
+        inside = {k for m in mentions for k in range(m.first, m.last + 1)}  # "washing machine" names a thing
+        starts = [i for i in range(len(tokens)) if i not in inside and self._verb(tokens, i)]
+        result = StepReading()
+        previous: list[str] = []
+        for number, first in enumerate(starts):
+            last = (starts[number + 1] - 1) if number + 1 < len(starts) else len(tokens) - 1
+            stop = next((k for k in range(first + 1, last + 1) if tokens[k].text in SENTENCE_END), None)
+            last = stop - 1 if stop is not None else last
+            words = [t.text for t in tokens[first : last + 1]]
+            named = [(m.first, obj) for m in mentions if first <= m.first and m.last <= last for obj in _objects(m)]
+            if previous:  # a pronoun stands for the objects of the step before, where it is said
+                named += [(k, previous[0]) for k in range(first + 1, last + 1) if tokens[k].text in PRONOUNS]
+            objects = [obj for _, obj in sorted(named, key=lambda item: item[0])]
+            # a step that names nothing ("and sit down") acts on what the step before named
+            bare = all(w in PRONOUNS or w in FUNCTION_WORDS or w in _ALL_PARTICLES for w in words[1:])
+            step = self._step(tokens, first, words, objects, previous if bare else [])
+            start, end = tokens[first].start, tokens[last].end
+            if step is None:
+                result.unread.append(instruction[start:end])
+                continue
+            action, args = step
+            result.steps.append(Step(action, args, start, end, instruction[start:end]))
+            previous = [a for a in args if a not in self.singletons.values()] or previous
+        return result
+
+    def _verb(self, tokens: list[Token], i: int) -> bool:
+        token = tokens[i]
+        return token.text in self.verbs or token.form in self.verbs
+
+    def _step(self, tokens: list[Token], first: int, words: list[str], objects: list[str],
+              previous: list[str]) -> tuple[str, tuple[str, ...]] | None:
+        """The best action for the step's verb and objects, with its arguments."""
+        verb = tokens[first]
+        names = self.verbs.get(verb.text) or self.verbs.get(verb.form) or []
+        rest = set(words[1:])
+        best: tuple[float, str, tuple[str, ...]] | None = None
+        for name in names:
+            args = self._bind(name, objects, previous)
+            if args is None:
+                continue
+            score = self._fit(name, args, rest)
+            if best is None or score > best[0]:
+                best = (score, name, args)
+        return None if best is None else (best[1], best[2])
+
+    def _bind(self, name: str, objects: list[str], previous: list[str]) -> tuple[str, ...] | None:
+        """Arguments for ``name``'s parameters: the agent, then the step's objects in order of
+        mention, then the earlier step's; ``None`` when some parameter stays open."""
+        pool = list(dict.fromkeys(objects)) + [o for o in previous if o not in objects]
+        args: list[str] = []
+        for parameter in self.schemas[name].parameters:
+            single = self.singletons.get(parameter.type)
+            if single is not None and parameter.type != "object":
+                args.append(single)
+                continue
+            chosen = next((o for o in pool if self.domain.is_subtype(self.domain.objects.get(o, ""), parameter.type)), None)
+            if chosen is None:
+                return None
+            pool.remove(chosen)
+            args.append(chosen)
+        return tuple(args)
+
+    def _fit(self, name: str, args: tuple[str, ...], rest: set[str]) -> float:
+        """How well ``name`` reads the step: its name's other words said, its roles filled."""
+        score = 0.0
+        for word in action_words(name)[1:]:
+            said = PARTICLES.get(word, frozenset({word}))
+            score += 2.0 if said & rest or word in rest else -1.0
+        for parameter, arg in zip(self.schemas[name].parameters, args):
+            role = parameter.name.lstrip("?").lower()
+            if role in self.roles:
+                score += 2.0 if arg in self.roles[role] else -3.0
+        return score
+
+
+def _objects(mention: Mention) -> tuple[str, ...]:
+    """The objects a mention stands for in a step: all of a list, the first of an ambiguous one."""
+    if mention.exact or len(mention.objects) == 1:
+        return mention.objects
+    return mention.objects[:1]

@@ -1,0 +1,403 @@
+"""Procedures to end states: "I walk to the kitchen, take a cup and drink" asks for the state
+the procedure ends in, not for a literal per noun.
+
+The steps (:mod:`obtea.intent.procedure_steps`) are simulated from the problem's initial state
+with the domain's own PDDL semantics (:class:`obtea.domain.pddl.replay.PddlWorld`: conditional
+and universal effects, disjunctive and quantified preconditions). A step whose precondition
+is false is first *completed*: for each false literal of its cheapest disjunct an action of
+the domain that makes it true on the same objects is inserted (walking to an object before
+grabbing it, grabbing a glass before drinking from it), up to two levels deep. A step that
+still cannot apply is *relaxed*: its effects are applied anyway, and a warning says so. A
+step that repeats an earlier one is skipped.
+
+The goal is read from the end state, restricted to the **goal-like predicates**, inferred
+from the domain: the fluents (the predicates some action's effect changes; the static ones,
+``grabbable``, ``has_switch``, never change and are never goals). It is made of
+
+* the facts a step made true on the objects it names (not side effects on other objects),
+  that still hold at the end and did not hold at the start;
+* minus the agent's relations that a later step with effects relied on (walking *to* the
+  sofa in order to sit on it: a means, not an end); the states of the other objects stay;
+* plus the agent's relations an action without effects needed (watching needs facing the
+  television, reading needs holding the book: the point of such a step is the state it is
+  done in);
+* plus the one-object states a step's effect relied on for the same object (a lamp switched
+  on stays plugged in);
+* the agent's position (facts made by actions with universal effects, i.e. movements) only
+  when the procedure achieves nothing else, and then only the last movement's.
+"""
+
+from __future__ import annotations
+
+import itertools
+import logging
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+
+from ..domain.model import Domain
+from ..domain.pddl.replay import Fact, PddlWorld, ReplayError, SExpr, _show
+from ..errors import ObteaError
+from ..logic import Atom, Formula, to_text
+from ..logic.formula import conjunction
+from .procedure_steps import Step, StepReader
+from .reading import Anchor, Reading
+
+log = logging.getLogger(__name__)
+
+#: Levels of inserted actions that complete a step's precondition.
+COMPLETION_DEPTH = 2
+#: A procedure is read as one when it has at least this many steps.
+MIN_STEPS = 2
+
+
+@dataclass
+class Applied:
+    """A step as simulated: how (``applied``, ``completed``, ``relaxed``, ``repeated``), the
+    facts its precondition relied on, the facts it added and deleted."""
+
+    step: Step
+    how: str
+    used: set[Fact] = field(default_factory=set)
+    adds: set[Fact] = field(default_factory=set)
+    deletes: set[Fact] = field(default_factory=set)
+    inserted: list[str] = field(default_factory=list)
+    purpose: bool = False  # an action without effects: the state it is done in is the point
+    movement: bool = False  # an action with universal effects: it moves the agent
+
+
+@dataclass
+class ProcedureReading:
+    """The steps read and simulated, the goal (``None``: no end state to ask for), the facts
+    that make it with the step each comes from, and what the user should know."""
+
+    steps: list[Applied] = field(default_factory=list)
+    goal: Formula | None = None
+    sources: dict[Fact, Step] = field(default_factory=dict)
+    warnings: list[str] = field(default_factory=list)
+
+    @property
+    def is_procedure(self) -> bool:
+        return sum(a.how not in ("repeated", "skipped") for a in self.steps) >= MIN_STEPS and self.goal is not None
+
+
+def read_procedure(instruction: str, domain: Domain) -> ProcedureReading | None:
+    """The end state the instruction's steps lead to, or ``None`` when the domain has no PDDL
+    actions to simulate."""
+    world = _world(domain)
+    if world is None:
+        return None
+    reading = StepReader(domain).read(instruction)
+    simulation = _Simulation(world, domain)
+    result = ProcedureReading()
+    for step in reading.steps:
+        result.steps.append(simulation.apply(step))
+    for applied in result.steps:
+        if applied.how == "relaxed":
+            result.warnings.append(f"step '{applied.step.text}' ({_call(applied.step)}) cannot apply; "
+                                   "its effects were assumed")
+        elif applied.how == "skipped":
+            result.warnings.append(f"step '{applied.step.text}' ({_call(applied.step)}) is impossible "
+                                   "for these objects; skipped")
+    facts = simulation.goal_facts(result.steps)
+    if facts:
+        names = {name.lower(): name for name in (*domain.objects, *domain.predicates)}
+        result.sources = facts
+        result.goal = conjunction([Atom(names.get(fact[0], fact[0]), tuple(names.get(a, a) for a in fact[1:]))
+                                   for fact in facts])
+    return result
+
+
+def adopt_procedure(reading: Reading, domain: Domain) -> bool:
+    """Make the end state of the instruction's procedure the reading's goal, when the
+    instruction describes one (:data:`MIN_STEPS` steps or more); True when it did."""
+    procedure = read_procedure(reading.instruction, domain)
+    if procedure is None or not procedure.is_procedure or procedure.goal is None:
+        return False
+    reading.candidates = [procedure.goal]
+    names = {name.lower(): name for name in (*domain.objects, *domain.predicates)}
+    for fact, step in procedure.sources.items():
+        atom = Atom(names.get(fact[0], fact[0]), tuple(names.get(a, a) for a in fact[1:]))
+        anchor = Anchor(step.start, step.end, step.text)
+        reading.asked[(atom, True)] = anchor
+        reading.anchors[to_text(atom)] = anchor
+        for arg in atom.args:
+            reading.mentioned.setdefault(arg, anchor)
+    steps = sum(a.how not in ("repeated", "skipped") for a in procedure.steps)
+    reading.warnings = [f"read as a procedure of {steps} steps: the goal is the state it ends in",
+                        *procedure.warnings]
+    return True
+
+
+def _call(step: Step) -> str:
+    return f"{step.action}({', '.join(step.args)})"
+
+
+def _world(domain: Domain) -> PddlWorld | None:
+    """The domain's PDDL world with the problem's objects and initial state."""
+    source = getattr(domain.pddl, "domain", None)
+    if source is None or not domain.actions:
+        return None
+    objects = " ".join(f"{name} - {kind}" for name, kind in domain.objects.items())
+    facts = []
+    for text in domain.init:
+        atom = Atom.from_text(text)
+        facts.append(f"({' '.join((atom.predicate, *atom.args))})")
+    problem = f"(define (problem procedure) (:domain {domain.name}) (:objects {objects}) (:init {' '.join(facts)}))"
+    try:
+        return PddlWorld(_show(source), problem)
+    except (ReplayError, ObteaError, IndexError, ValueError) as err:
+        log.info("no procedure simulation for %s: %s", domain.name, err)
+        return None
+
+
+class _Simulation:
+    """The state of the world along the steps, and the reading of the end state."""
+
+    def __init__(self, world: PddlWorld, domain: Domain):
+        self.world = world
+        self.state: set[Fact] = set(world.init)
+        self.start = frozenset(world.init)
+        self.fluents = {fact[0] for action in world.actions.values()
+                        for fact in _effect_atoms(action.effect)}
+        self.agents = {name.lower() for kind in set(domain.objects.values())
+                       if len(objects := domain.objects_of_type(kind)) == 1 and kind != "object"
+                       for name in objects}
+        self.done: set[tuple[str, tuple[str, ...]]] = set()
+        self.made: set[Fact] = set()  # what the steps made true: completions do not undo it
+        self.positional = {fact[0] for action in world.actions.values() if _has_forall(action.effect)
+                           for fact in _effect_atoms(action.effect)} - {
+            fact[0] for action in world.actions.values() if not _has_forall(action.effect)
+            for fact in _effect_atoms(action.effect)}
+
+    # -- applying steps ------------------------------------------------------------------------
+    def apply(self, step: Step) -> Applied:
+        name, args = step.action.lower(), tuple(a.lower() for a in step.args)
+        if (name, args) in self.done:
+            return Applied(step, "repeated")
+        action = self.world.actions[name]
+        binding = {param: value for (param, _), value in zip(action.parameters, args)}
+        applied = Applied(step, "applied", purpose=_empty(action.effect), movement=_has_forall(action.effect))
+        if not self.world.holds(action.precondition, self.state, binding):
+            if not self._possible(action.precondition, binding):
+                applied.how = "skipped"  # a fixed property of the objects forbids it
+                return applied
+            applied.inserted = self._complete(action.precondition, binding, COMPLETION_DEPTH)
+            holds = self.world.holds(action.precondition, self.state, binding)
+            applied.how = "completed" if holds else "relaxed"
+        applied.used = self._used(action.precondition, binding)
+        if applied.how == "relaxed" and applied.purpose:  # its point is the state it needs: assume it
+            needed = self._needs(action.precondition, binding) or []
+            applied.used |= {fact for fact, positive in needed if positive}
+            self.state |= {fact for fact, positive in needed if positive}
+        self.world.effects(action.effect, self.state, binding, applied.adds, applied.deletes)
+        self.state = (self.state - applied.deletes) | applied.adds
+        self.made |= applied.adds
+        self.made -= applied.deletes
+        self.done.add((name, args))
+        return applied
+
+    def _possible(self, precondition: SExpr | None, binding: dict[str, str]) -> bool:
+        """Can the precondition ever hold: do its static literals (of predicates no action
+        changes) hold, in some disjunct?"""
+        def static(node: SExpr | None) -> bool:
+            if node is None or isinstance(node, str) or not node:
+                return True
+            head = node[0]
+            if head == "and":
+                return all(static(part) for part in node[1:])
+            if head == "or":
+                return any(static(part) for part in node[1:])
+            if head in _CONNECTIVES or node[0] in self.fluents:
+                return True
+            return self.world._ground(node, binding) in self.state
+
+        return static(precondition)
+
+    def _complete(self, precondition: SExpr | None, binding: dict[str, str], depth: int) -> list[str]:
+        """Insert actions that make the precondition's false literals true (trying the
+        disjuncts of an ``or`` from the one with the fewest false literals); their names."""
+        if self.world.holds(precondition, self.state, binding) or not isinstance(precondition, list):
+            return []
+        head = precondition[0] if precondition else ""
+        if head == "and":
+            return [name for part in precondition[1:] for name in self._complete(part, binding, depth)]
+        if head == "or":
+            options = sorted(precondition[1:], key=lambda part: self._false_count(part, binding))
+            for option in options:
+                before = set(self.state)
+                inserted = self._complete(option, binding, depth)
+                if self.world.holds(option, self.state, binding):
+                    return inserted
+                self.state = before
+            return []
+        needed = self._needs(precondition, binding)
+        inserted: list[str] = []
+        for fact, positive in needed or []:
+            if (fact in self.state) != positive:
+                inserted += self._achieve(fact, positive, depth)
+        return inserted
+
+    def _false_count(self, formula: SExpr, binding: dict[str, str]) -> int:
+        needed = self._needs(formula, binding)
+        return 99 if needed is None else sum((fact in self.state) != positive for fact, positive in needed)
+
+    def _achieve(self, fact: Fact, positive: bool, depth: int) -> list[str]:
+        """Apply one action (completing its own precondition, ``depth`` levels) that makes
+        ``fact`` true (or false) without undoing what an earlier step made; the actions applied."""
+        if depth <= 0:
+            return []
+        for name, action in self.world.actions.items():
+            for binding in self._bindings(action, fact[1:]):
+                adds: set[Fact] = set()
+                deletes: set[Fact] = set()
+                self.world.effects(action.effect, self.state, binding, adds, deletes)
+                if fact not in (adds if positive else deletes) or deletes & self.made:
+                    continue
+                before = set(self.state)
+                inserted = []
+                if not self.world.holds(action.precondition, self.state, binding):
+                    inserted = self._complete(action.precondition, binding, depth - 1)
+                    if not self.world.holds(action.precondition, self.state, binding):
+                        self.state = before
+                        continue
+                adds, deletes = set(), set()
+                self.world.effects(action.effect, self.state, binding, adds, deletes)
+                self.state = (self.state - deletes) | adds
+                args = [binding[param] for param, _ in action.parameters]
+                return [*inserted, f"{name}({', '.join(args)})"]
+        return []
+
+    def _bindings(self, action, values: tuple[str, ...]) -> Iterable[dict[str, str]]:
+        """Bindings of ``action``'s parameters: agents to the agent, the rest to ``values``."""
+        others = [v for v in values if v not in self.agents]
+        open_params = []
+        binding: dict[str, str] = {}
+        for param, kinds in action.parameters:
+            agent = next((a for a in self.agents if self.world._has_type(a, kinds)), None)
+            if agent is not None and not any(self.world._has_type(v, kinds) for v in others):
+                binding[param] = agent
+            else:
+                open_params.append((param, kinds))
+        if len(open_params) > len(others):
+            return
+        for chosen in itertools.permutations(others, len(open_params)):
+            if all(self.world._has_type(v, kinds) for v, (_, kinds) in zip(chosen, open_params)):
+                yield {**binding, **{param: v for v, (param, _) in zip(chosen, open_params)}}
+
+    def _needs(self, formula: SExpr | None, binding: dict[str, str]) -> list[tuple[Fact, bool]] | None:
+        """The literals that make ``formula`` true, for its cheapest disjunct in the current
+        state (``None``: it has a quantifier or an implication, not completed)."""
+        if formula is None or formula == [] or formula == ["and"]:
+            return []
+        if isinstance(formula, str):
+            return [((formula,), True)]
+        head, args = formula[0], formula[1:]
+        if head == "and":
+            parts = [self._needs(part, binding) for part in args]
+            return None if any(p is None for p in parts) else [lit for p in parts for lit in p]  # type: ignore[union-attr]
+        if head == "or":
+            options = [o for o in (self._needs(part, binding) for part in args) if o is not None]
+            if not options:
+                return None
+            return min(options, key=lambda o: sum((f in self.state) != positive for f, positive in o))
+        if head == "not" and isinstance(args[0], list) and args[0] and args[0][0] not in _CONNECTIVES:
+            return [(self.world._ground(args[0], binding), False)]
+        if head in _CONNECTIVES:
+            return None
+        return [(self.world._ground(formula, binding), True)]
+
+    def _used(self, formula: SExpr | None, binding: dict[str, str]) -> set[Fact]:
+        """The positive atoms of ``formula`` that are true now (what the step relied on)."""
+        found: set[Fact] = set()
+
+        def walk(node: SExpr | None, positive: bool) -> None:
+            if node is None or isinstance(node, str) or not node:
+                return
+            head = node[0]
+            if head in ("and", "or"):
+                for part in node[1:]:
+                    walk(part, positive)
+            elif head == "not":
+                walk(node[1], not positive)
+            elif head not in _CONNECTIVES and positive:
+                fact = self.world._ground(node, binding)
+                if fact in self.state:
+                    found.add(fact)
+
+        walk(formula, True)
+        return found
+
+    # -- the end state -------------------------------------------------------------------------
+    def goal_facts(self, steps: list[Applied]) -> dict[Fact, Step]:
+        """The goal's facts, each with the step it comes from (see the module docs)."""
+        made: dict[Fact, int] = {}
+        for index, applied in enumerate(steps):
+            for fact in applied.deletes:
+                made.pop(fact, None)
+            named = {a.lower() for a in applied.step.args}
+            for fact in applied.adds:
+                if set(fact[1:]) <= named:
+                    made[fact] = index
+        kept: dict[Fact, Step] = {}
+        moved: dict[Fact, int] = {}
+        for fact, index in made.items():
+            if fact not in self.state or fact in self.start or fact[0] not in self.fluents:
+                continue
+            if self._means(fact, index, steps):
+                continue
+            if steps[index].movement:
+                moved[fact] = index
+                continue
+            kept[fact] = steps[index].step
+        for applied in steps:
+            if applied.purpose and applied.how not in ("repeated", "skipped"):
+                for fact in sorted(applied.used):
+                    if fact[0] in self.fluents and fact[0] not in self.positional and fact in self.state:
+                        kept.setdefault(fact, applied.step)
+        for fact, step in list(kept.items()):
+            applied = next(a for a in steps if a.step is step)
+            for support in applied.used:
+                if len(support) == 2 and support[1] in fact[1:] and support[0] in self.fluents \
+                        and support in self.state and support[1] not in self.agents:
+                    kept.setdefault(support, step)
+        if not kept and moved:
+            last = max(moved.values())
+            kept = {fact: steps[index].step for fact, index in moved.items() if index == last}
+        return dict(sorted(kept.items()))
+
+    def _means(self, fact: Fact, index: int, steps: list[Applied]) -> bool:
+        """A relation of the agent that a later step with effects relied on."""
+        if not set(fact[1:]) & self.agents:
+            return False
+        return any(fact in later.used and not later.purpose for later in steps[index + 1 :])
+
+
+_CONNECTIVES = {"and", "or", "not", "imply", "exists", "forall", "when", "="}
+
+
+def _effect_atoms(effect: SExpr | None) -> Iterable[tuple[str, ...]]:
+    """Every atom an effect adds or deletes (as written, unground)."""
+    if not isinstance(effect, list) or not effect:
+        return
+    head = effect[0]
+    if head == "and":
+        for part in effect[1:]:
+            yield from _effect_atoms(part)
+    elif head == "forall" or head == "when":
+        yield from _effect_atoms(effect[2])
+    elif head == "not":
+        yield from _effect_atoms(effect[1])
+    elif head not in ("increase", "decrease", "assign", "scale-up", "scale-down") and isinstance(head, str):
+        yield tuple(str(part) for part in effect)
+
+
+def _empty(effect: SExpr | None) -> bool:
+    return not any(True for _ in _effect_atoms(effect))
+
+
+def _has_forall(effect: SExpr | None) -> bool:
+    if not isinstance(effect, list) or not effect:
+        return False
+    if effect[0] == "forall":
+        return True
+    return effect[0] == "and" and any(_has_forall(part) for part in effect[1:])

@@ -1,0 +1,118 @@
+"""Procedures to end states: a described sequence of steps is simulated on the domain and the
+goal is the state it ends in (on a greenhouse domain written for these tests)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from obtea.domain import load_domain
+from obtea.intent.interpreter import interpret
+from obtea.intent.procedure_steps import StepReader
+from obtea.intent.procedures import read_procedure
+from obtea.logic import to_text
+
+DOMAIN = """(define (domain greenhouse)
+  (:requirements :typing :negative-preconditions :conditional-effects)
+  (:types agent thing)
+  (:predicates (near ?a - agent ?t - thing) (within ?a - agent ?room - thing) (in_room ?t - thing ?room - thing)
+               (holding ?a - agent ?t - thing) (seated ?a - agent) (seated_on ?a - agent ?t - thing)
+               (lit ?t - thing) (dark ?t - thing) (plugged ?t - thing) (switchable ?t - thing)
+               (portable ?t - thing) (readable ?t - thing) (seat ?t - thing) (resting_on ?t - thing ?s - thing) (watered ?t - thing))
+  (:action walk_to :parameters (?a - agent ?t - thing) :precondition (not (seated ?a))
+    :effect (and (near ?a ?t) (forall (?o - thing) (when (not (= ?o ?t)) (not (near ?a ?o))))))
+  (:action walk_into :parameters (?a - agent ?room - thing) :precondition (not (seated ?a))
+    :effect (and (within ?a ?room) (forall (?o - thing) (when (not (in_room ?o ?room)) (not (near ?a ?o))))))
+  (:action grab :parameters (?a - agent ?t - thing) :precondition (and (near ?a ?t) (portable ?t))
+    :effect (holding ?a ?t))
+  (:action switch_on :parameters (?a - agent ?t - thing)
+    :precondition (and (near ?a ?t) (switchable ?t) (plugged ?t) (dark ?t))
+    :effect (and (lit ?t) (not (dark ?t))))
+  (:action sit :parameters (?a - agent ?t - thing) :precondition (and (near ?a ?t) (seat ?t) (not (seated ?a)))
+    :effect (and (seated ?a) (seated_on ?a ?t)))
+  (:action put_on :parameters (?a - agent ?t - thing ?s - thing) :precondition (and (holding ?a ?t) (near ?a ?s))
+    :effect (and (resting_on ?t ?s) (not (holding ?a ?t))))
+  (:action plug_in :parameters (?a - agent ?t - thing) :precondition (near ?a ?t) :effect (plugged ?t))
+  (:action water :parameters (?a - agent ?t - thing) :precondition (or (holding ?a ?t) (near ?a ?t)) :effect ())
+  (:action read :parameters (?a - agent ?t - thing) :precondition (and (readable ?t) (holding ?a ?t)) :effect ()))
+"""
+PROBLEM = """(define (problem morning) (:domain greenhouse)
+  (:objects gardener - agent potting_room lamp bench watering_can fern shelf seed_catalog - thing)
+  (:init (in_room lamp potting_room) (in_room bench potting_room) (in_room fern potting_room)
+         (switchable lamp) (plugged lamp) (dark lamp) (dark bench) (seat bench) (portable watering_can)
+         (portable seed_catalog) (readable seed_catalog))
+  (:goal (lit lamp)))
+"""
+
+
+@pytest.fixture
+def domain(tmp_path: Path):
+    (tmp_path / "domain.pddl").write_text(DOMAIN)
+    (tmp_path / "p.pddl").write_text(PROBLEM)
+    return load_domain(tmp_path / "domain.pddl", tmp_path / "p.pddl")
+
+
+def goal_of(text: str, domain) -> str | None:
+    procedure = read_procedure(text, domain)
+    return None if procedure is None or procedure.goal is None else to_text(procedure.goal)
+
+
+def test_steps_map_verbs_and_their_everyday_synonyms_to_actions(domain):
+    steps = StepReader(domain).read("I head into the potting room, pick up the watering can and turn on the lamp").steps
+    assert [(s.action, s.args) for s in steps] == [
+        ("walk_into", ("gardener", "potting_room")), ("grab", ("gardener", "watering_can")),
+        ("switch_on", ("gardener", "lamp"))]
+
+
+def test_a_step_that_names_nothing_acts_on_the_object_before_it(domain):
+    steps = StepReader(domain).read("Walk over to the bench and sit down.").steps
+    assert [(s.action, s.args) for s in steps] == [("walk_to", ("gardener", "bench")), ("sit", ("gardener", "bench"))]
+
+
+def test_the_goal_is_the_end_state_not_the_means(domain):
+    # walking to the lamp serves switching it on; the lamp stays plugged in; the agent ends seated
+    assert goal_of("I walk to the lamp and switch it on, then I walk to the bench and sit on it.", domain) == (
+        "lit(lamp) & plugged(lamp) & seated(gardener) & seated_on(gardener,bench)")
+
+
+def test_a_false_precondition_is_completed_by_an_inserted_action(domain):
+    procedure = read_procedure("Grab the watering can and water the fern with it.", domain)
+    grab = procedure.steps[0]
+    assert grab.how == "completed" and grab.inserted == ["walk_to(gardener, watering_can)"]
+    # watering has no effect of its own: the state it is done in (holding the can) is the point
+    assert to_text(procedure.goal) == "holding(gardener,watering_can)"
+
+
+def test_an_action_without_effects_asks_for_the_state_it_is_done_in(domain):
+    procedure = read_procedure("Turn on the lamp. Then read the seed catalog.", domain)
+    assert procedure.steps[1].how == "completed"
+    assert procedure.steps[1].inserted == ["walk_to(gardener, seed_catalog)", "grab(gardener, seed_catalog)"]
+    assert to_text(procedure.goal) == "holding(gardener,seed_catalog) & lit(lamp) & plugged(lamp)"
+
+
+def test_a_step_impossible_for_its_object_is_skipped_and_reported(domain):
+    procedure = read_procedure("Switch on the bench, then switch on the lamp.", domain)
+    assert [a.how for a in procedure.steps] == ["skipped", "completed"]
+    assert to_text(procedure.goal) == "lit(lamp) & plugged(lamp)"
+    assert any("impossible" in w and "switch on the bench" in w.lower() for w in procedure.warnings)
+    assert not procedure.is_procedure  # one step applied: a request, not a procedure
+
+
+def test_only_walking_gives_the_last_place_reached(domain):
+    assert goal_of("Go into the potting room, then go to the fern.", domain) == "near(gardener,fern)"
+
+
+def test_a_repeated_step_is_done_once(domain):
+    procedure = read_procedure("Grab the watering can. Grab the can again and put it on the shelf.", domain)
+    assert [a.how for a in procedure.steps] == ["completed", "repeated", "completed"]
+    assert to_text(procedure.goal) == "resting_on(watering_can,shelf)"
+
+
+def test_the_interpreter_reads_a_procedure_as_its_end_state(domain):
+    # the structure pipeline asks no model: no backend needed
+    result = interpret("I walk to the lamp and switch it on, then I walk to the bench and sit on it.", domain,
+                       None, pipeline="structure")
+    assert to_text(result.goal) == "lit(lamp) & plugged(lamp) & seated(gardener) & seated_on(gardener,bench)"
+    assert result.warnings[0].startswith("read as a procedure of 4 steps")
+    assert set(result.anchors) == {"lit(lamp)", "plugged(lamp)", "seated(gardener)", "seated_on(gardener,bench)"}
