@@ -21,7 +21,8 @@ from functools import partial
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
-from ..bt import ActionNode, Condition as ConditionNode, Fallback, Node, execute, to_json, walk
+from ..bt import ActionNode, Condition as ConditionNode, Fallback, Node, to_json, walk
+from ..bt.incremental import execute_to_end
 from ..errors import ObteaError, UnreachableGoalError, abbreviate
 from ..logic import DNF, Formula, dnf, term_text
 from ..logic.sympy_order import sympy_term_order
@@ -105,7 +106,9 @@ def plan(
 
     The tree is executed once from the initial state to check it; that run is allowed
     ``step_limit`` ticks, by default one per action node of the tree and sub-goal (a correct
-    tree never needs more: each action leads to a condition planned before it). ``assembly``
+    tree never needs more: each action leads to a condition planned before it), takes time
+    linear in the plan (:func:`~obtea.bt.incremental.execute_to_end`) and counts against the
+    time limit. ``assembly``
     is one of :data:`ASSEMBLIES` (module docstring), ``search`` one of :data:`SEARCHES` (A*
     also drops conditions that h_max rates unreachable from the initial state; the h_max table
     is computed within the timing on a task's first A* call and kept with the task).
@@ -159,7 +162,7 @@ def plan(
 
     if step_limit is None:
         step_limit = sum(isinstance(node, ActionNode) for node in walk(tree)) + len(reachable) + 1
-    run = execute(tree, task.init, step_limit)
+    run = execute_to_end(tree, task.init, step_limit, lambda: budget.check_time("while checking the planned tree"))
     if not run.reached:
         raise UnreachableGoalError(
             f"the planned tree did not reach the goal within {step_limit} ticks ({algorithm})"
