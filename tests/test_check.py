@@ -56,7 +56,7 @@ def test_a_tree_that_misses_the_goal(capsys):
 
 def test_a_tree_with_ungrounded_leaves(capsys):
     code, report = check_cli(capsys, str(TREES / "coffee_grab.xml"), "--problem", COFFEE, "--goal", GOAL)
-    assert code == 3
+    assert code == 6 and report["verdict"] == "invalid"
     assert report["valid"] and not report["grounded"] and not report["reaches_goal"]
     assert [(u["line"], u["leaf"]) for u in report["ungrounded"]] == [(7, "On(arg0=Coffee,arg1=Table7)"),
                                                                       (11, "Grab(object=Coffee)")]
@@ -65,11 +65,13 @@ def test_a_tree_with_ungrounded_leaves(capsys):
 
 
 def test_the_text_report(capsys):
-    assert main(["check", str(TREES / "coffee_grab.xml"), "--problem", COFFEE, "--goal", GOAL, "--samples", "3"]) == 3
+    assert main(["check", str(TREES / "coffee_grab.xml"), "--problem", COFFEE, "--goal", GOAL, "--samples", "3"]) == 6
     out = capsys.readouterr().out.splitlines()
     assert out[:3] == [f"tree: {TREES / 'coffee_grab.xml'}", "valid: yes", "grounded: no (2 of 6 leaves ground to nothing)"]
     assert out[3].endswith("coffee_grab.xml:7: On(arg0=Coffee,arg1=Table7): no atom or action of the task has these ports")
-    assert "reaches the goal: no (root FAILURE after 1 tick)" in out
+    assert ("reaches the goal: no (root FAILURE after 1 tick, actions of 1 tick; tried 1 tick, 2 ticks, 3 ticks, "
+            "1-3 ticks by action)") in out
+    assert out[-1] == "verdict: invalid"
 
 
 @pytest.mark.parametrize("options", [
@@ -135,7 +137,7 @@ def test_a_py_trees_xml_tree_is_built_by_py_trees(capsys, tmp_path):
     # the same file read as BehaviorTree.CPP XML: Selector is no BT.CPP node, so it is an unknown leaf
     code, report = check_cli(capsys, str(TREES / "coffee_pytrees.xml"), "--problem", COFFEE, "--goal", GOAL,
                              "--dialect", "btcpp", "--samples", "0")
-    assert code == 3 and not report["grounded"]
+    assert code == 6 and not report["grounded"]
     assert any(u["leaf"] == "Selector(memory=false)" for u in report["ungrounded"])
     # py_trees' decorators take one child
     bad = tmp_path / "bad.xml"
@@ -173,7 +175,7 @@ def test_behaviortree_cpp_errors_make_a_tree_invalid(tmp_path, capsys, body, pro
     path = tmp_path / "tree.xml"
     path.write_text(f'<root BTCPP_format="4"><BehaviorTree ID="M">{body}</BehaviorTree></root>')
     code, report = check_cli(capsys, str(path), "--problem", COFFEE, "--goal", GOAL)
-    assert code == 3 and not report["valid"] and report["problems"] == [problem]
+    assert code == 6 and not report["valid"] and report["problems"] == [problem]
 
 
 def test_a_sub_tree_that_includes_itself_is_a_problem_not_a_crash(tmp_path, capsys):
@@ -184,7 +186,7 @@ def test_a_sub_tree_that_includes_itself_is_a_problem_not_a_crash(tmp_path, caps
                     '<BehaviorTree ID="B"><Sequence><SubTree ID="A"/><SubTree ID="C"/></Sequence></BehaviorTree>\n'
                     '<BehaviorTree ID="C"><SubTree ID="B"/></BehaviorTree>\n</root>\n')
     code, report = check_cli(capsys, str(path), "--problem", COFFEE, "--goal", GOAL)
-    assert code == 3 and report["problems"] == [f"{path}:5: SubTree 'B' includes itself (B -> C -> B)"]
+    assert code == 6 and report["problems"] == [f"{path}:5: SubTree 'B' includes itself (B -> C -> B)"]
     with pytest.raises(ObteaError, match="the sub-trees B -> C -> B include themselves"):
         load_tree(read_btcpp_file(path), lambda leaf: (lambda: True), lambda leaf: None)
 
@@ -194,7 +196,7 @@ def test_a_py_trees_node_failing_while_ticking_makes_the_tree_invalid(tmp_path, 
     path.write_text('<root><BehaviorTree ID="M"><Selector>'
                     '<Timeout duration="soon"><MakeCoffee/></Timeout></Selector></BehaviorTree></root>')
     code, report = check_cli(capsys, str(path), "--problem", COFFEE, "--goal", GOAL)
-    assert code == 3 and report["dialect"] == "pytrees" and not report["valid"]
+    assert code == 6 and report["dialect"] == "pytrees" and not report["valid"]
     assert len(report["problems"]) == 1 and report["problems"][0].startswith("py_trees fails at tick 1: ")
 
 

@@ -13,6 +13,9 @@ that robot over a :class:`~obtea.strips.Task`'s closed-world state:
 * ``failures`` makes chosen actions fail: ``{"MoveTo(Table1)": 2}`` fails that action on its
   second tick, and every later start of it fails at once (it is broken for good, as a robot
   that found its path blocked). A tick count of 1 fails it at the start.
+* a start while the action's precondition is false fails too, and is recorded in
+  :attr:`SimulatedWorld.unready` with the false literals: a real robot would not know the
+  precondition and would run the action anyway (``obtea check`` reports it).
 
 The state may be changed from outside between ticks (``world.state = ...``) to perturb the
 run. :attr:`SimulatedWorld.metrics` counts like :func:`obtea.bt.execute` (cost, completed
@@ -48,6 +51,8 @@ class SimulatedWorld:
         self.metrics = Metrics()
         self.events: list[tuple[str, str]] = []
         self.running: ActionJob | None = None
+        #: starts refused because the precondition was false: (action, its false literals)
+        self.unready: list[tuple[Action, tuple[int, ...]]] = []
         self._goal = task.goal_terms() if task.goal is not None else None
 
     def goal_holds(self) -> bool:
@@ -74,7 +79,11 @@ class ActionJob:
 
     def start(self) -> Status:
         world, name = self.world, self.action.name
-        if name in world.broken or not self.action.applicable(world.state):
+        if name in world.broken:
+            return Status.FAILURE
+        if not self.action.applicable(world.state):
+            false = tuple(sorted(lit for lit in self.action.pre if ((lit >> 1) in world.state) == bool(lit & 1)))
+            world.unready.append((self.action, false))
             return Status.FAILURE
         world.events.append(("start", name))
         world.running = self

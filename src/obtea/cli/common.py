@@ -139,12 +139,17 @@ def load_task(args: argparse.Namespace) -> Task:
     return task
 
 
-def add_limit_arguments(parser: argparse.ArgumentParser, *, time_limit: float | None = DEFAULT_TIME_LIMIT) -> None:
+def add_limit_arguments(
+    parser: argparse.ArgumentParser,
+    *,
+    time_limit: float | None = DEFAULT_TIME_LIMIT,
+    time_help: str = "stop planning a goal after SECONDS",
+) -> None:
     """``--time-limit``, ``--max-conditions`` and ``--memory-limit`` (per problem in benchmarks)."""
     group = parser.add_argument_group("limits (docs/ERRORS.md; exit code 4 when one is reached)")
     shown = "none" if time_limit is None else f"{time_limit:g}"
     group.add_argument("--time-limit", type=float, default=time_limit, metavar="SECONDS",
-                       help=f"stop planning a goal after SECONDS (default {shown}; 0 = no limit)")
+                       help=f"{time_help} (default {shown}; 0 = no limit)")
     group.add_argument("--max-conditions", type=int, default=DEFAULT_MAX_CONDITIONS, metavar="N",
                        help="stop a sub-goal's search once it stores N conditions, about 1 KB each "
                             f"(default {DEFAULT_MAX_CONDITIONS:,}; 0 = no limit)")
