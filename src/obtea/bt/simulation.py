@@ -13,6 +13,9 @@ that robot over a :class:`~obtea.strips.Task`'s closed-world state:
 * ``failures`` makes chosen actions fail: ``{"MoveTo(Table1)": 2}`` fails that action on its
   second tick, and every later start of it fails at once (it is broken for good, as a robot
   that found its path blocked). A tick count of 1 fails it at the start.
+* ``flaky(action)`` makes failures transient: asked at every start, ``True`` makes that one
+  attempt end in FAILURE on its last tick, without effects or cost (a door that sticks
+  once), and the action stays usable;
 * a start while the action's precondition is false fails too, and is recorded in
   :attr:`SimulatedWorld.unready` with the false literals: a real robot would not know the
   precondition and would run the action anyway (``obtea check`` reports it).
@@ -42,14 +45,18 @@ class SimulatedWorld:
         *,
         duration: Callable[[Action], int] | None = None,
         failures: Mapping[str, int] | None = None,
+        flaky: Callable[[Action], bool] | None = None,
     ):
         self.task = task
         self.state: State = task.init if state is None else state
         self.duration = duration or (lambda _action: 1)
         self.failures = dict(failures or {})
+        self.flaky = flaky
         self.broken: set[str] = set()
         self.metrics = Metrics()
         self.events: list[tuple[str, str]] = []
+        #: the state at each ``start`` event, in order
+        self.start_states: list[State] = []
         self.running: ActionJob | None = None
         #: starts refused because the precondition was false: (action, its false literals)
         self.unready: list[tuple[Action, tuple[int, ...]]] = []
@@ -76,6 +83,8 @@ class ActionJob:
         self.world = world
         self.action = action
         self.elapsed = 0
+        self.fails = False  # this attempt fails at its end (``flaky``)
+        self.active = False  # started and not ended yet
 
     def start(self) -> Status:
         world, name = self.world, self.action.name
@@ -86,8 +95,11 @@ class ActionJob:
             world.unready.append((self.action, false))
             return Status.FAILURE
         world.events.append(("start", name))
+        world.start_states.append(world.state)
         world.running = self
+        self.active = True
         self.elapsed = 0
+        self.fails = world.flaky is not None and world.flaky(self.action)
         return self.running()
 
     def running(self) -> Status:
@@ -98,6 +110,8 @@ class ActionJob:
             return self._end("fail", Status.FAILURE)
         if self.elapsed < max(1, world.duration(self.action)):
             return Status.RUNNING
+        if self.fails:
+            return self._end("fail", Status.FAILURE)
         world.state = self.action.apply(world.state)
         world.metrics.cost += self.action.cost
         world.metrics.actions.append(name)
@@ -105,11 +119,12 @@ class ActionJob:
 
     def halt(self) -> None:
         """Stop the action without its effects (nothing happens when it is not running)."""
-        if self.world.running is self:
+        if self.active:
             self._end("halt", Status.FAILURE)
 
     def _end(self, event: str, status: Status) -> Status:
         self.world.events.append((event, self.action.name))
+        self.active = False
         if self.world.running is self:
             self.world.running = None
         return status

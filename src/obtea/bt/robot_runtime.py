@@ -1,0 +1,214 @@
+"""Running a planned tree on a robot whose actions take time and sometimes fail.
+
+:func:`obtea.bt.execute` is the paper's semantics: every action is done in the tick that
+starts it and never fails. A robot is not like that (docs/EXPORTS.md, "Failures"):
+:func:`run_on_robot` ticks the same tree over a :class:`~obtea.bt.simulation.SimulatedWorld`
+with the failure policy a robot can live with:
+
+* **the execution contract**: every tick starts at the root, under the goal guard (SUCCESS
+  exactly when the goal holds); the branch that applies chooses the action; an action still
+  running is ticked on when it is chosen again, and halted when another one is;
+* **no action is started whose effect already holds**: an action that would change nothing
+  (every atom it adds is true and every atom it deletes false already, as
+  ``PutDown(Anything,Anywhere)`` with an empty hand) fails in the walk like one whose
+  precondition is false, and the walk goes on to the next branch;
+* **bounded retry**: an action that fails is retried by the tree itself: the tick returns
+  RUNNING and the next tick decides again from the root, where the same branch applies while
+  the state is the same. After :data:`RETRY_ATTEMPTS` failures in a row in one state the
+  action counts as failing in that state (the walk skips it, so another branch may apply);
+  the count restarts whenever the state changes;
+* **FAILURE only when the goal is unreachable**: when no branch applies, the goal is planned
+  from the state reached, without the actions given up on. Reachable, the run goes on with
+  that tree (at most :data:`MAX_REPLANS` times a run); unreachable, the root fails and
+  :attr:`RobotRun.reason` says why.
+
+:class:`RobotRun` counts what a robot team measures: halts, spurious starts (an action
+started whose effect already held: zero under this policy), failed attempts, replans.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+from ..errors import LimitExceededError, UnreachableGoalError
+from ..strips import Action, State, Task
+from .nodes import ActionNode, Condition, Fallback, Inverter, Node, Sequence
+from .runtime import Status
+from .simulation import ActionJob, SimulatedWorld
+
+#: Attempts of one action in one state before the tree gives up on it there.
+RETRY_ATTEMPTS = 3
+#: Trees planned again from the state reached in one run.
+MAX_REPLANS = 5
+
+#: Plans a tree for a task (from its initial state), or raises UnreachableGoalError.
+Planner = Callable[[Task], Node]
+
+
+def changes_nothing(action: Action, state: State) -> bool:
+    """Whether ``action`` would leave ``state`` as it is: its effect already holds."""
+    return action.add <= state and action.delete.isdisjoint(state)
+
+
+@dataclass
+class RobotRun:
+    """How a run on the simulated robot ended, and what happened on the way."""
+
+    status: Status
+    world: SimulatedWorld
+    ticks: int = 0
+    reason: str | None = None
+    replans: int = 0
+    given_up: list[str] = field(default_factory=list)
+
+    def count(self, event: str) -> int:
+        """``start``, ``done``, ``fail`` or ``halt`` events of the run."""
+        return sum(kind == event for kind, _ in self.world.events)
+
+    @property
+    def halts(self) -> int:
+        return self.count("halt")
+
+    @property
+    def failed_attempts(self) -> int:
+        return self.count("fail")
+
+    @property
+    def reached(self) -> bool:
+        return self.status is Status.SUCCESS
+
+    @property
+    def spurious_starts(self) -> int:
+        return spurious_starts(self.world)
+
+
+def spurious_starts(world: SimulatedWorld) -> int:
+    """Starts of an action whose effect already held, in any run on ``world`` (obtea's or
+    BehaviorTree.CPP's)."""
+    actions = {a.name: a for a in world.task.actions}
+    starts = [name for kind, name in world.events if kind == "start"]
+    return sum(changes_nothing(actions[name], state) for name, state in zip(starts, world.start_states))
+
+
+class _Walker:
+    """The memory-less walk of obtea's runtime, skipping actions that cannot be chosen."""
+
+    def __init__(self, usable: Callable[[Action], bool]):
+        self.usable = usable
+
+    def walk(self, node: Node, state: State) -> tuple[Status, Action | None]:
+        if isinstance(node, Condition):
+            holds = all(((lit >> 1) in state) != bool(lit & 1) for lit in node.literals)
+            return (Status.SUCCESS if holds else Status.FAILURE), None
+        if isinstance(node, ActionNode):
+            action = node.action
+            if action.applicable(state) and not changes_nothing(action, state) and self.usable(action):
+                return Status.RUNNING, action
+            return Status.FAILURE, None
+        if isinstance(node, (Fallback, Sequence)):
+            going_on = Status.FAILURE if isinstance(node, Fallback) else Status.SUCCESS
+            for child in node.children:
+                status, action = self.walk(child, state)
+                if status is not going_on:
+                    return status, action
+            return going_on, None
+        if isinstance(node, Inverter):
+            status, action = self.walk(node.child, state)
+            if status is Status.RUNNING:
+                return status, action
+            return (Status.FAILURE if status is Status.SUCCESS else Status.SUCCESS), None
+        raise TypeError(f"not a behavior-tree node of a planned tree: {node!r}")
+
+
+def run_on_robot(
+    tree: Node,
+    world: SimulatedWorld,
+    *,
+    tick_limit: int = 500,
+    between_ticks: Callable[[int, SimulatedWorld], None] | None = None,
+    replan: Planner | None = None,
+    attempts: int = RETRY_ATTEMPTS,
+) -> RobotRun:
+    """Tick ``tree`` on ``world`` under the failure policy of the module docstring until the
+    goal holds, the goal is unreachable, or ``tick_limit`` ticks.
+
+    ``between_ticks(ticks_so_far, world)`` may perturb the world before every tick but the
+    first. ``replan`` plans a tree from a task (default: no replanning, so a state no branch
+    covers ends the run with the reason).
+    """
+    run = RobotRun(Status.RUNNING, world)
+    failures: dict[str, int] = {}
+    failure_state: State | None = None
+    job: ActionJob | None = None
+    walker = _Walker(lambda action: failures.get(action.name, 0) < attempts)
+    while run.ticks < tick_limit:
+        if between_ticks is not None and run.ticks:
+            between_ticks(run.ticks, world)
+        run.ticks += 1
+        world.metrics.steps += 1
+        if world.state != failure_state:  # a new state: every action may be tried again
+            failures.clear()
+            failure_state = world.state
+        if world.goal_holds():
+            if job is not None:
+                job.halt()
+            run.status = Status.SUCCESS
+            return run
+        _, action = walker.walk(tree, world.state)
+        if action is None:
+            if job is not None:
+                job.halt()
+                job = None
+            tree = _recover(run, world, failures, attempts, replan)
+            if tree is None:
+                run.status = Status.FAILURE
+                return run
+            run.ticks -= 1  # deciding again with the new tree is the same tick
+            world.metrics.steps -= 1
+            continue
+        if job is None or job.action is not action or world.running is not job:
+            if job is not None:
+                job.halt()
+            job = world.job(action)
+            result = job.start()
+        else:
+            result = job.running()
+        if result is Status.FAILURE:
+            failures[action.name] = failures.get(action.name, 0) + 1
+            job = None
+        elif result is Status.SUCCESS:
+            job = None
+    run.status = Status.RUNNING
+    run.reason = f"the tick limit of {tick_limit} was reached"
+    if job is not None:
+        job.halt()
+    return run
+
+
+def _recover(run: RobotRun, world: SimulatedWorld, failures: dict[str, int], attempts: int,
+             replan: Planner | None) -> Node | None:
+    """No branch applies: a tree planned from the state reached without the actions given up
+    on, or ``None`` with ``run.reason`` set when the goal is unreachable (or no replanning)."""
+    given_up = sorted(name for name, count in failures.items() if count >= attempts)
+    run.given_up = given_up
+    failing = f"{', '.join(given_up)} failed {attempts} times in a row; " if given_up else ""
+    task = world.task
+    usable = [a for a in task.actions if a.name not in given_up]
+    here = Task(task.atoms, usable, world.state, task.goal, task.mutex_groups, name=task.name)
+    if replan is None:
+        run.reason = f"{failing}no branch of the tree applies in the state reached"
+        return None
+    if run.replans >= MAX_REPLANS:
+        run.reason = f"{failing}no branch applies after {MAX_REPLANS} replans"
+        return None
+    try:
+        tree = replan(here)
+    except UnreachableGoalError as err:
+        run.reason = f"{failing}the goal is unreachable from the state reached ({err})"
+        return None
+    except LimitExceededError as err:
+        run.reason = f"{failing}planning from the state reached stopped: {err}"
+        return None
+    run.replans += 1
+    return tree

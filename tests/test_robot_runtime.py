@@ -1,0 +1,145 @@
+"""The failure policy of ``run_on_robot`` (issue 20, Deliver 2): transient failures retried by
+the tree, no action started whose effect holds, FAILURE only when the goal is unreachable, with
+the reason; and what the BehaviorTree.CPP export does today under the same failures."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from obtea.bt import Status
+from obtea.bt.robot_runtime import (
+    RETRY_ATTEMPTS,
+    changes_nothing,
+    run_on_robot,
+    spurious_starts,
+)
+from obtea.bt.simulation import SimulatedWorld
+from obtea.domain import ground, load_domain
+from obtea.planning import plan
+
+ROOT = Path(__file__).resolve().parent.parent
+HOSPITAL = ROOT / "examples" / "pddl" / "hospital"
+OPEN_PHARMACY = "open-door(pharmacy-door,corridor,pharmacy)"
+
+
+@pytest.fixture(scope="module")
+def cafe():
+    domain = load_domain("cafe")
+    return domain, ground(domain, goal="On(Coffee,Table2)")
+
+
+@pytest.fixture(scope="module")
+def hospital():
+    domain = load_domain(str(HOSPITAL / "domain.pddl"), str(HOSPITAL / "p01.pddl"))
+    return domain, ground(domain)
+
+
+def fails_once(name: str):
+    """A flaky world: the first attempt of ``name`` fails, every other attempt works."""
+    seen: list[str] = []
+
+    def flaky(action) -> bool:
+        if action.name == name and name not in seen:
+            seen.append(name)
+            return True
+        return False
+    return flaky
+
+
+def replanner(task):
+    return plan(task).tree
+
+
+@pytest.mark.parametrize("ticks", [1, 2, 3])
+def test_a_pick_up_that_fails_once_is_retried_without_a_spurious_put_down(cafe, ticks):
+    _, task = cafe
+    result = plan(task)
+    world = SimulatedWorld(task, duration=lambda _a: ticks, flaky=fails_once("PickUp(Coffee)"))
+    run = run_on_robot(result.tree, world, replan=replanner)
+    assert run.reached and world.goal_holds() and run.reason is None
+    assert world.metrics.cost == result.cost and world.metrics.actions == result.plan
+    assert run.failed_attempts == 1 and run.halts == 0 and run.spurious_starts == 0 and run.replans == 0
+    assert "PutDown(Anything,Anywhere)" not in [name for kind, name in world.events if kind == "start"]
+
+
+def test_a_door_that_sticks_once_does_not_end_the_run(hospital):
+    _, task = hospital
+    result = plan(task)
+    world = SimulatedWorld(task, duration=lambda _a: 2, flaky=fails_once(OPEN_PHARMACY))
+    run = run_on_robot(result.tree, world)
+    assert run.reached and world.metrics.cost == result.cost == 10
+    assert [e for e in world.events if e[1] == OPEN_PHARMACY] == [
+        ("start", OPEN_PHARMACY), ("fail", OPEN_PHARMACY), ("start", OPEN_PHARMACY), ("done", OPEN_PHARMACY)]
+
+
+def test_an_action_that_always_fails_is_given_up_after_the_retries_with_the_reason(cafe):
+    """Not RUNNING forever: three attempts, then the goal is planned without it, and is
+    unreachable (nothing else picks the coffee up)."""
+    _, task = cafe
+    world = SimulatedWorld(task, duration=lambda _a: 2, flaky=lambda a: a.name == "PickUp(Coffee)")
+    run = run_on_robot(plan(task).tree, world, replan=replanner)
+    assert run.status is Status.FAILURE and run.ticks < 30
+    assert run.failed_attempts == RETRY_ATTEMPTS and run.given_up == ["PickUp(Coffee)"]
+    assert run.reason.startswith(f"PickUp(Coffee) failed {RETRY_ATTEMPTS} times in a row; the goal is "
+                                 "unreachable from the state reached (")
+    assert run.halts == 0 and run.spurious_starts == 0
+
+
+def test_a_locked_door_makes_the_robot_take_another_way_or_say_why(hospital):
+    _, task = hospital
+    world = SimulatedWorld(task, flaky=lambda a: a.name == OPEN_PHARMACY)
+    run = run_on_robot(plan(task).tree, world, replan=replanner)
+    assert run.status is Status.FAILURE and run.given_up == [OPEN_PHARMACY]
+    assert "the goal is unreachable from the state reached" in run.reason  # the medicine is behind it
+    world = SimulatedWorld(task, flaky=lambda a: a.name == OPEN_PHARMACY)
+    run = run_on_robot(plan(task).tree, world)  # no replanning: the tree alone says what it knows
+    assert run.status is Status.FAILURE
+    assert run.reason == f"{OPEN_PHARMACY} failed {RETRY_ATTEMPTS} times in a row; no branch of the tree applies " \
+                         "in the state reached"
+
+
+def test_a_state_the_tree_does_not_cover_is_planned_from_not_failed(cafe):
+    """The robot holds the soft drink: no branch of the tree planned from the initial state
+    applies, the goal is reachable, so the run goes on with a tree planned from there."""
+    _, task = cafe
+    atoms = task.atoms
+    state = (task.init - {atoms.id("Holding(Nothing)"), atoms.id("On(Softdrink,Table1)")}) | {
+        atoms.id("Holding(Softdrink)")}
+    tree = plan(task).tree
+    world = SimulatedWorld(task, state)
+    assert run_on_robot(tree, world).reason == "no branch of the tree applies in the state reached"
+    world = SimulatedWorld(task, state)
+    run = run_on_robot(tree, world, replan=replanner)
+    assert run.reached and run.replans == 1 and run.spurious_starts == 0
+    assert world.metrics.actions[0] == "PutDown(Anything,Anywhere)"  # the free way to empty the hand
+
+
+def test_no_op_actions_are_recognised():
+    from obtea.strips import Action
+
+    put_down_anything = Action("PutDown(Anything,Anywhere)", [], [0], [1, 2], 0)
+    assert changes_nothing(put_down_anything, frozenset({0}))
+    assert not changes_nothing(put_down_anything, frozenset({0, 1}))
+    assert not changes_nothing(put_down_anything, frozenset())
+
+
+def test_the_exported_tree_today_starts_a_spurious_put_down_and_fails_on_a_sticking_door(cafe, hospital):
+    """The same failures ticked in BehaviorTree.CPP (4.8, behaviortreepy) through the contract
+    export: what the policy above is measured against (docs/EXPORTS.md, "Failures")."""
+    pytest.importorskip("behaviortreepy")
+    from obtea.bt.btcpp_sim import simulate
+    from obtea.bt.btcpp_xml import read_btcpp
+    from obtea.bt.export import export_tree
+
+    domain, task = cafe
+    result = plan(task)
+    world = SimulatedWorld(task, duration=lambda _a: 2, flaky=fails_once("PickUp(Coffee)"))
+    run = simulate(read_btcpp(export_tree(result.tree, task, "btcpp", domain)), world, domain=domain)
+    assert run.status is Status.SUCCESS and spurious_starts(world) == 1
+    assert ("halt", "PutDown(Anything,Anywhere)") in world.events
+    domain, task = hospital
+    world = SimulatedWorld(task, duration=lambda _a: 2, flaky=fails_once(OPEN_PHARMACY))
+    run = simulate(read_btcpp(export_tree(plan(task).tree, task, "btcpp", domain)), world, domain=domain)
+    assert run.status is Status.FAILURE and run.ticks == 2
