@@ -5,7 +5,6 @@ simulated world, and a checker of the TreeNodesModel rules."""
 from __future__ import annotations
 
 import gc
-
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -247,6 +246,7 @@ def btcpp_problems(xml_text: str) -> list[str]:
                 problems.append(f"leaf {node_id!r} uses ports {sorted(attributes)}, declared {sorted(ports)}")
             if len(element):
                 problems.append(f"leaf {node_id!r} has children")
+    problems += duplicate_subtree_paths(trees)
     for tree_id in trees:
         if tree_id != "MainTree" and tree_id not in referenced:
             problems.append(f"BehaviorTree {tree_id!r} is never used")
@@ -261,6 +261,29 @@ def btcpp_problems(xml_text: str) -> list[str]:
     return problems
 
 
+def duplicate_subtree_paths(trees: dict[str, ET.Element], main: str = "MainTree") -> list[str]:
+    """The sub-tree instance paths that occur twice, which BehaviorTree.CPP 4.8.4+ refuses.
+
+    An instance's path is its parent instance's path, ``/``, and its ``name`` (an unnamed
+    ``<SubTree>`` gets ``ID::uid``, unique by construction, so it is never a duplicate).
+    """
+    seen: set[str] = set()
+    problems: list[str] = []
+    pending = [(main, "")]
+    while pending:
+        tree_id, path = pending.pop()
+        if tree_id not in trees or len(seen) > 10_000:
+            continue
+        for element in trees[tree_id].iter("SubTree"):
+            name = element.get("name") or f"{element.get('ID')}::{id(element)}"
+            child = f"{path}/{name}" if path else name
+            if child in seen:
+                problems.append(f"duplicate SubTree path {child!r}")
+            seen.add(child)
+            pending.append((element.get("ID"), child))
+    return problems
+
+
 def planned_trees(seeds: range, starts: int = 3):
     """(task, tree, start state) for planner trees of the random tasks of ``random_tasks.py``.
 
@@ -269,9 +292,10 @@ def planned_trees(seeds: range, starts: int = 3):
     """
     import random
 
+    from random_tasks import all_states, random_task
+
     from obtea.errors import UnreachableGoalError
     from obtea.planning import plan
-    from random_tasks import all_states, random_task
 
     for seed in seeds:
         task = random_task(seed)

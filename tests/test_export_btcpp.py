@@ -5,12 +5,12 @@ from __future__ import annotations
 import xml.etree.ElementTree as ET
 
 import pytest
-from hypothesis import HealthCheck, given, settings
-from hypothesis import strategies as st
-
 from export_helpers import (
     btcpp_problems, coffee_task, coffee_tree, planned_trees, random_tasks, random_trees, run_flat_btcpp,
 )
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
 from obtea.bt import ActionNode, Condition, Fallback, Inverter, Sequence, execute
 from obtea.bt.export.btcpp import guarded_tree, to_btcpp_xml
 from obtea.domain.model import ActionSchema, Domain, Parameter, Predicate
@@ -151,6 +151,51 @@ def test_one_subtree_per_dnf_alternative():
         assert {references["Alternative1"], references["Alternative2"]} == {"On(Coffee,Table1)", "On(Tea,Table1)"}
         model = {e.get("ID") for e in root.find("TreeNodesModel") if e.tag == "SubTree"}
         assert model == set(trees) - {"MainTree"}
+
+
+#: Every BehaviorTree.CPP form ``obtea export`` writes: (flat, plain, subtrees).
+FORMS = [(flat, plain_form, subtrees) for flat in (False, True) for plain_form in (False, True)
+         for subtrees in (True, False)]
+
+
+@pytest.mark.parametrize(("flat", "plain_form", "subtrees"), FORMS)
+@pytest.mark.parametrize("goal", ["On(Coffee,Table2)", "On(Coffee,Table1) | On(Water,Table2)"])
+def test_every_subtree_instance_has_its_own_path(goal, flat, plain_form, subtrees):
+    """BehaviorTree.CPP 4.8.4+ refuses two sub-tree instances with the same path; a one-term
+    goal used to name both its ``Goal`` and its ``Alternative1`` instance after that term."""
+    from obtea.bt.runlog import runtime_xml
+    from obtea.domain.cafe import cafe_task, load_cafe_domain
+    from obtea.planning import plan
+
+    task = cafe_task(goal=goal)
+    xml_text = to_btcpp_xml(plan(task).tree, task, load_cafe_domain(), flat=flat, plain=plain_form, subtrees=subtrees)
+    assert btcpp_problems(xml_text) == []
+    document, _root = runtime_xml(xml_text)
+    paths = [tree.get("_fullpath") for tree in document.findall("BehaviorTree")]
+    assert len(paths) == len(set(paths))
+    if subtrees:
+        assert len(paths) > 1
+
+
+def test_subtree_names_stay_readable():
+    from obtea.domain.cafe import cafe_task
+    from obtea.planning import plan
+
+    task = cafe_task(goal="On(Coffee,Table2)")
+    root = ET.fromstring(to_btcpp_xml(plan(task).tree, task))
+    names = {e.get("ID"): e.get("name") for e in root.find("BehaviorTree").iter("SubTree")}
+    assert names == {"Goal": "goal: On(Coffee,Table2)", "Alternative1": "On(Coffee,Table2)"}
+
+
+def test_a_repeated_subtree_name_is_numbered():
+    """Two large sub-goal branches after the same condition, under one parent, get distinct names."""
+    task = coffee_task()
+    big = coffee_tree(task)
+    branch = Sequence([Condition([task.parse_literal("HandEmpty")]), big, big])
+    xml_text = to_btcpp_xml(Fallback([branch, branch]), task, plain=True)
+    assert btcpp_problems(xml_text) == []
+    names = [e.get("name") for t in ET.fromstring(xml_text).findall("BehaviorTree") for e in t.iter("SubTree")]
+    assert names.count("HandEmpty") == 1 and "HandEmpty #2" in names
 
 
 def test_empty_composites_and_conditions_become_builtin_leaves():

@@ -234,3 +234,17 @@ def test_a_log_whose_tree_is_malformed_names_file_and_line(tmp_path: Path, tree,
     with pytest.raises(ObteaError) as raised:
         read_jsonl(path)
     assert str(raised.value).startswith(f"{path}:{line}: {message}")
+
+
+def test_view_opens_the_btlog_of_a_one_term_goal(tmp_path: Path) -> None:
+    """Such a tree's ``Goal`` and ``Alternative1`` sub-trees once shared a path, and the
+    viewer refused its log ("tree instance ... twice")."""
+    task = cafe_task(goal="On(Coffee,Table2)")
+    trace = record_run(plan(task).tree, task)
+    write_log(tmp_path / "run.btlog", trace, start_usec=0)
+    log = read_btlog(tmp_path / "run.btlog")
+    paths = [tree.get("_fullpath") for tree in ET.fromstring(log.xml).findall("BehaviorTree")]
+    assert len(paths) == len(set(paths)) > 2
+    view = view_from_btlog(log)
+    assert view["ticks"][-1]["st"] == int(BtStatus.SUCCESS)
+    assert "goal: On(Coffee,Table2)" in view["hint"] and "On(Coffee,Table2)" in view["hint"]

@@ -38,6 +38,13 @@ goal guard's condition is the ``Goal`` sub-tree, and every large sub-goal branch
 fallback (``Sequence(Condition(c), ...)``, at least :data:`SUBGOAL_NODES` nodes) is a
 sub-tree named after ``c``, so Groot2 opens the main tree with the alternatives folded and
 each level stays small. ``subtrees=False`` inlines everything into ``MainTree``.
+
+Sub-tree instance names: BehaviorTree.CPP gives each sub-tree instance the path of its
+``name`` under its parent's path, and since 4.8.4 refuses a file where two instances get
+the same path ("Duplicate SubTree path detected"); Groot2 and the loggers' ``_fullpath``
+need them distinct too. The goal guard's sub-tree is therefore named ``goal: <goal>`` (an
+alternative of a one-term goal is named after that same term), and a name repeated under
+the same parent gets `` #2``, `` #3``, ...
 """
 
 from __future__ import annotations
@@ -53,7 +60,7 @@ from ..nodes import ActionNode, Condition, Fallback, Inverter, Node, Sequence, t
 from .names import identifier, split_ground_name, unique
 
 if TYPE_CHECKING:
-    from ...domain.model import Domain
+    from ...domain.model import ActionSchema, Domain
 
 log = logging.getLogger(__name__)
 
@@ -85,13 +92,30 @@ class NodeType:
 
 
 class NodeTypes:
-    """Assigns each predicate / action schema (or each ground name, when flat) a unique ID."""
+    """Assigns each predicate / action schema (or each ground name, when flat) a unique ID.
+
+    With a domain, the ports form first gives every predicate and action-schema family of the
+    domain its ID, in the domain's order, so that the IDs do not depend on which of them a
+    tree happens to use first: every tree planned in the domain uses the node types of the
+    domain-wide header (``obtea export --format btcpp-nodes --domain D``).
+    """
 
     def __init__(self, domain: Domain | None, flat: bool):
         self.domain = domain
         self.flat = flat
         self.taken: set[str] = set(BUILTIN_IDS | XML_TAGS)
         self.by_key: dict[tuple, NodeType] = {}
+        self.used: dict[tuple, NodeType] = {}  # the node types leaves asked for, in that order
+        if domain is not None and not flat:
+            for kind, schema, arity in domain_signatures(domain):
+                self._declare(kind, schema, arity)
+
+    def _declare(self, kind: str, schema: str, arity: int) -> NodeType:
+        key = (kind, schema, arity)
+        if key not in self.by_key:
+            ports = _port_names(self._parameter_names(kind, schema, arity), arity)
+            self.by_key[key] = NodeType(kind, unique(identifier(schema), self.taken), ports)
+        return self.by_key[key]
 
     def leaf(self, kind: str, ground: str) -> tuple[NodeType, dict[str, str]]:
         """The node type of a ground atom (kind ``Condition``) or action, and its port values."""
@@ -99,13 +123,11 @@ class NodeTypes:
             key: tuple = (kind, ground)
             if key not in self.by_key:
                 self.by_key[key] = NodeType(kind, unique(identifier(ground), self.taken))
+            self.used.setdefault(key, self.by_key[key])
             return self.by_key[key], {}
         name = split_ground_name(ground)
-        key = (kind, name.schema, len(name.args))
-        if key not in self.by_key:
-            ports = _port_names(self._parameter_names(kind, name.schema, len(name.args)), len(name.args))
-            self.by_key[key] = NodeType(kind, unique(identifier(name.schema), self.taken), ports)
-        node_type = self.by_key[key]
+        node_type = self._declare(kind, name.schema, len(name.args))
+        self.used.setdefault((kind, name.schema, len(name.args)), node_type)
         return node_type, dict(zip(node_type.ports, name.args))
 
     def _parameter_names(self, kind: str, schema: str, arity: int) -> list[str | None]:
@@ -130,13 +152,8 @@ class NodeTypes:
         for action_schema in self.domain.actions:
             if action_schema.family != schema:
                 continue
-            label = action_schema.label
             parameters = {p.name for p in action_schema.parameters}
-            args = (
-                [arg.strip() for arg in label.partition("(")[2].rstrip(")").split(",") if arg.strip()]
-                if label is not None
-                else [p.name for p in action_schema.parameters]
-            )
+            args = label_arguments(action_schema)
             if len(args) == arity:
                 for position, arg in enumerate(args):
                     if arg in parameters:
@@ -144,7 +161,34 @@ class NodeTypes:
         return [next(iter(names)) if len(names) == 1 else None for names in candidates]
 
     def all(self) -> list[NodeType]:
-        return list(self.by_key.values())
+        """The node types the leaves used so far, in the order first used."""
+        return list(self.used.values())
+
+    def declared(self) -> list[tuple[str, NodeType]]:
+        """Every node type known so far with its predicate or action-schema family name (the
+        domain's, when there is one), in declaration order."""
+        return [(key[1], node_type) for key, node_type in self.by_key.items()]
+
+
+def domain_signatures(domain: Domain) -> list[tuple[str, str, int]]:
+    """``(kind, name, arity)`` of every node type of the domain's ports form, in domain order:
+    each predicate, then each action-schema family with the arity of its printed names
+    (a label's arguments, ``Turn(?a,On)``: 2; else the schema's parameters)."""
+    signatures: list[tuple[str, str, int]] = [
+        ("Condition", predicate.name, predicate.arity) for predicate in domain.predicates.values()]
+    for schema in domain.actions:
+        signature = ("Action", schema.family, len(label_arguments(schema)))
+        if signature not in signatures:
+            signatures.append(signature)
+    return signatures
+
+
+def label_arguments(schema: ActionSchema) -> list[str]:
+    """The arguments a schema's ground names print, as written in its label (parameters
+    ``?x`` or constants), else its parameters' names."""
+    if schema.label is None:
+        return [p.name for p in schema.parameters]
+    return [arg.strip() for arg in schema.label.partition("(")[2].rstrip(")").split(",") if arg.strip()]
 
 
 def _port_names(parameters: list[str | None], arity: int) -> tuple[str, ...]:
@@ -163,6 +207,8 @@ def _port_names(parameters: list[str | None], arity: int) -> tuple[str, ...]:
 
 #: The sub-tree holding the goal guard's condition.
 GOAL_TREE = "Goal"
+#: What its instance name starts with, so that it differs from an alternative's (the goal's own term).
+GOAL_NAME_PREFIX = "goal: "
 #: Prefix of the sub-trees of the DNF alternatives: ``Alternative1``, ``Alternative2``, ...
 ALTERNATIVE_TREE = "Alternative"
 #: A sub-goal branch of at least this many nodes (obtea's count) gets a sub-tree of its own.
@@ -194,8 +240,9 @@ def to_btcpp_xml(
         terms = task.goal_terms()
         guard = ET.SubElement(main, "ReactiveFallback", {"name": "goal guard"})
         goal = Fallback([Condition(term) for term in terms]) if len(terms) > 1 else Condition(terms[0])
-        goal_name = " | ".join(" & ".join(task.condition_text(term)) for term in terms) or "true"
+        goal_name = GOAL_NAME_PREFIX + (" | ".join(" & ".join(task.condition_text(term)) for term in terms) or "true")
         writer.write(goal, writer.subtree(guard, GOAL_TREE, goal_name) if subtrees else guard)
+        writer.current = MAIN_TREE
         parent = ET.SubElement(guard, "ForceFailure", {"name": "no success without the goal"})
     alternatives = _alternatives(tree) if subtrees else None
     if alternatives is None:
@@ -206,6 +253,7 @@ def to_btcpp_xml(
                                    {"name": "alternatives"})
         for number, (term, node) in enumerate(alternatives, 1):
             writer.write(node, writer.subtree(parent, f"{ALTERNATIVE_TREE}{number}", _conjunction(task, term.literals)))
+            writer.current = MAIN_TREE
     model = ET.SubElement(root, "TreeNodesModel")
     for node_type in types.all():
         declared = ET.SubElement(model, node_type.kind, {"ID": node_type.id})
@@ -256,6 +304,16 @@ def _alternatives(tree: Node) -> list[tuple[Condition, Node]] | None:
     return None if single is None or isinstance(tree, Condition) else [(single, tree)]
 
 
+def _unique_name(name: str, taken: set[str]) -> str:
+    """``name``, or ``name #2``, ``name #3``... whichever is not in ``taken`` (then added)."""
+    candidate, n = name, 1
+    while candidate in taken:
+        n += 1
+        candidate = f"{name} #{n}"
+    taken.add(candidate)
+    return candidate
+
+
 class _Writer:
     """Turns obtea nodes into XML elements under a parent element.
 
@@ -273,11 +331,17 @@ class _Writer:
         self.trees: list[str] = []
         self.current = MAIN_TREE
         self.branches: dict[str, int] = {}
+        self.instance_names: dict[str, set[str]] = {}  # the sub-tree names used in each tree
 
     def subtree(self, parent: ET.Element, node_id: str, name: str) -> ET.Element:
-        """A ``<SubTree>`` reference under ``parent`` and the ``<BehaviorTree>`` it opens."""
+        """A ``<SubTree>`` reference under ``parent`` and the ``<BehaviorTree>`` it opens.
+
+        Its instance name is unique within the tree that holds it, so that every instance's
+        path (its parents' names and its own) is unique, as BehaviorTree.CPP 4.8.4+ demands.
+        """
         assert self.root is not None
         node_id = unique(node_id, self.types.taken)
+        name = _unique_name(name, self.instance_names.setdefault(self.current, set()))
         ET.SubElement(parent, "SubTree", {"ID": node_id, "name": name})
         self.trees.append(node_id)
         self.current = node_id
