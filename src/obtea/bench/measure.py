@@ -59,7 +59,8 @@ def measure(
     else:
         try:
             result = plan(task, goal, algorithm=algorithm, compaction_depth=compaction_depth,
-                          step_limit=STEP_LIMIT, assembly=assembly, search=search)
+                          step_limit=STEP_LIMIT, assembly=assembly,
+                          search=search if algorithm == "obtea" else "dijkstra")  # the baseline has one order
         except (UnreachableGoalError, LimitExceededError, MemoryError) as err:
             log.warning("%s: %s", task.name, err or "out of memory")
             return {"reached": False, "cost": None, "condition_ticks": None, "literal_checks": None,

@@ -81,7 +81,8 @@ class PddlJob:
         if planned:
             row.update(plan_seconds=planned["plan_seconds"], expanded=planned["expanded"],
                        explored=planned["explored"], tree_nodes=planned["tree_nodes"],
-                       plan_length=len(planned["plan"]), cost=planned["cost"])
+                       plan_length=len(planned["plan"]), cost=planned["cost"],
+                       **{key: planned[key] for key in ("forward_planner", "forward_seconds") if key in planned})
             row.update(self._replay(planned["plan"]))
         elif failed:
             row["error"] = failed["error"]

@@ -8,7 +8,8 @@ before the memory limit kills it):
 
 * ``{"stage": "grounded", "atoms": ..., "actions": ..., "ground_seconds": ...}``
 * ``{"stage": "planned", "cost": ..., "plan": ["(pick ball1 rooma left)", ...], "expanded": ...,
-  "explored": ..., "plan_seconds": ..., "tree_nodes": ...}``
+  "explored": ..., "plan_seconds": ..., "tree_nodes": ...}`` (the guided search adds
+  ``forward_planner`` and ``forward_seconds``, its forward plan's engine and time)
 * ``{"stage": "error", "during": "reading"|"planning", "error": "...", "unreachable": bool}``
 """
 
@@ -60,7 +61,8 @@ def solve(domain_file: str, problem_file: str, max_conditions: int | None = None
         return 1
     _emit({"stage": "planned", "cost": result.cost, "plan": [ipc_step(name) for name in result.plan],
            "expanded": result.stats["expanded"], "explored": result.stats["explored"],
-           "plan_seconds": result.stats["seconds"], "tree_nodes": tree_size(result.tree).nodes})
+           "plan_seconds": result.stats["seconds"], "tree_nodes": tree_size(result.tree).nodes,
+           **{key: result.stats[key] for key in ("forward_planner", "forward_seconds") if key in result.stats}})
     return 0
 
 

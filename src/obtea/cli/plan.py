@@ -11,6 +11,7 @@ from ..bt.export import write_tree
 from ..domain.pddl.plan_file import write_ipc_plan
 from ..errors import LimitExceededError, ObteaError, UnreachableGoalError
 from ..planning import ALGORITHMS, ASSEMBLIES, SEARCHES, PlanResult, plan
+from ..planning.guided import DEFAULT_EXTRA_CONDITIONS
 from .common import add_command, add_limit_arguments, add_problem_arguments, apply_limits, load_task, print_json
 
 
@@ -56,7 +57,14 @@ def add_planner_arguments(parser: argparse.ArgumentParser) -> None:
                              "h_max from the initial state: same plan cost, fewer conditions "
                              "expanded, a tree covering fewer other states) or astar-h2 (cost + h^2, "
                              "the dearest pair of literals: fewer still, after a table of every "
-                             "literal pair; up to 2,000 atoms)")
+                             "literal pair; up to 2,000 atoms) or guided (along an optimal forward "
+                             "plan from Fast Downward, or obtea's forward A* without it: same plan "
+                             "cost, the plan's conditions plus --extra-conditions around them); "
+                             "OBTEA only")
+    parser.add_argument("--extra-conditions", type=int, metavar="N", default=DEFAULT_EXTRA_CONDITIONS,
+                        help="guided search: conditions expanded beyond the optimal plan's, each on a "
+                             f"plan from the initial state as cheap as the optimum (default "
+                             f"{DEFAULT_EXTRA_CONDITIONS:,})")
     parser.add_argument("--assembly", choices=ASSEMBLIES, default="cost",
                         help="cost: sub-trees of a multi-term goal by ascending cost (default); "
                              "reference: in the paper's code's order (first reachable term runs)")
@@ -74,6 +82,7 @@ def run_planner(task, args: argparse.Namespace) -> PlanResult:
         limits=apply_limits(args),
         assembly=args.assembly,
         search=args.search,
+        extra_conditions=args.extra_conditions,
     )
 
 

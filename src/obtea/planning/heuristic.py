@@ -81,6 +81,25 @@ def _init_literals(task: Task) -> list[int]:
     return [atom << 1 if atom in task.init else (atom << 1) | 1 for atom in range(len(task.atoms))]
 
 
+def hmax_values(arrays: Relaxation, true: list[int]) -> list[float]:
+    """h_max of every signed literal from the state whose literals are ``true``: the fixpoint
+    of :class:`HMax`, as a list indexed by literal (``inf``: no relaxed path reaches it)."""
+    import numpy as np
+
+    value = np.full(arrays.literals + 1, np.inf)
+    value[arrays.literals] = 0.0  # the always-true literal
+    value[true] = 0.0
+    targets = arrays.targets
+    while len(targets):
+        reached = np.maximum.reduceat(value[arrays.pre], arrays.pre_starts) + arrays.cost
+        lowest = np.minimum.reduceat(reached[arrays.achiever], arrays.target_starts)
+        improved = lowest < value[targets]
+        if not improved.any():
+            break
+        value[targets[improved]] = lowest[improved]
+    return value[:arrays.literals].tolist()
+
+
 class HMax:
     """The h_max value of every signed literal of a task, computed once, forward from init.
 
@@ -96,21 +115,9 @@ class HMax:
     __slots__ = ("_cost",)
 
     def __init__(self, task: Task):
-        import numpy as np
-
         arrays = relaxation_of(task)
-        value = np.full(arrays.literals + 1, np.inf)
-        value[arrays.literals] = 0.0  # the always-true literal
-        value[_init_literals(task)] = 0.0
-        targets = arrays.targets
-        while len(targets):
-            reached = np.maximum.reduceat(value[arrays.pre], arrays.pre_starts) + arrays.cost
-            lowest = np.minimum.reduceat(reached[arrays.achiever], arrays.target_starts)
-            improved = lowest < value[targets]
-            if not improved.any():
-                break
-            value[targets[improved]] = lowest[improved]
-        self._cost = dict(zip(range(arrays.literals), value[:arrays.literals].tolist()))
+        value = hmax_values(arrays, _init_literals(task))
+        self._cost = dict(zip(range(arrays.literals), value))
 
     def literal(self, lit: int) -> float:
         return self._cost.get(lit, math.inf)

@@ -26,8 +26,10 @@ from ..errors import ObteaError, UnreachableGoalError, abbreviate
 from ..logic import DNF, Formula, dnf, term_text
 from ..logic.sympy_order import sympy_term_order
 from ..strips import Task, condition_holds
-from . import bt_expansion, obtea
+from . import bt_expansion, guided, obtea
 from .compaction import compact
+from .forward import optimal_plan
+from .guided import DEFAULT_EXTRA_CONDITIONS
 from .heuristic import h2_of, hmax_of, relaxation_of
 from .limits import SearchLimits, default_limits
 from .mutex import MutexIndex
@@ -39,8 +41,9 @@ Algorithm = Literal["obtea", "bt-expansion"]
 ALGORITHMS: tuple[str, ...] = ("obtea", "bt-expansion")
 #: How sub-trees are ordered under the root: by cost, or as the paper's code does.
 ASSEMBLIES: tuple[str, ...] = ("cost", "reference")
-#: OBTEA's search order: by cost (the paper's), or A* by cost + h_max, or by cost + h^2.
-SEARCHES: tuple[str, ...] = ("dijkstra", "astar", "astar-h2")
+#: OBTEA's search order: by cost (the paper's), or A* by cost + h_max, or by cost + h^2, or
+#: guided by an optimal forward plan (:mod:`.guided`).
+SEARCHES: tuple[str, ...] = ("dijkstra", "astar", "astar-h2", "guided")
 #: The default compaction depth: unbounded. The ablation (docs/BENCHMARKS.md, ``bench
 #: compaction``) found deeper never worse, so the paper's 3 for one-term goals is not kept.
 DEFAULT_COMPACTION_DEPTH = 500
@@ -95,6 +98,7 @@ def plan(
     limits: SearchLimits | None = None,
     assembly: str = "cost",
     search: str = "dijkstra",
+    extra_conditions: int = DEFAULT_EXTRA_CONDITIONS,
 ) -> PlanResult:
     """Plan ``goal`` (default: the task's goal) from ``task.init``.
 
@@ -109,6 +113,11 @@ def plan(
     is one of :data:`ASSEMBLIES` (module docstring), ``search`` one of :data:`SEARCHES` (A*
     also drops conditions that h_max rates unreachable from the initial state; the h_max table
     is computed within the timing on a task's first A* call and kept with the task).
+
+    ``search="guided"`` first finds an optimal forward plan (:mod:`.forward`: Fast Downward, or
+    obtea's forward A*), then grows the tree of the DNF term that plan reaches along it, with
+    up to ``extra_conditions`` conditions around it (:mod:`.guided`); the other terms are not
+    planned (the plan is the cheapest over all of them). BT Expansion takes no search order.
     """
     if algorithm not in ALGORITHMS:
         raise ValueError(f"unknown algorithm {algorithm!r}; expected one of {', '.join(ALGORITHMS)}")
@@ -116,6 +125,11 @@ def plan(
         raise ValueError(f"unknown assembly {assembly!r}; expected one of {', '.join(ASSEMBLIES)}")
     if search not in SEARCHES:
         raise ValueError(f"unknown search {search!r}; expected one of {', '.join(SEARCHES)}")
+    if algorithm == "bt-expansion" and search != "dijkstra":
+        raise ObteaError(f"--search {search} applies to OBTEA only: BT Expansion grows its tree breadth-first "
+                         "and takes no search order")
+    if extra_conditions < 0:
+        raise ObteaError(f"the extra conditions of a guided search must be 0 or more, not {extra_conditions}")
     formula = task.goal if goal is None else goal
     if formula is None:
         raise ObteaError(f"{task.name}: there is no goal to plan for; give one (--goal FORMULA)")
@@ -133,17 +147,21 @@ def plan(
     budget = (limits or default_limits()).start()
     started = time.perf_counter()
     searches = []
+    stats: dict[str, Any] = {}
     with _gc_paused():
-        if algorithm == "obtea" and search != "dijkstra":
+        if search == "guided":
+            searches = _guided(task, conditions, mutex, budget, extra_conditions, stats)
+        elif algorithm == "obtea" and search != "dijkstra":
             heuristic = hmax_of(task) if search == "astar" else h2_of(task, budget)
             subgoal = partial(obtea.plan_subgoal, heuristic=heuristic)
         elif algorithm == "obtea":
             subgoal = obtea.plan_subgoal
         else:
             subgoal = bt_expansion.plan_subgoal
-        for number, condition in enumerate(conditions, 1):
-            budget.where = f" for sub-goal {number} of {len(conditions)}" if len(conditions) > 1 else ""
-            searches.append(subgoal(task, condition, mutex, budget))
+        if search != "guided":
+            for number, condition in enumerate(conditions, 1):
+                budget.where = f" for sub-goal {number} of {len(conditions)}" if len(conditions) > 1 else ""
+                searches.append(subgoal(task, condition, mutex, budget))
     reachable = [s for s in searches if s.cost is not None]
     _warn_unreachable([text for s, text in zip(searches, dnf_text) if s.cost is None], len(searches))
     if not reachable:
@@ -175,7 +193,8 @@ def plan(
         "expanded": sum(s.expanded for s in searches),
         "explored": sum(s.explored for s in searches),
         "assembly": assembly,
-        "search": search,
+        "search": search if algorithm == "obtea" else "breadth-first",
+        **stats,
     }
     return PlanResult(
         task=task,
@@ -193,6 +212,31 @@ def plan(
     )
 
 
+def _guided(task: Task, conditions: list, mutex: MutexIndex | None, budget, extra: int,
+            stats: dict[str, Any]) -> list[SubgoalSearch]:
+    """The guided search's one sub-goal search: the term the optimal forward plan reaches,
+    grown along that plan (no term is reachable: an empty list). ``stats`` gets the forward
+    plan's engine, cost and seconds."""
+    forward = optimal_plan(task, conditions, budget)
+    if forward is None:
+        return []
+    state = task.init
+    for action in forward.actions:
+        if not action.applicable(state):
+            raise ObteaError(f"the forward plan's step {action.name} is not applicable where the plan "
+                             "reaches it: the plan is not valid for this task")
+        state = action.apply(state)
+    reached = [c for c in conditions if condition_holds(c, state)]
+    if not reached:
+        raise ObteaError("the forward plan does not reach the goal")
+    stats.update(forward_planner=forward.engine, forward_cost=forward.cost, forward_seconds=forward.seconds,
+                 forward_length=len(forward.actions))
+    if len(conditions) > 1:
+        log.info("guided search: the optimal plan reaches %d of %d DNF terms; the tree is grown for the first",
+                 len(reached), len(conditions))
+    return [guided.plan_subgoal(task, reached[0], forward.actions, hmax_of(task), mutex, budget, extra)]
+
+
 def _index(task: Task, algorithm: str, search: str) -> None:
     """Build the action indexes the planner needs: part of the task, built once, outside the
     timing.
@@ -208,7 +252,7 @@ def _index(task: Task, algorithm: str, search: str) -> None:
     with _gc_paused():
         if algorithm == "obtea":
             task.achievers_by_cost()
-            if search == "astar":
+            if search in ("astar", "guided"):
                 relaxation_of(task)
         else:
             task.achievers()

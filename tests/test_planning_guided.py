@@ -1,0 +1,173 @@
+"""Plan-guided expansion (``--search guided``): the optimum of an independent brute force, a tree
+that reaches the goal, optimal from every state it covers, with either forward engine."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from random_tasks import all_states, brute_force_cost, random_task
+
+from obtea.bt import execute
+from obtea.cli.main import main
+from obtea.errors import ObteaError, UnreachableGoalError
+from obtea.logic import Atom, Literal, Or, dnf_formula
+from obtea.planning import forward, plan
+from obtea.planning.guided import spine
+from obtea.strips import Action, AtomTable, Task
+
+SEEDS = st.integers(min_value=0, max_value=2**32 - 1)
+SOME = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+FEW = settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+
+needs_fast_downward = pytest.mark.skipif(not forward._fast_downward_installed(),
+                                         reason="Fast Downward (up-fast-downward) is not installed")
+
+
+@pytest.fixture
+def own_astar(monkeypatch):
+    """The forward plan from obtea's A*, as on a machine without Fast Downward."""
+    monkeypatch.setenv(forward.ENGINE_VARIABLE, "astar")
+
+
+def _check_optimal(task: Task, engine: str) -> None:
+    optimum = brute_force_cost(task, task.goal)
+    if optimum is None:
+        with pytest.raises(UnreachableGoalError):
+            plan(task, search="guided")
+        return
+    result = plan(task, search="guided")
+    assert result.cost == pytest.approx(optimum)
+    run = execute(result.tree, task.init)
+    assert run.reached and run.metrics.cost == pytest.approx(optimum)
+    assert run.metrics.actions == result.plan
+    if optimum > 0:
+        assert result.stats["forward_planner"] == engine
+        assert result.stats["forward_cost"] == pytest.approx(optimum)
+
+
+@SOME
+@given(SEEDS)
+def test_guided_by_obteas_astar_executes_the_brute_force_optimum(own_astar, seed: int) -> None:
+    _check_optimal(random_task(seed), "astar")
+
+
+@pytest.mark.slow
+@needs_fast_downward
+@FEW
+@given(SEEDS)
+def test_guided_by_fast_downward_executes_the_brute_force_optimum(seed: int) -> None:
+    _check_optimal(random_task(seed), "fast-downward")
+
+
+@SOME
+@given(SEEDS, st.sampled_from([0, 3, 1000]))
+def test_the_guided_tree_reaches_the_goal_from_every_state_it_covers(own_astar, seed: int, extra: int) -> None:
+    """From every state one of its conditions covers the tree reaches the goal; from every state
+    along the plan it pays the optimum (elsewhere the cheapest route may be one it never grew)."""
+    task = random_task(seed)
+    if brute_force_cost(task, task.goal) in (None, 0.0):
+        return
+    result = plan(task, search="guided", extra_conditions=extra, compaction_depth=0)
+    (search,) = result.subgoals
+    term_goal = dnf_formula(([_literal(task, lit) for lit in sorted(search.term)],))
+    covered = [search.term, *(c for c, _ in search.pairs)]
+    for state in all_states(task):
+        if any(all(((lit >> 1) in state) != bool(lit & 1) for lit in c) for c in covered):
+            run = execute(search.tree, state)
+            assert run.reached
+            assert run.metrics.cost >= brute_force_cost(task, term_goal, state) - 1e-9
+    state = task.init
+    by_name = {action.name: action for action in task.actions}
+    for name in result.plan:
+        state = by_name[name].apply(state) if by_name[name].applicable(state) else state
+        run = execute(result.tree, state)
+        assert run.reached and run.metrics.cost == pytest.approx(brute_force_cost(task, task.goal, state))
+
+
+def _literal(task: Task, lit: int) -> Literal:
+    return Literal(Atom.from_text(task.atoms.name(lit >> 1)), not lit & 1)
+
+
+def _chain(n: int) -> Task:
+    """p0 -> p1 -> ... -> pn by one step each, and a detour through q for every step."""
+    names = [f"p{i}" for i in range(n + 1)] + [f"q{i}" for i in range(n)]
+    table = AtomTable(names)
+    actions = []
+    for i in range(n):
+        actions.append(Action(f"step{i}", [i << 1], [i + 1], [i], 2))
+        actions.append(Action(f"away{i}", [i << 1], [n + 1 + i], [i], 1))
+        actions.append(Action(f"back{i}", [(n + 1 + i) << 1], [i + 1], [n + 1 + i], 1))
+    return Task(table, actions, frozenset({0}), Atom(f"p{n}"))
+
+
+def test_the_extra_conditions_bound_what_is_expanded_beyond_the_spine(own_astar) -> None:
+    task = _chain(6)
+    bare = plan(task, search="guided", extra_conditions=0)
+    wider = plan(task, search="guided", extra_conditions=3)
+    full = plan(task)
+    assert bare.cost == wider.cost == full.cost == 12
+    spine_length = len(bare.subgoals[0].pairs)
+    assert spine_length == bare.stats["forward_length"] == len(bare.plan)
+    assert len(wider.subgoals[0].pairs) == spine_length + 3
+
+
+def test_the_spine_skips_steps_the_rest_of_the_plan_does_not_need() -> None:
+    useful = Action("useful", [], [0], [], 3)
+    idle = Action("idle", [], [2], [], 0)
+    pairs = spine(frozenset({0 << 1}), [idle, useful, idle], frozenset())
+    assert [action.name for _, _, action in pairs] == ["useful"]
+    assert pairs[-1][0] == 3
+
+
+def test_without_fast_downward_the_forward_plan_is_obteas_astar(monkeypatch) -> None:
+    monkeypatch.delenv(forward.ENGINE_VARIABLE, raising=False)
+    monkeypatch.setattr(forward, "_fast_downward_installed", lambda: False)
+    result = plan(_chain(3), search="guided")
+    assert result.stats["forward_planner"] == "astar" and result.cost == 6
+
+
+def test_an_unknown_forward_engine_is_refused(monkeypatch) -> None:
+    monkeypatch.setenv(forward.ENGINE_VARIABLE, "lama")
+    with pytest.raises(ObteaError, match="unknown forward planner 'lama'"):
+        plan(_chain(2), search="guided")
+
+
+def test_an_unreachable_goal_is_reported_as_such(own_astar) -> None:
+    task = Task(AtomTable(["a", "b"]), [Action("make-a", [], [0], [], 1)], frozenset(), Atom("b"))
+    with pytest.raises(UnreachableGoalError):
+        plan(task, search="guided")
+
+
+@needs_fast_downward
+def test_fast_downwards_steps_map_to_the_ground_action_they_name_and_leave_no_files(monkeypatch, tmp_path) -> None:
+    # two ground actions share a name (as conditional-effect variants do) and differ in effect;
+    # the goal has two terms, the cheaper one needing the second variant
+    table = AtomTable(["at", "x", "y", "z"])
+    actions = [Action("go", [0 << 1], [1], [0], 4), Action("go", [0 << 1], [2], [0], 1),
+               Action("finish", [2 << 1], [3], [], 1)]
+    task = Task(table, actions, frozenset({0}), Or((Atom("x"), Atom("z"))))
+    monkeypatch.setenv(forward.ENGINE_VARIABLE, "fast-downward")
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))
+    result = plan(task, search="guided")
+    assert result.stats["forward_planner"] == "fast-downward"
+    assert result.cost == 2 and result.plan == ["go", "finish"]
+    assert os.listdir(tmp_path) == []
+
+
+@needs_fast_downward
+def test_fractional_costs_are_scaled_for_fast_downward(monkeypatch) -> None:
+    task = _chain(3).with_actions([Action(a.name, a.pre, a.add, a.delete, a.cost / 4) for a in _chain(3).actions])
+    monkeypatch.setenv(forward.ENGINE_VARIABLE, "fast-downward")
+    result = plan(task, search="guided")
+    assert result.cost == pytest.approx(1.5) == plan(task).cost
+
+
+def test_bt_expansion_refuses_a_search_order(capsys) -> None:
+    code = main(["plan", "--problem", "examples/coffee.json", "--algorithm", "bt-expansion", "--search", "astar"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code != 0
+    assert len(err) == 1 and "BT Expansion" in err[0] and "--search astar" in err[0]
