@@ -60,11 +60,11 @@ def main(argv: list[str] | None = None) -> int:
     for name, text in GOALS.items():
         formula = parse_goal(text)
         terms = _dnf(nnf(formula))
-        trie = best(lambda: absorb(terms), args.repeat)
-        pairwise = best(lambda: pairwise_absorb(terms), 1) if len(terms) <= PAIRWISE_MAX else None
+        trie = best(lambda: absorb(terms), args.repeat)  # noqa: B023 (called at once)
+        pairwise = best(lambda: pairwise_absorb(terms), 1)  # noqa: B023 if len(terms) <= PAIRWISE_MAX else None
         if pairwise is not None:
             assert absorb(terms) == pairwise_absorb(terms)
-        rows.append([name, len(terms), len(dnf(formula)), format_seconds(best(lambda: dnf(formula), args.repeat)),
+        rows.append([name, len(terms), len(dnf(formula)), format_seconds(best(lambda: dnf(formula), args.repeat)),  # noqa: B023
                      format_seconds(trie), format_seconds(pairwise),
                      "–" if pairwise is None else f"{pairwise / trie:.0f}×"])
     headers = ["goal", "expanded terms", "DNF terms", "dnf()", "absorb (trie)", "absorb (pairwise)", "ratio"]

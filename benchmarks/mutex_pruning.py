@@ -96,8 +96,8 @@ def main(argv: list[str] | None = None) -> int:
         if not finished:
             rows.append([difficulty, 0, "", "", "", "", "", "", out_of_budget])
             continue
-        mean = lambda index, which: statistics.mean(pair[which][index] for pair in finished)  # noqa: E731
-        total = lambda which: sum(pair[which][3] for pair in finished)  # noqa: E731
+        mean = lambda index, which: statistics.mean(pair[which][index] for pair in finished)  # noqa: E731, B023
+        total = lambda which: sum(pair[which][3] for pair in finished)  # noqa: E731, B023
         rows.append([
             difficulty, len(finished),
             f"{mean(1, 1):.0f}", f"{mean(1, 0):.0f}",

@@ -50,7 +50,7 @@ def main(argv: list[str] | None = None) -> int:
         for suffix in ("jsonl", "btlog"):
             path = Path(tmp) / f"run.{suffix}"
             rows.append((f"record + write .{suffix}", best_of(args.repeat, max(1, args.runs // 10),
-                                                               lambda: write_log(path, record_run(tree, task)))))
+                                                               lambda: write_log(path, record_run(tree, task)))))  # noqa: B023
     print(f"{'':<22} {'ms per run':>10} {'× execute':>10}")
     for name, seconds in rows:
         print(f"{name:<22} {seconds * 1e3:10.3f} {seconds / plain:10.1f}")

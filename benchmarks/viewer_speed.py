@@ -22,12 +22,11 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "tests"))
 
-from viewer_helpers import large_tree  # noqa: E402
-
 from obtea.bt.runlog import record_run, run_log  # noqa: E402
 from obtea.cli.common import load_task  # noqa: E402
 from obtea.viewer import render_page, view_from_runlog  # noqa: E402
 from obtea.viewer.browser import find_chromium, open_chromium  # noqa: E402
+from viewer_helpers import large_tree  # noqa: E402
 
 MEASURE = """
 const v = obteaViewer, t = {firstRender: v.timings.firstRender};

@@ -5,7 +5,6 @@ simulated world, and a checker of the TreeNodesModel rules."""
 from __future__ import annotations
 
 import gc
-
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -61,7 +60,7 @@ def random_tasks(draw) -> Task:
     literals = st.integers(0, 2 * n - 1)
     actions = []
     for i in range(draw(st.integers(2, 5))):
-        pre = draw(st.frozensets(literals, max_size=2).filter(lambda c: not any(l ^ 1 in c for l in c)))
+        pre = draw(st.frozensets(literals, max_size=2).filter(lambda c: not any(lit ^ 1 in c for lit in c)))
         add = draw(st.frozensets(st.integers(0, n - 1), min_size=1, max_size=2))
         delete = draw(st.frozensets(st.integers(0, n - 1), max_size=2)) - add
         name = draw(st.sampled_from(["Go", "Take", "Put"])) + f"(o{i})" + draw(st.sampled_from(["", "0", "1"]))

@@ -5,8 +5,19 @@ from __future__ import annotations
 import pytest
 
 from obtea.bt import (
-    ActionNode, Condition, Fallback, Inverter, Metrics, Sequence, Status, execute, from_json, tick,
-    to_json, to_text, tree_size,
+    ActionNode,
+    Condition,
+    Fallback,
+    Inverter,
+    Metrics,
+    Sequence,
+    Status,
+    execute,
+    from_json,
+    tick,
+    to_json,
+    to_text,
+    tree_size,
 )
 from obtea.errors import ObteaError
 from obtea.strips import Action, AtomTable, Task

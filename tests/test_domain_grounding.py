@@ -150,9 +150,9 @@ def naive_ground(domain: Domain) -> dict[str, tuple[frozenset, frozenset, frozen
             binding = {p.name: v for p, v in zip(schema.parameters, values)}
             if any(binding[a] == binding[b] for a, b in schema.distinct):
                 continue
-            if any((text(l.atom, binding) in facts) != l.positive for l in schema.pre if l.atom.predicate in static):
+            if any((text(lit.atom, binding) in facts) != lit.positive for lit in schema.pre if lit.atom.predicate in static):
                 continue
-            pre = frozenset((text(l.atom, binding), l.positive) for l in schema.pre if l.atom.predicate not in static)
+            pre = frozenset((text(lit.atom, binding), lit.positive) for lit in schema.pre if lit.atom.predicate not in static)
             if any((name, not sign) in pre for name, sign in pre):
                 continue
             add = {text(a, binding) for a in schema.add}
@@ -163,7 +163,7 @@ def naive_ground(domain: Domain) -> dict[str, tuple[frozenset, frozenset, frozen
                     inner = {**binding, **{v.name: x for v, x in zip(forall.variables, inner_values)}}
                     if any(inner[a] == inner[b] for a, b in forall.distinct):
                         continue
-                    if any((text(l.atom, inner) in facts) != l.positive for l in forall.condition):
+                    if any((text(lit.atom, inner) in facts) != lit.positive for lit in forall.condition):
                         continue
                     add |= {text(a, inner) for a in forall.add}
                     delete |= {text(a, inner) for a in forall.delete}
@@ -207,7 +207,7 @@ def test_grounding_matches_a_naive_reference_grounder(domain):
     expected = naive_ground(domain)
     got = {
         a.name: (
-            frozenset((task.atoms.name(l >> 1), not l & 1) for l in a.pre),
+            frozenset((task.atoms.name(lit >> 1), not lit & 1) for lit in a.pre),
             frozenset(task.atoms.name(x) for x in a.add),
             frozenset(task.atoms.name(x) for x in a.delete),
         )

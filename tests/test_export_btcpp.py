@@ -9,7 +9,13 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from export_helpers import (
-    btcpp_problems, coffee_task, coffee_tree, planned_trees, random_tasks, random_trees, run_flat_btcpp,
+    btcpp_problems,
+    coffee_task,
+    coffee_tree,
+    planned_trees,
+    random_tasks,
+    random_trees,
+    run_flat_btcpp,
 )
 from obtea.bt import ActionNode, Condition, Fallback, Inverter, Sequence, execute
 from obtea.bt.export.btcpp import guarded_tree, to_btcpp_xml

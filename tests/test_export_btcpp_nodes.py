@@ -18,7 +18,8 @@ from obtea.bt.export.btcpp_nodes import to_btcpp_nodes_header
 from obtea.domain.cafe import cafe_task, load_cafe_domain
 from obtea.errors import ObteaError
 from obtea.planning import plan
-from obtea.strips import Action as GroundAction, AtomTable, Task
+from obtea.strips import Action as GroundAction
+from obtea.strips import AtomTable, Task
 
 STUB = Path(__file__).resolve().parent / "data" / "btcpp_stub"
 

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import random
-from functools import lru_cache
+from functools import cache
 
 import pytest
 from hypothesis import given, settings
@@ -34,7 +34,10 @@ def domain() -> Domain:
     )
 
 
-def sample(rules, rng: random.Random, symbol=Ref("root")) -> str:
+ROOT = Ref("root")
+
+
+def sample(rules, rng: random.Random, symbol=ROOT) -> str:
     """One random derivation of ``symbol``: a random walk choosing alternatives uniformly."""
     if isinstance(symbol, str):
         return symbol
@@ -46,7 +49,7 @@ def recognizer(rules):
     """``accepts(text)``: does the grammar generate exactly ``text``? (memoised descent)"""
 
     def accepts(text: str) -> bool:
-        @lru_cache(maxsize=None)
+        @cache
         def ends(name: str, start: int) -> frozenset[int]:
             result = set()
             for alternative in rules[name]:

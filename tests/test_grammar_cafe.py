@@ -5,12 +5,12 @@ from __future__ import annotations
 import random
 
 import pytest
-from conftest import cafe_goal_texts
-from test_grammar import recognizer, sample
 
+from conftest import cafe_goal_texts
 from obtea.domain.cafe import load_cafe_domain
 from obtea.intent.grammar import goal_grammar, goal_predicates, goal_rules
 from obtea.logic import parse_goal
+from test_grammar import recognizer, sample
 
 CAFE = load_cafe_domain()
 RULES = goal_rules(CAFE)

@@ -15,7 +15,7 @@ def cafe() -> Domain:
     places = ["Bar", "Bar2", "WaterStation", "CoffeeStation", "Table1", "Table2", "Table3",
               "WindowTable4", "WindowTable6", "LoungeArea"]
     objects = {name: ("makable" if name in ("Coffee", "Water", "Dessert") else "item") for name in items}
-    objects.update({name: "place" for name in places})
+    objects.update(dict.fromkeys(places, "place"))
     objects.update({"Floor": "furniture", "Chairs": "furniture", "AC": "appliance",
                     "TubeLight": "appliance", "HallLight": "appliance", "Curtain": "furnishing",
                     "ACTemperature": "control"})
@@ -113,7 +113,7 @@ def test_normalize():
 
 def test_pddl_style_lower_case_hyphenated_names():
     names = ["red-cup", "table_2", "robot1", "blue_block"] + [f"spare{i}" for i in range(8)]
-    domain = Domain("pddl", {"object": None}, {name: "object" for name in names},
+    domain = Domain("pddl", {"object": None}, dict.fromkeys(names, "object"),
                     {"at": Predicate("at", (Parameter("x"), Parameter("y")))})
     assert candidate_objects("bring the red cup to table 2", domain) == ["red-cup", "table_2"]
     assert candidate_objects("move robot 1 next to the blue block", domain) == ["robot1", "blue_block"]

@@ -11,7 +11,6 @@ from __future__ import annotations
 import re
 
 from conftest import cafe_dataset_dir
-
 from obtea.domain.cafe import load_cafe_domain
 from obtea.intent.grammar import goal_parameter_types, type_domains
 from obtea.intent.grounding import candidate_objects

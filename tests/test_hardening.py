@@ -146,7 +146,7 @@ def test_absorb_agrees_with_the_pairwise_definition() -> None:
     literals = [Literal(Atom(f"p{i}"), sign) for i in range(5) for sign in (True, False)]
     for _ in range(200):
         terms = [frozenset(rng.sample(literals, rng.randint(0, 4))) for _ in range(rng.randint(0, 12))]
-        consistent = [t for t in terms if not any(l.negated() in t for l in t)]
+        consistent = [t for t in terms if not any(lit.negated() in t for lit in t)]
         expected = []
         for term in consistent:
             if term not in expected and not any(other < term for other in consistent):

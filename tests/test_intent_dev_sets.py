@@ -4,13 +4,19 @@ matches the goal's structure, and no dev instruction borrows the test sentences'
 from __future__ import annotations
 
 import re
+
 import pytest
 
 from obtea.cli.bench_intent import evaluation_set
 from obtea.domain import ground, validate_goal
 from obtea.domain.cafe import load_cafe_domain
 from obtea.intent.dataset import (
-    DIFFICULTIES, DatasetError, cafe_dev_instructions, cafe_instructions, parse_examples, read_instruction_folder,
+    DIFFICULTIES,
+    DatasetError,
+    cafe_dev_instructions,
+    cafe_instructions,
+    parse_examples,
+    read_instruction_folder,
 )
 from obtea.logic import atoms, parse_goal
 

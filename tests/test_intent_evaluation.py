@@ -8,15 +8,21 @@ import json
 
 import pytest
 
+from intent_support import ScriptedBackend
 from obtea.domain.cafe import load_cafe_domain
 from obtea.errors import ObteaError
 from obtea.intent.dataset import Example
 from obtea.intent.evaluation import (
-    ItemResult, ResultsFile, Setting, evaluate, failures_table, literal_inclusion, markdown_table, summarize,
+    ItemResult,
+    ResultsFile,
+    Setting,
+    evaluate,
+    failures_table,
+    literal_inclusion,
+    markdown_table,
+    summarize,
 )
 from obtea.logic import parse_goal
-
-from intent_support import ScriptedBackend
 
 CAFE = load_cafe_domain()
 SETTING = Setting(5)

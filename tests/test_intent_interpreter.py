@@ -9,6 +9,7 @@ from pathlib import Path
 
 import pytest
 
+from intent_support import ScriptedBackend
 from obtea.domain.cafe import load_cafe_domain
 from obtea.errors import BackendError
 from obtea.intent.backends import make_backend, read_transcript
@@ -16,8 +17,6 @@ from obtea.intent.grammar import goal_grammar
 from obtea.intent.grounding import candidate_objects
 from obtea.intent.interpreter import interpret as _interpret
 from obtea.logic import Atom, parse_goal
-
-from intent_support import ScriptedBackend
 
 CAFE = load_cafe_domain()
 DATA = Path(__file__).parent / "data" / "intent"

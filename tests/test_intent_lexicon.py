@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pytest
 
+from intent_support import ScriptedBackend
 from obtea.cli.main import main
 from obtea.domain import load_domain, parse_native
 from obtea.domain.native import read_lexicon
@@ -16,8 +17,6 @@ from obtea.intent.analysis import analyse
 from obtea.intent.anchoring import anchor_goal
 from obtea.intent.interpreter import Pipeline, interpret
 from obtea.logic import equivalent, parse_goal, to_text
-
-from intent_support import ScriptedBackend
 
 DATA = Path(__file__).parent / "data" / "intent"
 KITCHEN = ["--domain", str(DATA / "kitchen-domain.pddl"), "--problem", str(DATA / "kitchen-problem.pddl")]

@@ -5,15 +5,20 @@ from __future__ import annotations
 
 import pytest
 
+from intent_support import ScriptedBackend
 from obtea.cli.bench_intent import evaluation_set
 from obtea.domain.cafe import load_cafe_domain
 from obtea.errors import ObteaError
 from obtea.intent.dataset import Example
 from obtea.intent.evaluation import (
-    GoalOracle, ProtocolError, Setting, demonstrations_for, evaluate, evaluate_item, leave_goal_out,
+    GoalOracle,
+    ProtocolError,
+    Setting,
+    demonstrations_for,
+    evaluate,
+    evaluate_item,
+    leave_goal_out,
 )
-
-from intent_support import ScriptedBackend
 
 CAFE = load_cafe_domain()
 

@@ -11,7 +11,19 @@ from hypothesis import strategies as st
 from conftest import CAFE_PREDICATES, cafe_goal_texts
 from obtea.errors import GoalSyntaxError
 from obtea.logic import (
-    And, Atom, Literal, Not, Or, atoms, dnf, dnf_formula, equivalent, evaluate, nnf, parse_goal, to_text,
+    And,
+    Atom,
+    Literal,
+    Not,
+    Or,
+    atoms,
+    dnf,
+    dnf_formula,
+    equivalent,
+    evaluate,
+    nnf,
+    parse_goal,
+    to_text,
 )
 
 PREDICATES = ("On", "Active", "Holding", "Closed")

@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-
-from pathlib import Path
 
 from obtea.bt import Fallback, Metrics, execute, tick
 from obtea.errors import UnreachableGoalError
@@ -66,7 +66,7 @@ def test_every_subtree_is_optimal_from_every_state_it_covers(seed: int) -> None:
         term_goal = dnf_formula((term,))
         covered = [condition, *(c for c, _ in search.pairs)]
         for state in all_states(task):
-            if not any(all(((l >> 1) in state) != bool(l & 1) for l in c) for c in covered):
+            if not any(all(((lit >> 1) in state) != bool(lit & 1) for lit in c) for c in covered):
                 continue
             run = execute(search.tree, state)
             assert run.reached

@@ -8,13 +8,21 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from export_helpers import EXAMPLES, coffee_task, coffee_tree, random_tasks, random_trees
 from obtea.bt import Status, execute, from_json, to_json
 from obtea.bt.export.btcpp import to_btcpp_xml
 from obtea.bt.runlog import (
-    BtStatus, btlog_from_trace, decode_btlog, encode_btlog, read_btlog, read_jsonl, record_run, write_log,
+    BtStatus,
+    btlog_from_trace,
+    decode_btlog,
+    encode_btlog,
+    read_btlog,
+    read_jsonl,
+    record_run,
+    write_log,
 )
 from obtea.cli.main import main
 from obtea.domain.cafe import cafe_task

@@ -12,12 +12,12 @@ from pathlib import Path
 import pytest
 
 from export_helpers import EXAMPLES, coffee_task, coffee_tree
-from viewer_helpers import large_tree
 from obtea.bt import tree_size
 from obtea.bt.runlog import record_run, run_log
 from obtea.cli.main import main
 from obtea.viewer import make_server, render_page, view_from_btlog, view_from_runlog
 from obtea.viewer.browser import find_chromium, open_chromium
+from viewer_helpers import large_tree
 
 COFFEE = str(EXAMPLES / "coffee.json")
 

@@ -19,10 +19,10 @@ from dataclasses import dataclass
 from functools import lru_cache
 from typing import Any
 
+from ..domain.cafe import CAFE_DOMAINS
 from ..errors import ObteaError
 from ..intent.dataset import DIFFICULTIES, Example, cafe_instructions
 from ..logic import Formula, parse_goal
-from ..domain.cafe import CAFE_DOMAINS
 from ..planning import ALGORITHMS, ASSEMBLIES
 from ..strips import Task
 from .measure import measure

@@ -212,9 +212,9 @@ class _Draws:
     def __init__(self, rng: random.Random, case: RandomCase):
         self.rng = rng
         self.case = case
-        self.predicates = {i for i in range(case.cond_predicates)}
+        self.predicates = set(range(case.cond_predicates))
         # never changes, so one tuple serves every draw (same iteration order as the set)
-        self.object_pool = tuple({i for i in range(case.objects)})
+        self.object_pool = tuple(set(range(case.objects)))
 
     def random_state(self) -> set[int]:
         state = set()
@@ -251,7 +251,7 @@ def generate(case: RandomCase, count: int, seed: int = 1) -> Iterator[RandomProb
 def _problem(draws: _Draws, seed: int, index: int) -> RandomProblem:
     rng, case = draws.rng, draws.case
     start = draws.random_state()
-    state = set(list(start))  # the reference deep-copies the start state, which rebuilds it so
+    state = set(list(start))  # noqa: C414 the reference deep-copies the start state, which rebuilds it so
     seen = {frozenset(state)}  # the states visited so far (membership only: order is not drawn)
     goal = state
     task_object = rng.randint(0, case.objects - 1)

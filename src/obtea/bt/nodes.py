@@ -19,7 +19,7 @@ class Node:
 
     __slots__ = ()
 
-    def children_of(self) -> list["Node"]:
+    def children_of(self) -> list[Node]:
         return []
 
 

@@ -33,7 +33,8 @@ def reachable_states(task: Task, count: int, seed: int = 0, max_walk: int = 12) 
 def random_walk(task: Task, rng: random.Random, steps: int) -> State:
     """The state after up to ``steps`` actions from ``task.init``, each chosen uniformly among
     the applicable ones (the walk ends early where none applies)."""
-    for state in walk_states(task, rng, steps):
+    state = task.init
+    for state in walk_states(task, rng, steps):  # noqa: B007 (the last one is the answer)
         pass
     return state
 

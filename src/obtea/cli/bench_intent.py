@@ -22,10 +22,20 @@ from ..domain.native import read_lexicon
 from ..errors import ObteaError
 from ..fileio import atomic_write_text
 from ..intent.dataset import (
-    DIFFICULTIES, Example, cafe_dev_instructions, cafe_instructions, read_instruction_folder,
+    DIFFICULTIES,
+    Example,
+    cafe_dev_instructions,
+    cafe_instructions,
+    read_instruction_folder,
 )
 from ..intent.evaluation import (
-    DEFAULT_LEVELS, ResultsFile, Setting, evaluate, failures_table, markdown_table, summarize,
+    DEFAULT_LEVELS,
+    ResultsFile,
+    Setting,
+    evaluate,
+    failures_table,
+    markdown_table,
+    summarize,
 )
 from ..intent.interpreter import DEFAULT_SHOTS, Pipeline
 from .common import add_command, print_json

@@ -12,7 +12,6 @@ from ..strips import task_to_json, write_problem
 from .common import add_command, add_problem_arguments, load_task
 
 
-
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = add_command(
         subparsers,

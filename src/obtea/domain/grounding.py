@@ -427,7 +427,7 @@ class _Grounder:
         when ``:init`` gives none."""
         return function_value(self.domain, function, binding)
 
-    def forall_plan(self, forall: ForallEffect, outer_vars: set[str]) -> "_ForallPlan":
+    def forall_plan(self, forall: ForallEffect, outer_vars: set[str]) -> _ForallPlan:
         """The forall's own bindings, computed once from the constraints on its variables;
         constraints mentioning the schema's parameters are checked per schema binding."""
         def mentions_outer(terms: Iterable[str]) -> bool:

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import re
 
-
 _ATOM = re.compile(r"^([\w\-]+)\((.*)\)$")
 
 

@@ -30,8 +30,8 @@ from dataclasses import dataclass, field, replace
 from ..domain.model import Domain
 from ..logic import And, Atom, Formula, Not, Or, to_text
 from ..suggest import closest_names
-from .grammar import goal_parameter_types, goal_predicates
 from .clauses import AND, CONNECTIVE_WORDS, OR, Clause, Part, cut_clauses, join_all, join_sentence, merge_join
+from .grammar import goal_parameter_types, goal_predicates
 from .lexicon import Phrase, Slot, Word, domain_phrases
 from .mentions import Mention, find_mentions, find_unknowns
 from .text import SENTENCE_END, span_text, tokenize

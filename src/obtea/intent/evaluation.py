@@ -126,7 +126,7 @@ class ItemResult:
         return data
 
     @classmethod
-    def from_json(cls, data: dict) -> "ItemResult":
+    def from_json(cls, data: dict) -> ItemResult:
         return cls(
             setting=data["setting"], run=int(data["run"]), id=data["id"], difficulty=data["difficulty"],
             instruction=data["instruction"], truth=data["truth"], answers=tuple(data["answers"]),
@@ -394,7 +394,7 @@ def summarize(
             }
 
             def mean_over_runs(score: Callable[[ItemResult], bool]) -> float:
-                per_run = [_percent([score(r) for r in chosen if r.run == run]) for run in runs]
+                per_run = [_percent([score(r) for r in chosen if r.run == run]) for run in runs]  # noqa: B023
                 return round(sum(per_run) / len(per_run), 2)
 
             for level in levels:

@@ -10,7 +10,8 @@ encoding.
 from __future__ import annotations
 
 import itertools
-from .formula import And, Atom, Formula, Not, Or, atoms
+
+from .formula import And, Atom, Formula, Not, atoms
 
 TRUTH_TABLE_LIMIT = 22
 BLOCK_ATOMS = 14

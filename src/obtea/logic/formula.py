@@ -29,7 +29,7 @@ class Atom:
         return "_".join((self.predicate, *self.args))
 
     @classmethod
-    def from_text(cls, text: str) -> "Atom":
+    def from_text(cls, text: str) -> Atom:
         """Read ``P(a,b)`` or a bare name; anything else is taken as an opaque name."""
         text = text.strip()
         if text.endswith(")") and "(" in text:
@@ -49,11 +49,11 @@ class Literal:
     def __str__(self) -> str:
         return str(self.atom) if self.positive else f"~{self.atom}"
 
-    def negated(self) -> "Literal":
+    def negated(self) -> Literal:
         return Literal(self.atom, not self.positive)
 
     @classmethod
-    def from_text(cls, text: str) -> "Literal":
+    def from_text(cls, text: str) -> Literal:
         """Read ``P(a)`` or ``~P(a)`` (the literal syntax of problem files)."""
         text = text.strip()
         if text.startswith("~"):
@@ -65,14 +65,14 @@ class Literal:
 class Not:
     """Negation of a formula."""
 
-    operand: "Formula"
+    operand: Formula
 
 
 @dataclass(frozen=True)
 class And:
     """Conjunction of two or more formulas."""
 
-    operands: tuple["Formula", ...]
+    operands: tuple[Formula, ...]
 
     def __post_init__(self) -> None:
         if len(self.operands) < 2:
@@ -83,22 +83,22 @@ class And:
 class Or:
     """Disjunction of two or more formulas."""
 
-    operands: tuple["Formula", ...]
+    operands: tuple[Formula, ...]
 
     def __post_init__(self) -> None:
         if len(self.operands) < 2:
             raise ValueError("Or needs at least two operands")
 
 
-Formula = Union[Atom, Not, And, Or]
+Formula = Union[Atom, Not, And, Or]  # noqa: UP007 (an alias used at run time, Python 3.10 included)
 
 
-def conjunction(parts: list["Formula"]) -> "Formula":
+def conjunction(parts: list[Formula]) -> Formula:
     """``And`` of the parts, or the single part itself."""
     return parts[0] if len(parts) == 1 else And(tuple(parts))
 
 
-def disjunction(parts: list["Formula"]) -> "Formula":
+def disjunction(parts: list[Formula]) -> Formula:
     """``Or`` of the parts, or the single part itself."""
     return parts[0] if len(parts) == 1 else Or(tuple(parts))
 

@@ -14,7 +14,8 @@ from __future__ import annotations
 from collections import deque
 from dataclasses import dataclass, field
 
-from ..bt import ActionNode, Condition as ConditionNode, Fallback, Node, Sequence, execute
+from ..bt import ActionNode, Fallback, Node, Sequence, execute
+from ..bt import Condition as ConditionNode
 from ..strips import Action, Condition, Task, condition_holds
 from .limits import Budget
 from .mutex import MutexIndex
@@ -27,7 +28,7 @@ class _Leaf:
     """One condition leaf of the growing tree; ``branches`` are set when it is expanded."""
 
     condition: Condition
-    branches: list[tuple["_Leaf", Action]] = field(default_factory=list)
+    branches: list[tuple[_Leaf, Action]] = field(default_factory=list)
 
 
 def plan_subgoal(

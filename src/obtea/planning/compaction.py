@@ -25,7 +25,9 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from ..bt import ActionNode, Condition as ConditionNode, Fallback, Node, Sequence as SequenceNode
+from ..bt import ActionNode, Fallback, Node
+from ..bt import Condition as ConditionNode
+from ..bt import Sequence as SequenceNode
 from ..strips import Action, Condition
 from .mutex import MutexIndex
 

@@ -34,7 +34,7 @@ def _kept_with(task: Task, name: str, build: Callable[[], T], of_init: bool = Tr
     return cached[1]
 
 
-def hmax_of(task: Task) -> "HMax":
+def hmax_of(task: Task) -> HMax:
     """The task's h_max table, kept with the task."""
     return _kept_with(task, "hmax", lambda: HMax(task))
 
@@ -133,7 +133,7 @@ class HMax:
 H2_MAX_LITERALS = 4000
 
 
-def h2_of(task: Task, budget: "Budget | None" = None) -> "H2":
+def h2_of(task: Task, budget: Budget | None = None) -> H2:
     """The task's h^2 table, kept with the task; ``budget``'s time limit is checked after
     every sweep over the actions."""
     return _kept_with(task, "h2", lambda: H2(task, budget))
@@ -153,7 +153,7 @@ class H2:
 
     __slots__ = ("_pairs", "_np")
 
-    def __init__(self, task: Task, budget: "Budget | None" = None):
+    def __init__(self, task: Task, budget: Budget | None = None):
         import numpy as np
 
         size = 2 * len(task.atoms)

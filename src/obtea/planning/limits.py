@@ -33,7 +33,7 @@ class SearchLimits:
     seconds: float | None = None
     max_conditions: int | None = None
 
-    def start(self) -> "Budget":
+    def start(self) -> Budget:
         """The budget of a planning call starting now."""
         deadline = None if self.seconds is None else time.monotonic() + self.seconds
         return Budget(self, deadline)

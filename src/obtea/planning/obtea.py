@@ -37,13 +37,15 @@ import heapq
 import itertools
 import math
 
-from ..bt import ActionNode, Condition as ConditionNode, Fallback, Node, Sequence
+from ..bt import ActionNode, Fallback, Node, Sequence
+from ..bt import Condition as ConditionNode
 from ..errors import LimitExceededError
 from ..strips import Action, Condition, Task, condition_holds
-from .limits import Budget
 from .heuristic import HMax
+from .limits import Budget
 from .mutex import MutexIndex
-from .search import SubgoalSearch, regressed as _regressed
+from .search import SubgoalSearch
+from .search import regressed as _regressed
 from .subset_index import SubsetIndex
 
 

@@ -17,11 +17,12 @@ import logging
 import time
 from collections.abc import Iterator
 from contextlib import contextmanager
-from functools import partial
 from dataclasses import dataclass, field
+from functools import partial
 from typing import Any, Literal
 
-from ..bt import ActionNode, Condition as ConditionNode, Fallback, Node, execute, to_json, walk
+from ..bt import ActionNode, Fallback, Node, execute, to_json, walk
+from ..bt import Condition as ConditionNode
 from ..errors import ObteaError, UnreachableGoalError, abbreviate
 from ..logic import DNF, Formula, dnf, term_text
 from ..logic.sympy_order import sympy_term_order

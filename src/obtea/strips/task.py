@@ -174,7 +174,7 @@ class Task:
     _achievers_by_cost: tuple[dict[int, list[int]], list[Action]] | None = field(
         default=None, repr=False, compare=False)
 
-    def with_actions(self, actions: list[Action], name: str | None = None) -> "Task":
+    def with_actions(self, actions: list[Action], name: str | None = None) -> Task:
         """The same task (own atom table) with other actions, e.g. other costs."""
         return Task(AtomTable(self.atoms.names()), actions, self.init, self.goal, self.mutex_groups,
                     name=name or self.name, negations=dict(self.negations))

@@ -102,7 +102,7 @@ def read_text(text: str, task: Task, source: str = "<tree text>") -> Node:
                 raise fail(number, str(error))
             current.node = ActionNode(actions[name])
         else:
-            current.node = Condition(_literals(rest, task, lambda message: fail(number, message)))
+            current.node = Condition(_literals(rest, task, lambda message: fail(number, message)))  # noqa: B023 (called at once)
         stack.append(current)
     close_until(-1)
     if root is None:

@@ -13,7 +13,16 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from ...errors import ObteaError
-from .btlog import BtLog, ReplayMismatch, Transition, btlog_from_trace, decode_btlog, encode_btlog, read_btlog, write_btlog
+from .btlog import (
+    BtLog,
+    ReplayMismatch,
+    Transition,
+    btlog_from_trace,
+    decode_btlog,
+    encode_btlog,
+    read_btlog,
+    write_btlog,
+)
 from .btxml import BtStatus, runtime_xml
 from .jsonl import RunLog, jsonl_lines, read_jsonl, run_log, tree_nodes, write_jsonl
 from .trace import RunTrace, TickRecord, goal_summary, record_run

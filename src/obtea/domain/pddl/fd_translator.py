@@ -46,7 +46,7 @@ def translator_inputs(domain: Domain, init: Iterable[str] | None = None) -> tupl
     (obtea keeps its own goal formula; grounding does not depend on it)."""
     source = _source(domain)
     late = source.late_constants
-    constants = {key: kind for key, kind in late.items()}
+    constants = dict(late.items())
     sections: list[Any] = []
     added = False
     for node in source.domain:
@@ -147,7 +147,7 @@ def _declared_constants(tree: SList) -> list[Symbol]:
         if isinstance(node, SList) and node.head == ":constants":
             items = list(node[1:])
             skip = False
-            for index, item in enumerate(items):
+            for item in items:
                 if skip:
                     skip = False
                 elif isinstance(item, Symbol) and item == "-":

@@ -35,7 +35,7 @@ class Scope:
     variables: dict[str, Parameter] = field(default_factory=dict)
     undeclared: dict[str, Symbol] = field(default_factory=dict)
 
-    def inner(self, params: list[Parameter]) -> "Scope":
+    def inner(self, params: list[Parameter]) -> Scope:
         return Scope(self.predicates, self.objects, self.functions, self.arity,
                      {**self.variables, **{p.name.lower(): p for p in params}}, self.undeclared)
 

@@ -23,7 +23,7 @@ from typing import Union
 
 from ...errors import ObteaError
 
-SExpr = Union[str, list["SExpr"]]
+SExpr = Union[str, list["SExpr"]]  # noqa: UP007 (a recursive alias: | cannot take the string)
 Fact = tuple[str, ...]
 
 
@@ -207,7 +207,7 @@ class PddlWorld:
             return quantify(self.holds(args[1], state, inner) for inner in self._bindings(args[0], binding))
         if head == "=":
             return self._term(args[0], binding) == self._term(args[1], binding)
-        return tuple([head, *(self._term(a, binding) for a in args)]) in state
+        return (head, *(self._term(a, binding) for a in args)) in state
 
     def _term(self, term: SExpr, binding: dict[str, str]) -> str:
         if not isinstance(term, str):
@@ -265,7 +265,7 @@ class PddlWorld:
     def _ground(self, atom: SExpr, binding: dict[str, str]) -> Fact:
         if isinstance(atom, str):
             return (atom,)
-        return tuple([atom[0], *(self._term(a, binding) for a in atom[1:])])  # type: ignore[list-item]
+        return (atom[0], *(self._term(a, binding) for a in atom[1:]))  # type: ignore[list-item]
 
     # -- the replay ------------------------------------------------------------------------
     def replay(self, plan: Sequence[tuple[str, tuple[str, ...]]]) -> ReplayResult:

@@ -23,7 +23,7 @@ class Names:
         self.spelling: dict[str, str] = {}
         self.lines: dict[str, int] = {}
 
-    def declare(self, name: Symbol, reader: "Reader", *, twice_ok: bool = False) -> str:
+    def declare(self, name: Symbol, reader: Reader, *, twice_ok: bool = False) -> str:
         """Add ``name`` (an error when it is declared already, unless ``twice_ok``)."""
         found = self.spelling.get(name.key)
         if found is not None:
@@ -40,7 +40,7 @@ class Names:
     def __contains__(self, name: object) -> bool:
         return isinstance(name, str) and name.lower() in self.spelling
 
-    def resolve(self, name: Symbol, reader: "Reader", what: str = "") -> str:
+    def resolve(self, name: Symbol, reader: Reader, what: str = "") -> str:
         """The declared spelling of ``name``, or an error with suggestions."""
         found = self.get(name)
         if found is None:

@@ -27,7 +27,7 @@ class Symbol(str):
 
     line: int
 
-    def __new__(cls, text: str, line: int) -> "Symbol":
+    def __new__(cls, text: str, line: int) -> Symbol:
         value = super().__new__(cls, text)
         value.line = line
         return value
@@ -53,7 +53,7 @@ class SList(list):
         return self[0].key if self and isinstance(self[0], Symbol) else ""
 
 
-Node = Union[Symbol, SList]
+Node = Union[Symbol, SList]  # noqa: UP007 (an alias used at run time, Python 3.10 included)
 
 
 def parse_sexpr(text: str, source: str) -> SList:

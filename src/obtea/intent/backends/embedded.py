@@ -175,7 +175,7 @@ class EmbeddedBackend:
         scores = []
         with self._lock:
             for answer in answers:
-                continuation = self._llama.tokenize(f" {answer}\n".encode("utf-8"), add_bos=False, special=False)
+                continuation = self._llama.tokenize(f" {answer}\n".encode(), add_bos=False, special=False)
                 scores.append(score_continuation(self._llama, tokens, continuation))
         log.debug("%s: scored %d answers", self.name, len(answers))
         return scores

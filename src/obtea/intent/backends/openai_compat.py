@@ -124,14 +124,14 @@ class OpenAIBackend:
 
     def _request(self, messages: list[Message], grammar: str | None, deadline: float) -> str:
         """One request, answered before ``deadline`` (a monotonic time) or a timeout error."""
-        common = dict(
-            model=self.model,
-            temperature=self.temperature,
-            seed=self.seed,
-            max_tokens=self.max_tokens,
-            stop=["\n"],
-            extra_body=grammar_body(grammar, self.grammar_field) or None,
-        )
+        common = {
+            "model": self.model,
+            "temperature": self.temperature,
+            "seed": self.seed,
+            "max_tokens": self.max_tokens,
+            "stop": ["\n"],
+            "extra_body": grammar_body(grammar, self.grammar_field) or None,
+        }
         client = self._client.with_options(timeout=max(0.001, deadline - time.monotonic()))
         if self.api == "chat":
             call, common["messages"] = client.chat.completions.with_streaming_response.create, messages
