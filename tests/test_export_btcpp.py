@@ -6,7 +6,13 @@ import xml.etree.ElementTree as ET
 
 import pytest
 from export_helpers import (
-    btcpp_problems, coffee_task, coffee_tree, planned_trees, random_tasks, random_trees, run_flat_btcpp,
+    btcpp_problems,
+    coffee_task,
+    coffee_tree,
+    planned_trees,
+    random_tasks,
+    random_trees,
+    run_flat_btcpp,
 )
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
