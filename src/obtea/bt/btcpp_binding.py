@@ -10,8 +10,12 @@ leaves are BehaviorTree.CPP's own, so the tree ticks with BehaviorTree.CPP's sem
 
 :class:`NodeRegistry` is the ports form's Python registration, the counterpart of the C++
 header ``obtea export --format btcpp-nodes`` writes: one condition function and one action
-class per node type (predicate / action schema), called with the leaf's ports as keyword
-arguments.
+class per node type (predicate / action schema), registered once under the node type's ID
+and called with the ports' values as keyword arguments. The values travel through
+BehaviorTree.CPP: since ``behaviortreepy`` cannot declare ports on a Python node, each leaf
+with ports is loaded as an unnamed ``<SubTree>`` that passes them as literal values —
+BehaviorTree.CPP's own sub-tree remapping, ``<SubTree ID="..." item="Coffee"/>`` — to a
+sub-tree holding the bare leaf, and the node reads them from its blackboard when ticked.
 """
 
 from __future__ import annotations
@@ -141,20 +145,6 @@ class Action:
         """Stop the action; the default does nothing."""
 
 
-class _ActionJob:
-    def __init__(self, action: Action):
-        self.action = action
-
-    def start(self) -> Status:
-        return self.action.on_start()
-
-    def running(self) -> Status:
-        return self.action.on_running()
-
-    def halt(self) -> None:
-        self.action.on_halted()
-
-
 class NodeRegistry:
     """Python node types for the ports form: conditions are functions, actions classes.
 
@@ -175,17 +165,99 @@ class NodeRegistry:
 
     def load(self, xml_text: str, source: str = "<xml>") -> LoadedTree:
         """The tree of ``xml_text``; a leaf of an unregistered node type is an :class:`ObteaError`."""
+        import behaviortreepy as bt
+
         document = read_btcpp(xml_text, source)
         missing = sorted({leaf.id for leaf in document.leaves} - set(self.conditions) - set(self.actions))
         if missing:
             raise ObteaError(f"{source}: no Python node type registered for {', '.join(missing)}")
+        cycle = subtree_cycle(document)
+        if cycle is not None:
+            raise ObteaError(f"BehaviorTree.CPP cannot build the tree: the sub-trees {' -> '.join(cycle[1])} include themselves")
+        ports = _port_names(document)
+        factory = bt.BehaviorTreeFactory()
+        for node_id in sorted({leaf.id for leaf in document.leaves}):
+            read = _port_reader(ports.get(node_id, ()))
+            if node_id in self.conditions:
+                factory.register_simple_condition(node_id, _condition_callback(self.conditions[node_id], read, bt))
+            else:
+                factory.register_simple_stateful_action(node_id, *_action_callbacks(self.actions[node_id], read, bt))
+        text = ET.tostring(_ports_through_subtrees(document), encoding="unicode")
+        try:
+            return LoadedTree(factory.create_tree_from_text(text), factory)
+        except RuntimeError as err:
+            raise ObteaError(f"BehaviorTree.CPP refuses the tree: {btcpp_message(err)}") from None
 
-        def condition_for(leaf: Leaf) -> Callable[[], bool] | None:
-            check = self.conditions.get(leaf.id)
-            return None if check is None else (lambda: bool(check(**leaf.ports)))
 
-        def action_for(leaf: Leaf) -> Callable[[], Job]:
-            cls = self.actions[leaf.id]
-            return lambda: _ActionJob(cls(**leaf.ports))
+#: The ID prefix of the sub-trees that carry one leaf's port values.
+PORTS_TREE = "obtea_ports_"
 
-        return load_tree(document, condition_for, action_for)
+
+def _port_names(document: BtcppDocument) -> dict[str, tuple[str, ...]]:
+    """Each node type's ports: as the ``<TreeNodesModel>`` declares them, else as its leaves use them."""
+    names: dict[str, tuple[str, ...]] = {}
+    for models in document.root.findall("TreeNodesModel"):
+        for entry in models:
+            if entry.tag in ("Condition", "Action"):
+                names[entry.get("ID") or ""] = tuple(port.get("name") or "" for port in entry)
+    for leaf in document.leaves:
+        if leaf.id not in names:
+            names[leaf.id] = tuple(leaf.ports)
+    return names
+
+
+def _ports_through_subtrees(document: BtcppDocument) -> ET.Element:
+    """The document's XML with every leaf that has ports replaced by an unnamed ``<SubTree>``
+    passing them (as literal values) to a sub-tree of its own holding the bare leaf."""
+    root = copy.deepcopy(document.root)
+    copies = {id(original): twin for original, twin in zip(document.root.iter(), root.iter())}
+    for models in root.findall("TreeNodesModel"):
+        root.remove(models)
+    for number, leaf in enumerate(document.leaves):
+        element = copies[id(leaf.element)]
+        bare = ET.Element(leaf.id, {"name": leaf.name or leaf.id})
+        if not leaf.ports:
+            element.tag, element.attrib = bare.tag, bare.attrib
+            continue
+        tree_id = f"{PORTS_TREE}{number}"
+        element.tag, element.attrib = "SubTree", {"ID": tree_id, **leaf.ports}
+        ET.SubElement(root, "BehaviorTree", {"ID": tree_id}).append(bare)
+    return root
+
+
+def _port_reader(names: tuple[str, ...]) -> Callable[[Any], dict[str, str]]:
+    """Reads a node's port values from the blackboard its ``<SubTree>`` filled."""
+    def read(node: Any) -> dict[str, str]:
+        if not names:
+            return {}
+        blackboard = node.config().blackboard
+        return {name: blackboard.get_string(name) for name in names}
+    return read
+
+
+def _condition_callback(check: Callable[..., bool], read: Callable[[Any], dict[str, str]], bt: Any) -> Callable[[Any], Any]:
+    def tick(node: Any) -> Any:
+        return bt.NodeStatus.SUCCESS if check(**read(node)) else bt.NodeStatus.FAILURE
+    return tick
+
+
+def _action_callbacks(cls: type[Action], read: Callable[[Any], dict[str, str]], bt: Any) -> tuple[Callable, ...]:
+    """``on_start``, ``on_running``, ``on_halted`` of a node type: one :class:`Action` per start
+    of each node (by its uid), made with the port values the node reads then."""
+    status = {Status.SUCCESS: bt.NodeStatus.SUCCESS, Status.FAILURE: bt.NodeStatus.FAILURE,
+              Status.RUNNING: bt.NodeStatus.RUNNING}
+    running: dict[int, Action] = {}
+
+    def start(node: Any) -> Any:
+        action = running[node.uid()] = cls(**read(node))
+        return status[action.on_start()]
+
+    def resume(node: Any) -> Any:
+        return status[running[node.uid()].on_running()]
+
+    def halted(node: Any) -> None:
+        action = running.pop(node.uid(), None)
+        if action is not None:
+            action.on_halted()
+
+    return start, resume, halted

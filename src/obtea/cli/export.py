@@ -7,7 +7,9 @@ import sys
 
 from ..bt import tree_size
 from ..bt.export import FORMATS, export_tree, format_for_path, get_format, read_tree, write_tree
+from ..bt.export.btcpp_nodes import to_btcpp_domain_header
 from ..errors import ObteaError
+from ..fileio import atomic_write_bytes
 from .common import add_command, add_problem_arguments, load_task
 from .plan import add_planner_arguments, run_planner
 
@@ -27,7 +29,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
             "examples:\n"
             "  obtea export --problem examples/coffee.json --out tree.xml\n"
             '  obtea export --domain cafe --goal "On(Coffee,Table1)" --format svg --out coffee.svg\n'
-            "  obtea export --problem examples/coffee.json --format text --out -"
+            "  obtea export --problem examples/coffee.json --format text --out -\n"
+            "  obtea export --domain cafe --format btcpp-nodes --out cafe_nodes.hpp   # no goal: the domain's node library"
         ),
     )
     add_problem_arguments(parser)
@@ -41,6 +44,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                              "no goal guard) for a driver that halts the tree after every RUNNING tick")
     parser.add_argument("--flat", action="store_true",
                         help="BehaviorTree.CPP: one inlined MainTree, without a SubTree per DNF alternative")
+    parser.add_argument("--nodes", choices=("domain", "tree"),
+                        help="btcpp-nodes: register every node type of the domain (the default with --domain; "
+                             "no goal needed; one compiled program runs every tree of the domain) or only "
+                             "those of this tree (the default for a --problem file)")
 
 
 def handle(args: argparse.Namespace) -> int:
@@ -49,6 +56,12 @@ def handle(args: argparse.Namespace) -> int:
     name = args.format or format_for_path(args.out)
     if args.out == "-" and get_format(name).binary:
         raise ObteaError(f"{name} is a binary format; write it to a file (--out tree.{name})")
+    if args.nodes is not None and name != "btcpp-nodes":
+        raise ObteaError(f"--nodes is for --format btcpp-nodes, not {name}")
+    if name == "btcpp-nodes" and args.nodes != "tree" and args.domain is not None:
+        return _write_domain_header(args)
+    if args.nodes == "domain":
+        raise ObteaError("--nodes domain needs --domain NAME|FILE (a problem file has no domain)")
     task = load_task(args)
     tree = read_tree(args.tree, task) if args.tree else run_planner(task, args).tree
     domain = getattr(args, "domain_model", None)
@@ -58,4 +71,19 @@ def handle(args: argparse.Namespace) -> int:
         return 0
     write_tree(tree, task, args.out, name, domain, plain=args.plain, subtrees=not args.flat)
     print(f"wrote {args.out} ({name}, {tree_size(tree).nodes} nodes)")
+    return 0
+
+
+def _write_domain_header(args: argparse.Namespace) -> int:
+    """``--format btcpp-nodes`` with a domain: the header of every node type of the domain."""
+    from ..domain import load_domain
+
+    if args.tree is not None:
+        raise ObteaError("--tree is not used for the domain's node library; add --nodes tree for the tree's own")
+    header = to_btcpp_domain_header(load_domain(args.domain, args.problem))
+    if args.out == "-":
+        sys.stdout.write(header)
+        return 0
+    atomic_write_bytes(args.out, header.encode("utf-8"))
+    print(f"wrote {args.out} (btcpp-nodes, every node type of domain {args.domain})")
     return 0

@@ -8,6 +8,20 @@ registers them all. The classes call one interface the robot program implements,
 ``obtea::Robot``: ``holds(predicate, args)`` for conditions, ``start`` / ``running`` /
 ``halt(action, args)`` for actions (the execution contract of docs/EXPORTS.md), with the
 port values in the predicate's or schema's argument order.
+
+Two headers, one per need:
+
+* the **domain** header (:func:`to_btcpp_domain_header`, ``obtea export --format btcpp-nodes
+  --domain D``, no goal needed): every predicate and action-schema family of the domain, so
+  one compiled robot program runs every tree later planned in that domain; each port's
+  description names the domain type(s) its values have (``item``, ``place|item``) or the
+  constants a label puts there;
+* the **tree** header (:func:`to_btcpp_nodes_header`): only the node types one tree uses, for
+  a ground problem file that has no domain.
+
+The IDs and ports of both are those of the ports-form XML, which names node types in the
+domain's order (:class:`~obtea.bt.export.btcpp.NodeTypes`), so a domain header matches every
+tree of the domain.
 """
 
 from __future__ import annotations
@@ -17,7 +31,7 @@ from typing import TYPE_CHECKING
 from ...strips import Task
 from ..btcpp_xml import read_btcpp
 from ..nodes import Node
-from .btcpp import to_btcpp_xml
+from .btcpp import NodeTypes, label_arguments, to_btcpp_xml
 from .names import split_ground_name
 
 if TYPE_CHECKING:
@@ -37,6 +51,7 @@ wchar_t while xor xor_eq Robot ConditionBase ActionBase registerNodes BT std
 
 _HEAD = """\
 // BehaviorTree.CPP v4 node types for {name}, written by `obtea export --format btcpp-nodes`.
+// {scope}
 //
 // Implement obtea::Robot once, then
 //     BT::BehaviorTreeFactory factory;
@@ -148,33 +163,85 @@ def to_btcpp_nodes_header(tree: Node, task: Task, domain: Domain | None = None) 
     schemas: dict[str, str] = {}
     for leaf in document.leaves:
         schemas.setdefault(leaf.id, split_ground_name(leaf.name or leaf.id).schema)
-    classes, registrations = [], []
+    entries = []
     for model in document.root.iter("TreeNodesModel"):
         for entry in model:
-            if entry.tag not in ("Condition", "Action"):
-                continue
-            node_id, ports = entry.get("ID"), [port.get("name") for port in entry]
-            cls = f"{node_id}_" if node_id in _RESERVED else node_id
-            schema = schemas[node_id]
-            classes.append(_CLASS.format(
-                kind=entry.tag,
-                signature=f"{schema}({', '.join(ports)})" if ports else schema,
-                cls=cls,
-                base="ConditionBase" if entry.tag == "Condition" else "ActionBase",
-                schema=_cpp_string(schema),
-                keys=", ".join(f'"{port}"' for port in ports),
-                ports=", ".join(f'BT::InputPort<std::string>("{port}")' for port in ports),
-            ))
-            registrations.append(_REGISTER.format(cls=cls, id=node_id))
+            if entry.tag in ("Condition", "Action"):
+                node_id = entry.get("ID") or ""
+                ports = [(port.get("name") or "", "") for port in entry]
+                entries.append((entry.tag, node_id, schemas[node_id], ports))
+    return _header(task.name, "The node types of one tree; the domain header "
+                   "(--domain D without a goal) registers those of every tree.", entries)
+
+
+def to_btcpp_domain_header(domain: Domain) -> str:
+    """The C++ header registering every predicate and action-schema family of ``domain``.
+
+    Its node types are those every ports-form XML of the domain uses (same IDs, same ports),
+    whatever the goal; each port's description is the domain type of its values.
+    """
+    types = NodeTypes(domain, flat=False)
+    entries = []
+    for schema, node_type in types.declared():
+        described = _port_types(domain, node_type.kind, schema, len(node_type.ports))
+        entries.append((node_type.kind, node_type.id, schema, list(zip(node_type.ports, described))))
+    return _header(domain.name, "Every node type of the domain: one compiled program runs every tree "
+                   "planned in it.", entries)
+
+
+def _port_types(domain: Domain, kind: str, schema: str, arity: int) -> list[str]:
+    """What each argument position holds: its parameters' types (``item``, ``item|place``),
+    or the constants labels write there (``On|Off``)."""
+    if kind == "Condition":
+        return [parameter.type for parameter in domain.predicates[schema].parameters]
+    seen: list[list[str]] = [[] for _ in range(arity)]
+    for action in domain.actions:
+        args = label_arguments(action)
+        if action.family != schema or len(args) != arity:
+            continue
+        types = {parameter.name: parameter.type for parameter in action.parameters}
+        for position, arg in enumerate(args):
+            for name in types.get(arg, arg).split("|"):
+                if name not in seen[position]:
+                    seen[position].append(name)
+    return ["|".join(names) for names in seen]
+
+
+def _header(name: str, scope: str, entries: list[tuple[str, str, str, list[tuple[str, str]]]]) -> str:
+    """The header text of node types ``(kind, ID, schema, [(port, description), ...])``."""
+    classes, registrations = [], []
+    for kind, node_id, schema, ports in entries:
+        cls = f"{node_id}_" if node_id in _RESERVED else node_id
+        names = [port for port, _description in ports]
+        classes.append(_CLASS.format(
+            kind=kind,
+            signature=f"{schema}({', '.join(_typed(port, description) for port, description in ports)})" if ports else schema,
+            cls=cls,
+            base="ConditionBase" if kind == "Condition" else "ActionBase",
+            schema=_cpp_string(schema),
+            keys=", ".join(f'"{port}"' for port in names),
+            ports=", ".join(_input_port(port, description) for port, description in ports),
+        ))
+        registrations.append(_REGISTER.format(cls=cls, id=node_id))
     return (
-        _HEAD.format(name=task.name)
+        _HEAD.format(name=name, scope=scope)
         + "".join(classes)
         + "\n}  // namespace nodes\n\n"
-        + "/// Register every node type of the tree, bound to ``robot`` (which must outlive the trees).\n"
+        + "/// Register every node type above, bound to ``robot`` (which must outlive the trees).\n"
         + "inline void registerNodes(BT::BehaviorTreeFactory& factory, Robot& robot) {\n"
         + "".join(registrations)
         + "}\n\n}  // namespace obtea\n"
     )
+
+
+def _typed(port: str, description: str) -> str:
+    return f"{port}: {description}" if description else port
+
+
+def _input_port(port: str, description: str) -> str:
+    if not description:
+        return f'BT::InputPort<std::string>("{port}")'
+    return f'BT::InputPort<std::string>("{port}", "{_cpp_string(description)}")'
 
 
 def _cpp_string(text: str) -> str:
