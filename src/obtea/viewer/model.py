@@ -124,7 +124,8 @@ def view_from_btlog(log: BtLog, title: str | None = None) -> dict[str, Any]:
             first_started = True
         if transition.status is not BtStatus.IDLE:
             statuses[node] = int(transition.status)
-            if kinds[node] == "action" and transition.status is BtStatus.RUNNING and action is None:
+            # an action that finishes within the tick it starts in never shows RUNNING
+            if kinds[node] == "action" and transition.status in (BtStatus.RUNNING, BtStatus.SUCCESS) and action is None:
                 action = labels[node]
     if statuses:
         close()

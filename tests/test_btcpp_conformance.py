@@ -1,0 +1,206 @@
+"""Conformance in the BehaviorTree.CPP robots run today: every export form of café and PDDL
+goals loads in a real BehaviorTree.CPP 4.10 (``scripts/build-btcpp.sh``) and ticks there like in
+the 4.8.2 that ``behaviortreepy`` bundles, with multi-tick, failing and perturbed actions; and
+``obtea view`` opens the ``.btlog`` that 4.10's own FileLogger2 writes of each run."""
+
+from __future__ import annotations
+
+import argparse
+import random
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+
+from btcpp_build import requires_btcpp
+from conftest import cafe_goal_texts
+from obtea.bt import execute
+from obtea.bt.btcpp_driver import DriverRun, Perturbation, PlannedFailure, run_task
+from obtea.bt.btcpp_xml import read_btcpp
+from obtea.bt.export import export_tree
+from obtea.bt.runlog import read_btlog
+from obtea.bt.simulation import SimulatedWorld, TickRun
+from obtea.domain import ground, load_domain
+from obtea.domain.cafe import cafe_task, load_cafe_domain
+from obtea.planning import plan
+from obtea.strips import Action, Task
+from obtea.viewer import view_from_btlog
+
+pytestmark = [pytest.mark.slow, requires_btcpp]
+pytest.importorskip("behaviortreepy")
+from obtea.bt.btcpp_sim import simulate  # noqa: E402
+
+PDDL = Path(__file__).resolve().parent.parent / "examples" / "pddl"
+
+
+@dataclass(frozen=True)
+class Form:
+    """One BehaviorTree.CPP form ``obtea export`` writes."""
+
+    format: str  # btcpp (ports) or btcpp-flat (one node type per ground name)
+    plain: bool  # obtea's one-action-per-tick semantics instead of the execution contract
+    subtrees: bool  # one sub-tree per DNF alternative (not --flat)
+
+    def __str__(self) -> str:
+        return f"{self.format}{'-plain' if self.plain else ''}{'' if self.subtrees else '-inlined'}"
+
+
+FORMS = [Form(fmt, plain, subtrees) for fmt in ("btcpp", "btcpp-flat") for plain in (False, True)
+         for subtrees in (True, False)]
+
+
+def cafe_case(goal: str):
+    return f"cafe {goal}", cafe_task(goal=goal), load_cafe_domain()
+
+
+def pddl_case(name: str, problem: str):
+    domain = load_domain(PDDL / name / "domain.pddl", PDDL / name / f"{problem}.pddl")
+    return f"{name} {problem}", ground(domain), domain
+
+
+#: One-term, disjunctive and conjunctive café goals (with negations), and two PDDL domains.
+CASES = [("cafe", goal) for goal in ["On(Coffee,Table2)", "On(Coffee,Table1) | On(Water,Table2)",
+                                     *cafe_goal_texts()[10::45]]] \
+    + [("blocksworld", "p01"), ("blocksworld", "p03"), ("gripper", "p01")]
+
+
+def load_case(kind: str, arg: str):
+    return cafe_case(arg) if kind == "cafe" else pddl_case(kind, arg)
+
+
+def durations(task: Task, seed: int) -> dict[str, int]:
+    """Each action takes a fixed random 1-3 ticks."""
+    rng = random.Random(seed)
+    return {action.name: rng.randint(1, 3) for action in task.actions}
+
+
+def assert_contract(run: DriverRun) -> None:
+    """Root SUCCESS exactly when the goal holds (as the tick begins), RUNNING before the last tick."""
+    assert run.status in ("SUCCESS", "FAILURE", "RUNNING"), run.error
+    assert all(status == "RUNNING" for status in run.statuses[:-1])
+    assert [status == "SUCCESS" for status in run.statuses] == run.goal_at_start
+    assert run.status != "SUCCESS" or run.goal_reached
+
+
+def assert_same_run(run: DriverRun, python: TickRun) -> None:
+    """4.10 (the driver) and 4.8.2 (behaviortreepy) tick the XML alike."""
+    events = python.world.events
+    assert run.statuses == [status.name for status in python.statuses]
+    assert run.started == [a for e, a in events if e == "start"]
+    assert run.completed == [a for e, a in events if e == "done"]
+    assert run.failed == [a for e, a in events if e == "fail"]
+    assert isinstance(python.world, Robot) and run.halted == python.world.halts
+
+
+def assert_view_opens(btlog: Path, run: DriverRun, tmp_path: Path) -> None:
+    """``obtea view --log`` writes the page of 4.10's log, with one tick per tick of the run."""
+    from obtea.cli import view
+
+    parser = argparse.ArgumentParser(prog="obtea")
+    view.register(parser.add_subparsers(dest="command"))
+    args = parser.parse_args(["view", "--log", str(btlog), "--out", str(tmp_path / "view.html")])
+    assert args.handler(args) == 0
+    shown = view_from_btlog(read_btlog(btlog))
+    assert len(shown["ticks"]) == run.ticks
+    assert shown["ticks"][-1]["st"] == {"SUCCESS": 2, "FAILURE": 3, "RUNNING": 1}[run.status]
+    acts = [tick["act"] for tick in shown["ticks"] if tick["act"]]
+    assert [a for i, a in enumerate(acts) if i == 0 or a != acts[i - 1]] == run.started
+
+
+class Robot(SimulatedWorld):
+    """behaviortreepy's simulated world, counting every halt BehaviorTree.CPP sends a running
+    action (the world itself only notes the halt of the action it thinks runs), and with an
+    optional transient failure: the first start of ``fails_once`` fails at once, later ones
+    work (the world's own failures break an action for good)."""
+
+    def __init__(self, task: Task, duration, fails_once: str | None = None):
+        super().__init__(task, duration=duration, failures={fails_once: 1} if fails_once else None)
+        self.fails_once = fails_once
+        self.halts: list[str] = []
+
+    def job(self, action: Action):
+        if action.name == self.fails_once and ("fail", action.name) in self.events:
+            self.failures.pop(action.name, None)
+            self.broken.discard(action.name)
+        job = super().job(action)
+        halt = job.halt
+
+        def counted() -> None:
+            self.halts.append(action.name)
+            halt()
+        job.halt = counted
+        return job
+
+
+def undo(action: Action, task: Task, tick: int) -> Perturbation:
+    """Someone undoes ``action`` just before ``tick``: its additions vanish, its deletions return."""
+    atoms = task.atoms
+    return Perturbation(tick, add=tuple(sorted(atoms.name(a) for a in action.delete)),
+                        delete=tuple(sorted(atoms.name(a) for a in action.add)))
+
+
+@pytest.mark.parametrize("form", FORMS, ids=str)
+@pytest.mark.parametrize(("kind", "arg"), CASES, ids=lambda value: str(value))
+def test_every_form_runs_in_btcpp_4_10(kind, arg, form, tmp_path):
+    _name, task, domain = load_case(kind, arg)
+    result = plan(task)
+    xml_text = export_tree(result.tree, task, form.format, domain, plain=form.plain, subtrees=form.subtrees)
+    actions = {action.name: action for action in task.actions}
+    btlog = tmp_path / "run.btlog"
+
+    if form.plain:  # obtea's reference semantics: one action per tick, the tree halted after each
+        run = run_task(xml_text, task, domain=domain, btlog=btlog, one_action_per_tick=True)
+        expected = execute(result.tree, task.init)
+        assert run.error is None and run.status == expected.status.name == "SUCCESS"
+        assert run.started == run.completed == expected.metrics.actions == result.plan
+        assert run.ticks == expected.metrics.steps and run.halted == []
+        assert run.goal_reached and run.cost == result.cost
+        assert_view_opens(btlog, run, tmp_path)
+        return
+
+    ticks = durations(task, len(arg))
+
+    def duration(action: Action) -> int:
+        return ticks[action.name]
+
+    # multi-tick actions: the goal at the optimal cost, each action started once, never halted
+    run = run_task(xml_text, task, domain=domain, ticks=duration, btlog=btlog)
+    assert run.error is None and run.status == "SUCCESS", run.error
+    assert_contract(run)
+    assert run.started == run.completed == result.plan and run.halted == [] and run.spurious == []
+    assert run.cost == result.cost and run.ticks == sum(ticks[a] for a in result.plan) + 1
+    assert_same_run(run, simulate(read_btcpp(xml_text), Robot(task, duration), domain=domain))
+    assert_view_opens(btlog, run, tmp_path)
+
+    # a transient failure of the second action of the plan (how the tree recovers, and whether
+    # it halts an action on the way, is the failure semantics' business: here both versions agree)
+    second = result.plan[min(1, len(result.plan) - 1)]
+    run = run_task(xml_text, task, domain=domain, ticks=duration, failures=[PlannedFailure(second)])
+    assert_contract(run)
+    assert run.failed == [second]
+    assert_same_run(run, simulate(read_btcpp(xml_text), Robot(task, duration, second), domain=domain))
+
+    # the first action undone while the second runs
+    first = actions[result.plan[0]]
+    change = undo(first, task, ticks[first.name] + 2)
+    run = run_task(xml_text, task, domain=domain, ticks=duration, perturbations=[change])
+    assert_contract(run)
+
+    def perturb(done: int, world: SimulatedWorld) -> None:
+        if done + 1 == change.tick:
+            ids = task.atoms.id
+            world.state = (world.state - {ids(a) for a in change.delete}) | {ids(a) for a in change.add}
+
+    python = simulate(read_btcpp(xml_text), Robot(task, duration), domain=domain, between_ticks=perturb)
+    assert_same_run(run, python)
+
+
+@pytest.mark.parametrize("goal", ["On(Coffee,Table2)", "On(Coffee,Table1) & ~Holding(Nothing)"])
+def test_a_load_error_is_reported_not_raised(goal):
+    """What 4.10 refuses comes back as a LOAD_ERROR run with BehaviorTree.CPP's message."""
+    task = cafe_task(goal=goal)
+    xml_text = export_tree(plan(task).tree, task, "btcpp", load_cafe_domain())
+    broken = xml_text.replace('name="goal: ', 'name="', 1)  # the duplicate path 4.8.4+ refuses
+    run = run_task(broken, task, domain=load_cafe_domain())
+    assert run.status == "LOAD_ERROR" and "Duplicate SubTree path" in (run.error or "")
+    assert run.ticks == 0 and run.started == []
