@@ -58,7 +58,8 @@ def main(argv: list[str] | None = None) -> int:
         runs = {"multi": {}, "failure": {"failures": [PlannedFailure(result.plan[min(1, len(result.plan) - 1)])]},
                 "undone": {"perturbations": [undone]}}
         for label, options in runs.items():
-            run = run_task(xml_text, task, domain=domain, ticks=lambda action: ticks[action.name], **options)
+            run = run_task(xml_text, task, domain=domain, ticks=lambda action, ticks=ticks: ticks[action.name],
+                           **options)
             print(f"{name:<42} {label:<8} {run.status:<8} {run.ticks:>5} {len(run.halted):>6} {len(run.spurious):>8}")
             total = totals.setdefault(label, [0, 0, 0, 0])
             total[0] += 1
