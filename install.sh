@@ -31,19 +31,6 @@ if ! command -v chromium >/dev/null 2>&1 || ! command -v chromedriver >/dev/null
   fi
 fi
 
-# BehaviorTree.CPP 4.10 (built from ../shared/vendor/BehaviorTree.CPP-4.10.0 into
-# ~/.cache/obtea/btcpp-4.10.0, about 10 minutes on 2 cores the first time) runs the conformance
-# and node-library tests, which skip without it. OBTEA_SKIP_BTCPP=1 skips the build.
-if [ "${OBTEA_SKIP_BTCPP:-0}" != 1 ]; then
-  if ! command -v cmake >/dev/null 2>&1 && command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
-    say "installing cmake with apt-get (BehaviorTree.CPP build)"
-    { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq cmake g++ >/dev/null; } \
-      || say "warning: cmake could not be installed"
-  fi
-  nice -n 10 scripts/build-btcpp.sh \
-    || say "warning: BehaviorTree.CPP 4.10 was not built; its tests will be skipped (scripts/build-btcpp.sh)"
-fi
-
 if [ ! -x "$VENV/bin/python" ]; then
   say "creating virtual environment $VENV"
   "$PYTHON" -m venv "$VENV"

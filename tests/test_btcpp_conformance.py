@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 import random
+import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -18,7 +19,7 @@ from obtea.bt import execute
 from obtea.bt.btcpp_driver import DriverRun, Perturbation, PlannedFailure, run_task
 from obtea.bt.btcpp_xml import read_btcpp
 from obtea.bt.export import export_tree
-from obtea.bt.runlog import read_btlog
+from obtea.bt.runlog import read_btlog, runtime_xml
 from obtea.bt.simulation import SimulatedWorld, TickRun
 from obtea.domain import ground, load_domain
 from obtea.domain.cafe import cafe_task, load_cafe_domain
@@ -107,6 +108,13 @@ def assert_view_opens(btlog: Path, run: DriverRun, tmp_path: Path) -> None:
     assert [a for i, a in enumerate(acts) if i == 0 or a != acts[i - 1]] == run.started
 
 
+def instances(root: ET.Element) -> list[tuple]:
+    """Every tree instance of a log's XML with its path, and its nodes with their uids and names."""
+    return [(tree.get("ID"), tree.get("_fullpath"),
+             [(e.tag, e.get("_uid"), e.get("name"), e.get("_fullpath")) for e in tree.iter() if e is not tree])
+            for tree in root.findall("BehaviorTree")]
+
+
 class Robot(SimulatedWorld):
     """behaviortreepy's simulated world, counting every halt BehaviorTree.CPP sends a running
     action (the world itself only notes the halt of the action it thinks runs), and with an
@@ -171,6 +179,8 @@ def test_every_form_runs_in_btcpp_4_10(kind, arg, form, tmp_path):
     assert run.cost == result.cost and run.ticks == sum(ticks[a] for a in result.plan) + 1
     assert_same_run(run, simulate(read_btcpp(xml_text), Robot(task, duration), domain=domain))
     assert_view_opens(btlog, run, tmp_path)
+    # the tree obtea's own .btlog embeds is the one 4.10 logs: same instances, paths, uids, names
+    assert instances(ET.fromstring(read_btlog(btlog).xml)) == instances(runtime_xml(xml_text)[0])
 
     # a transient failure of the second action of the plan (how the tree recovers, and whether
     # it halts an action on the way, is the failure semantics' business: here both versions agree)
