@@ -149,6 +149,25 @@ def test_the_tree_header_is_still_there_on_request(tmp_path):
     assert "The node types of one tree" in header and '"Turn"' not in header
 
 
+@pytest.mark.skipif(shutil.which("g++") is None, reason="needs g++")
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["cafe", "blocksworld", "gripper", "kitchen"])
+def test_every_domain_header_compiles_and_registers_its_node_types(name, tmp_path):
+    """The domain headers of the café and of the PDDL examples (hyphenated names, constants in
+    labels) compile with -Werror and register one node type per predicate and schema family."""
+    from obtea.bt.export.btcpp import domain_signatures
+    from obtea.bt.export.btcpp_nodes import to_btcpp_domain_header
+    from obtea.domain import load_domain
+
+    domain = load_cafe_domain() if name == "cafe" else load_domain(EXAMPLES / "pddl" / name / "domain.pddl")
+    lines = compile_and_run(to_btcpp_domain_header(domain), tmp_path)
+    started = {line.split(" ")[0] for line in lines if " start " in line}
+    checked = {line.split(" ")[0] for line in lines if " holds " in line}
+    signatures = domain_signatures(domain)
+    assert len(checked) == sum(kind == "Condition" for kind, _, _ in signatures)
+    assert len(started) == sum(kind == "Action" for kind, _, _ in signatures)
+
+
 @requires_btcpp
 @pytest.mark.slow
 def test_one_compiled_program_runs_two_goals_trees(tmp_path):

@@ -58,12 +58,13 @@ class Expected {
 
 struct PortInfo {
   std::string type;
+  std::string description;
 };
 using PortsList = std::unordered_map<std::string, PortInfo>;
 
 template <typename T>
-std::pair<std::string, PortInfo> InputPort(const std::string& name) {
-  return {name, PortInfo{"input"}};
+std::pair<std::string, PortInfo> InputPort(const std::string& name, const std::string& description = {}) {
+  return {name, PortInfo{"input", description}};
 }
 
 struct NodeConfig {
