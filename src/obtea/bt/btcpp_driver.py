@@ -95,7 +95,9 @@ def world_json(
 
     ``ticks(action)`` is an action's duration (default 1); ``random_failures`` is
     ``(probability, seed)``: every started action fails with that probability. A leaf that
-    grounds to nothing is left out, so the driver fails it whenever it is ticked.
+    grounds to nothing is left out, so the driver fails it whenever it is ticked; leaves with
+    the same node type and port values are one thing to a robot, so the first one's grounding
+    stands for all (copies of an action under the paper's costs differ only in ``name``).
     """
     atoms = task.atoms
     nodes: dict[str, dict[str, Any]] = {}
@@ -108,9 +110,9 @@ def world_json(
     conditions: dict[str, str] = {}
     actions: dict[str, dict[str, Any]] = {}
     for leaf in document.leaves:
-        node = nodes.setdefault(leaf.id, {"id": leaf.id, "kind": leaf.kind if leaf.kind != "?" else "Action",
-                                          "ports": list(leaf.ports)})
         grounded = grounder.ground(leaf)
+        kind = leaf.kind if leaf.kind != "?" else grounded.kind if not isinstance(grounded, str) else "Action"
+        node = nodes.setdefault(leaf.id, {"id": leaf.id, "kind": kind, "ports": list(leaf.ports)})
         if isinstance(grounded, str):
             continue
         key = leaf_key(leaf, node["ports"])
