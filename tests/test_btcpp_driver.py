@@ -43,7 +43,7 @@ def test_the_world_maps_each_leaf_key_to_its_atom_or_action():
 
 
 def test_flat_leaves_are_keyed_by_their_node_type():
-    task, result, xml_text = coffee("btcpp-flat")
+    task, _result, xml_text = coffee("btcpp-flat")
     world = world_json(read_btcpp(xml_text), task, domain=DOMAIN)
     assert world["conditions"]["On_Coffee_Table2"] == "On(Coffee,Table2)"
     assert world["actions"]["PutDown_Coffee_Table2"]["name"] == "PutDown(Coffee,Table2)"
@@ -58,7 +58,7 @@ def test_a_missing_driver_is_a_clear_error(tmp_path, monkeypatch):
 
 @requires_btcpp
 def test_the_driver_runs_failures_and_perturbations():
-    task, result, xml_text = coffee()
+    task, _result, xml_text = coffee()
     world = world_json(read_btcpp(xml_text), task, domain=DOMAIN, ticks=lambda action: 2,
                        failures=[PlannedFailure("Make(Coffee)", permanent=True)])
     run = run_driver(xml_text, world, max_ticks=20)
