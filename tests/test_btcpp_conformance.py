@@ -1,5 +1,5 @@
-"""Conformance in the BehaviorTree.CPP robots run today: every export form of café and PDDL
-goals loads in a real BehaviorTree.CPP 4.10 (``scripts/build-btcpp.sh``) and ticks there like in
+"""Conformance in the BehaviorTree.CPP robots run today: every export form of café, PDDL and
+random goals loads in a real BehaviorTree.CPP 4.10 (``scripts/build-btcpp.sh``) and ticks there like in
 the 4.8.2 that ``behaviortreepy`` bundles, with multi-tick, failing and perturbed actions; and
 ``obtea view`` opens the ``.btlog`` that 4.10's own FileLogger2 writes of each run."""
 
@@ -15,6 +15,7 @@ import pytest
 
 from btcpp_build import requires_btcpp
 from conftest import cafe_goal_texts
+from random_tasks import random_task
 from obtea.bt import execute
 from obtea.bt.btcpp_driver import DriverRun, Perturbation, PlannedFailure, run_task
 from obtea.bt.btcpp_xml import read_btcpp
@@ -59,13 +60,16 @@ def pddl_case(name: str, problem: str):
     return f"{name} {problem}", ground(domain), domain
 
 
-#: One-term, disjunctive and conjunctive café goals (with negations), and two PDDL domains.
+#: One-term, disjunctive and conjunctive café goals (with negations), two PDDL domains, and
+#: random tasks without a domain (ports ``arg0``...; action copies, zero costs).
 CASES = [("cafe", goal) for goal in ["On(Coffee,Table2)", "On(Coffee,Table1) | On(Water,Table2)",
                                      *cafe_goal_texts()[10::45]]] \
-    + [("blocksworld", "p01"), ("blocksworld", "p03"), ("gripper", "p01")]
+    + [("blocksworld", "p01"), ("blocksworld", "p03"), ("gripper", "p01"), ("random", "4"), ("random", "7")]
 
 
 def load_case(kind: str, arg: str):
+    if kind == "random":
+        return f"random {arg}", random_task(int(arg)), None
     return cafe_case(arg) if kind == "cafe" else pddl_case(kind, arg)
 
 
