@@ -75,7 +75,7 @@ def test_a_door_that_sticks_once_does_not_end_the_run(hospital):
 
 
 def test_an_action_that_always_fails_is_given_up_after_the_retries_with_the_reason(cafe):
-    """Not RUNNING forever: three attempts, then the goal is planned without it, and is
+    """Not RUNNING forever: RETRY_ATTEMPTS attempts, then the goal is planned without it, and is
     unreachable (nothing else picks the coffee up)."""
     _, task = cafe
     world = SimulatedWorld(task, duration=lambda _a: 2, flaky=lambda a: a.name == "PickUp(Coffee)")

@@ -38,7 +38,7 @@ from .runtime import Status
 from .simulation import ActionJob, SimulatedWorld
 
 #: Attempts of one action in one state before the tree gives up on it there.
-RETRY_ATTEMPTS = 3
+RETRY_ATTEMPTS = 5
 #: Trees planned again from the state reached in one run.
 MAX_REPLANS = 5
 
