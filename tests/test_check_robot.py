@@ -138,3 +138,13 @@ def test_the_memory_limit_is_the_one_plan_takes():
     run = subprocess.run([sys.executable, "-m", "obtea", "check", str(FIXTURES / "detour.xml"), *CAFE,
                           "--memory-limit", "0"], capture_output=True, text=True, check=False)
     assert run.returncode == 1 and run.stderr == "error: --memory-limit must be more than 0 MB, not 0\n"
+
+
+def test_sub_tree_instances_with_one_path_are_invalid_as_in_behaviortree_cpp_4_10(capsys):
+    """4.8.2 (behaviortreepy) would load and run it; 4.8.4 and later refuse it."""
+    path = FIXTURES / "duplicate_subtree_names.xml"
+    code, report = check(capsys, path)
+    problem = (f"{path}:9: SubTree 'Deliver' is named 'On(Coffee,Table2)' like the SubTree at line 8 of the same "
+               "tree: BehaviorTree.CPP 4.8.4 and later refuse the file (Duplicate SubTree path)")
+    assert report["problems"] == [problem]
+    assert not report["valid"] and report["verdict"] == "invalid" and code == 6

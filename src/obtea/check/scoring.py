@@ -4,7 +4,8 @@
 exported) tree wants to know:
 
 * **valid**: BehaviorTree.CPP builds it and ticks it without an error (structure problems are
-  listed with their lines);
+  listed with their lines, and so are ``SubTree`` instance paths that BehaviorTree.CPP 4.8.4
+  and later refuse: :mod:`~obtea.check.subtree_paths`);
 * **grounded**: every custom leaf maps to one of the task's conditions or actions
   (:class:`~obtea.bt.leaf_grounding.LeafGrounder`); each leaf that maps to nothing is listed;
 * **supported**: leaves that read their ports from the blackboard (``{item}``, written by a
@@ -59,6 +60,7 @@ from ..strips import Action, State, Task
 from .blackboard import blackboard_use, reads_blackboard
 from .bounds import check_expansion
 from .sampling import reachable_states
+from .subtree_paths import duplicate_subtree_paths
 
 if TYPE_CHECKING:
     from ..domain.model import Domain
@@ -206,13 +208,16 @@ def check_tree(
         for n, leaf in enumerate(document.leaves) if isinstance(groundings[n], str) and not reads_blackboard(leaf)
     ]
     source = str(document.path or document.main)
-    report = CheckReport(source, not document.problems, list(document.problems), len(document.leaves), ungrounded,
+    problems = list(document.problems)
+    if document.dialect == "btcpp":
+        problems += duplicate_subtree_paths(document)
+    report = CheckReport(source, not problems, problems, len(document.leaves), ungrounded,
                          None, dialect=document.dialect,
                          unsupported=None if blackboard is None else blackboard.finding(source))
     for grounded in groundings.values():
         if isinstance(grounded, Grounded):
             report.matched[grounded.how] = report.matched.get(grounded.how, 0) + 1
-    if document.problems:
+    if problems:
         return report
     check_expansion(document)
     try:
