@@ -13,7 +13,10 @@ random streams:
   no start of an action whose effect holds, replanning when no branch applies, FAILURE only
   when the goal is unreachable);
 * ``btcpp-4.8``: the contract export (``obtea export --format btcpp``) ticked in
-  BehaviorTree.CPP 4.8 (``behaviortreepy``) the ordinary way, over the same simulated robot.
+  BehaviorTree.CPP 4.8 (``behaviortreepy``) the ordinary way, over the same simulated robot;
+* ``btcpp-4.8 policy``: the same with the failure policy written into the XML
+  (``to_btcpp_xml(..., retries=RETRY_ATTEMPTS)``: guard and ``RetryUntilSuccessful`` around
+  each action); it cannot replan, so a state no branch covers ends in FAILURE.
 
 Per domain, runtime and scenario it prints: runs, goal reached, runs whose goal was still
 reachable from the state they ended in, reached among those (the ≥ 99 % target), spurious
@@ -35,7 +38,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from obtea.bt import Condition, Node, Status, walk
-from obtea.bt.robot_runtime import run_on_robot, spurious_starts
+from obtea.bt.robot_runtime import RETRY_ATTEMPTS, run_on_robot, spurious_starts
 from obtea.bt.simulation import SimulatedWorld
 from obtea.domain import ground, load_domain
 from obtea.errors import ObteaError
@@ -66,7 +69,7 @@ class Problem:
     optimum: float
     flippable: list[int]
     groups_of: dict[int, list[frozenset[int]]]
-    xml: str | None = None
+    xml: dict[str, str] = field(default_factory=dict)
 
 
 @dataclass
@@ -143,11 +146,12 @@ def run_once(problem: Problem, runtime: str, seed: int, fail: float, perturb: fl
     else:
         from obtea.bt.btcpp_sim import simulate
         from obtea.bt.btcpp_xml import read_btcpp
-        from obtea.bt.export import export_tree
+        from obtea.bt.export.btcpp import to_btcpp_xml
 
-        if problem.xml is None:
-            problem.xml = export_tree(problem.tree, problem.task, "btcpp", problem.domain)
-        status = simulate(read_btcpp(problem.xml), world, domain=problem.domain, tick_limit=TICK_LIMIT,
+        if runtime not in problem.xml:
+            retries = RETRY_ATTEMPTS if runtime.endswith("policy") else 0
+            problem.xml[runtime] = to_btcpp_xml(problem.tree, problem.task, problem.domain, retries=retries)
+        status = simulate(read_btcpp(problem.xml[runtime]), world, domain=problem.domain, tick_limit=TICK_LIMIT,
                           between_ticks=between).status
     reached = status is Status.SUCCESS and world.goal_holds()
     reachable = reached or reachable_from(problem.task, world.state)
@@ -170,11 +174,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--perturb", type=float, default=0.05,
                         help="probability per tick of an atom flip, second scenario (default 0.05)")
     parser.add_argument("--seed", type=int, default=1, help="first run's seed (default 1)")
-    parser.add_argument("--runtime", choices=("obtea", "btcpp", "both"), default="both")
+    parser.add_argument("--runtime", choices=("obtea", "btcpp", "btcpp-policy", "all"), default="all")
     args = parser.parse_args(argv)
     if args.runs < 1 or not 0 <= args.fail < 1 or not 0 <= args.perturb <= 1:
         parser.error("--runs must be at least 1, --fail in [0, 1), --perturb in [0, 1]")
-    runtimes = ["obtea", "btcpp-4.8"] if args.runtime == "both" else ["obtea" if args.runtime == "obtea" else "btcpp-4.8"]
+    names = {"obtea": "obtea", "btcpp": "btcpp-4.8", "btcpp-policy": "btcpp-4.8 policy"}
+    runtimes = list(names.values()) if args.runtime == "all" else [names[args.runtime]]
     scenarios = [("failures", 0.0), ("failures + perturbations", args.perturb)]
     print(f"{args.runs} runs per row; actions take 1-3 ticks; an attempt fails with p = {args.fail:g}; "
           f"seeds {args.seed}..{args.seed + args.runs - 1}")

@@ -116,13 +116,16 @@ def test_a_state_the_tree_does_not_cover_is_planned_from_not_failed(cafe):
     assert world.metrics.actions[0] == "PutDown(Anything,Anywhere)"  # the free way to empty the hand
 
 
-def test_no_op_actions_are_recognised():
+def test_an_action_whose_effect_holds_is_recognised():
+    """The effect is what an action adds (what it deletes when it adds nothing)."""
     from obtea.strips import Action
 
     put_down_anything = Action("PutDown(Anything,Anywhere)", [], [0], [1, 2], 0)
     assert changes_nothing(put_down_anything, frozenset({0}))
-    assert not changes_nothing(put_down_anything, frozenset({0, 1}))
-    assert not changes_nothing(put_down_anything, frozenset())
+    assert not changes_nothing(put_down_anything, frozenset({1}))
+    switch_off = Action("SwitchOff(Light)", [], [], [3], 1)
+    assert changes_nothing(switch_off, frozenset({0})) and not changes_nothing(switch_off, frozenset({3}))
+    assert not changes_nothing(Action("Wait", [], [], [], 1), frozenset())
 
 
 def test_the_exported_tree_today_starts_a_spurious_put_down_and_fails_on_a_sticking_door(cafe, hospital):
@@ -143,3 +146,48 @@ def test_the_exported_tree_today_starts_a_spurious_put_down_and_fails_on_a_stick
     world = SimulatedWorld(task, duration=lambda _a: 2, flaky=fails_once(OPEN_PHARMACY))
     run = simulate(read_btcpp(export_tree(plan(task).tree, task, "btcpp", domain)), world, domain=domain)
     assert run.status is Status.FAILURE and run.ticks == 2
+
+
+def policy_tree(domain, task, world):
+    """The contract export with the failure policy, bound to ``world`` in BehaviorTree.CPP."""
+    from obtea.bt.btcpp_sim import bind, ground_leaves
+    from obtea.bt.btcpp_xml import read_btcpp
+    from obtea.bt.export.btcpp import to_btcpp_xml
+
+    document = read_btcpp(to_btcpp_xml(plan(task).tree, task, domain, retries=RETRY_ATTEMPTS))
+    return bind(document, world, ground_leaves(document, task, domain))
+
+
+def tick_until_done(tree, world: SimulatedWorld, limit: int = 200):
+    import behaviortreepy as bt
+
+    from obtea.bt.simulation import tick_loop
+
+    statuses = {bt.NodeStatus.SUCCESS: Status.SUCCESS, bt.NodeStatus.FAILURE: Status.FAILURE,
+                bt.NodeStatus.RUNNING: Status.RUNNING}
+    return tick_loop(lambda: statuses[tree.tick_once()], world, limit)
+
+
+@pytest.mark.parametrize("ticks", [1, 2, 3])
+def test_the_export_with_the_policy_retries_in_behaviortree_cpp(cafe, hospital, ticks):
+    pytest.importorskip("behaviortreepy")
+    for (domain, task), name in ((cafe, "PickUp(Coffee)"), (hospital, OPEN_PHARMACY)):
+        world = SimulatedWorld(task, duration=lambda _a, ticks=ticks: ticks, flaky=fails_once(name))
+        run = tick_until_done(policy_tree(domain, task, world), world)
+        assert run.status is Status.SUCCESS and world.goal_holds()
+        assert world.metrics.cost == plan(task).cost and spurious_starts(world) == 0
+        assert sum(kind == "fail" for kind, _ in world.events) == 1
+        assert not any(kind == "halt" for kind, _ in world.events)
+
+
+def test_the_export_with_the_policy_gives_up_with_the_reason_on_the_blackboard(cafe):
+    pytest.importorskip("behaviortreepy")
+    from obtea.bt.export.btcpp_failures import FAILURE_KEY, FAILURE_REASON
+
+    domain, task = cafe
+    world = SimulatedWorld(task, duration=lambda _a: 2, flaky=lambda a: a.name == "PickUp(Coffee)")
+    tree = policy_tree(domain, task, world)
+    run = tick_until_done(tree, world)
+    assert run.status is Status.FAILURE and run.ticks < 30
+    assert sum(kind == "fail" for kind, _ in world.events) == RETRY_ATTEMPTS and spurious_starts(world) == 0
+    assert tree.root_blackboard().get_string(FAILURE_KEY) == FAILURE_REASON

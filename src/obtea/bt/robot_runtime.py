@@ -8,10 +8,11 @@ with the failure policy a robot can live with:
 * **the execution contract**: every tick starts at the root, under the goal guard (SUCCESS
   exactly when the goal holds); the branch that applies chooses the action; an action still
   running is ticked on when it is chosen again, and halted when another one is;
-* **no action is started whose effect already holds**: an action that would change nothing
-  (every atom it adds is true and every atom it deletes false already, as
-  ``PutDown(Anything,Anywhere)`` with an empty hand) fails in the walk like one whose
-  precondition is false, and the walk goes on to the next branch;
+* **no action is started whose effect already holds**: an action whose effect already holds
+  (every atom it adds is true already, or, for an action that only deletes, every atom it
+  deletes is false: ``PutDown(Anything,Anywhere)`` with an empty hand, a ``MoveTo`` where the
+  robot stands) fails in the walk like one whose precondition is false, and the walk goes on
+  to the next branch;
 * **bounded retry**: an action that fails is retried by the tree itself: the tick returns
   RUNNING and the next tick decides again from the root, where the same branch applies while
   the state is the same. After :data:`RETRY_ATTEMPTS` failures in a row in one state the
@@ -46,9 +47,19 @@ MAX_REPLANS = 5
 Planner = Callable[[Task], Node]
 
 
+def effect_literals(action: Action) -> tuple[int, ...]:
+    """The signed literals of an action's effect: the atoms it adds, or, when it adds none, the
+    negations of the atoms it deletes."""
+    if action.add:
+        return tuple(sorted(atom << 1 for atom in action.add))
+    return tuple(sorted((atom << 1) | 1 for atom in action.delete))
+
+
 def changes_nothing(action: Action, state: State) -> bool:
-    """Whether ``action`` would leave ``state`` as it is: its effect already holds."""
-    return action.add <= state and action.delete.isdisjoint(state)
+    """Whether ``action``'s effect already holds in ``state`` (:func:`effect_literals`; an
+    action with no effect at all is never one)."""
+    literals = effect_literals(action)
+    return bool(literals) and all(((lit >> 1) in state) != bool(lit & 1) for lit in literals)
 
 
 @dataclass

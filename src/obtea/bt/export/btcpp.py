@@ -57,6 +57,7 @@ from typing import TYPE_CHECKING
 from ...strips import Task
 from ..btcpp_xml import BUILTINS
 from ..nodes import ActionNode, Condition, Fallback, Inverter, Node, Sequence, tree_size
+from .btcpp_failures import failure_script, retried_action_parent
 from .names import identifier, split_ground_name, unique
 
 if TYPE_CHECKING:
@@ -223,8 +224,13 @@ def to_btcpp_xml(
     flat: bool = False,
     plain: bool = False,
     subtrees: bool = True,
+    retries: int = 0,
 ) -> str:
     """The BehaviorTree.CPP v4 XML of ``tree`` (see the module docstring for the forms).
+
+    ``retries`` > 0 writes the contract form with the failure policy of
+    :mod:`~obtea.bt.export.btcpp_failures` (each action retried that many times, never started
+    when its effect holds, the reason of a root FAILURE on the blackboard).
 
     ``flat`` names node types after ground names (no ports); ``plain`` writes obtea's
     reference semantics instead of the execution contract; ``subtrees=False`` writes one
@@ -234,11 +240,11 @@ def to_btcpp_xml(
     types = NodeTypes(domain, flat)
     root = ET.Element("root", {"BTCPP_format": "4", "main_tree_to_execute": MAIN_TREE})
     main = ET.SubElement(root, "BehaviorTree", {"ID": MAIN_TREE})
-    writer = _Writer(task, types, reactive=not plain, root=root if subtrees else None)
+    writer = _Writer(task, types, reactive=not plain, root=root if subtrees else None, retries=retries)
     parent = main
     if not plain and task.goal is not None:
         terms = task.goal_terms()
-        guard = ET.SubElement(main, "ReactiveFallback", {"name": "goal guard"})
+        guard = ET.SubElement(main, "ReactiveFallback", {"name": "goal guard", **(failure_script() if retries else {})})
         goal = Fallback([Condition(term) for term in terms]) if len(terms) > 1 else Condition(terms[0])
         goal_name = GOAL_NAME_PREFIX + (" | ".join(" & ".join(task.condition_text(term)) for term in terms) or "true")
         writer.write(goal, writer.subtree(guard, GOAL_TREE, goal_name) if subtrees else guard)
@@ -323,8 +329,10 @@ class _Writer:
     (``Alternative1_2`` for the second such branch in ``Alternative1``).
     """
 
-    def __init__(self, task: Task, types: NodeTypes, reactive: bool, root: ET.Element | None = None):
+    def __init__(self, task: Task, types: NodeTypes, reactive: bool, root: ET.Element | None = None,
+                 retries: int = 0):
         self.task = task
+        self.retries = retries
         self.types = types
         self.reactive = reactive
         self.root = root
@@ -362,6 +370,8 @@ class _Writer:
         if isinstance(node, Condition):
             self._condition(node.literals, parent)
         elif isinstance(node, ActionNode):
+            if self.reactive and self.retries:
+                parent = retried_action_parent(self, node.action, parent, self.retries)
             if self.reactive:  # the contract: a finished action makes the tree re-decide
                 parent = ET.SubElement(parent, "KeepRunningUntilFailure")
             self._leaf("Action", node.action.name, parent)
@@ -381,6 +391,10 @@ class _Writer:
                     self.write(child, element)
         else:
             raise TypeError(f"not a behavior-tree node: {node!r}")
+
+    def write_condition(self, literals: tuple[int, ...], parent: ET.Element) -> None:
+        """Leaves that check the conjunction ``literals`` under ``parent``."""
+        self._condition(literals, parent)
 
     def _condition(self, literals: tuple[int, ...], parent: ET.Element) -> None:
         if not literals:
