@@ -191,3 +191,19 @@ def test_the_export_with_the_policy_gives_up_with_the_reason_on_the_blackboard(c
     assert run.status is Status.FAILURE and run.ticks < 30
     assert sum(kind == "fail" for kind, _ in world.events) == RETRY_ATTEMPTS and spurious_starts(world) == 0
     assert tree.root_blackboard().get_string(FAILURE_KEY) == FAILURE_REASON
+
+
+def test_obtea_run_on_the_simulated_robot(capsys):
+    import json
+
+    from obtea.cli.main import main
+
+    hospital = ["--domain", str(HOSPITAL / "domain.pddl"), "--problem", str(HOSPITAL / "p01.pddl")]
+    assert main(["run", *hospital, "--robot", "0.3", "--run-seed", "5", "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert report["reached"] and report["cost"] == 10 and report["failed_attempts"] >= 1
+    assert report["spurious_starts"] == 0 and report["reason"] is None
+    assert main(["run", *hospital, "--robot", "1"]) == 1
+    assert capsys.readouterr().err == "error: --robot is a failure probability in [0, 1), not 1\n"
+    assert main(["run", *hospital, "--robot", "0.1", "--runs", "3"]) == 1
+    assert "--robot is one run of its own" in capsys.readouterr().err

@@ -29,12 +29,16 @@ def register(subparsers: argparse._SubParsersAction) -> None:
             "--log FILE.jsonl writes JSON lines: every node status, action and state change per tick.\n"
             "--runs, --perturb, --from-state random and --replan measure robustness instead: success\n"
             "rate, cost and ticks over many runs from other states, with random atom flips and\n"
-            "action failures (docs/ERRORS.md, 'Robustness').\n\n"
+            "action failures (docs/ERRORS.md, 'Robustness').\n"
+            "--robot P runs on a simulated robot instead: actions take 1-3 ticks and each attempt fails\n"
+            "with probability P, under the failure policy (retry, no start of an action whose effect\n"
+            "holds, replanning when no branch applies; docs/EXPORTS.md, 'Failures').\n\n"
             "examples:\n"
             "  obtea run --problem examples/coffee.json --json\n"
             "  obtea run --problem examples/coffee.json --log run.btlog\n"
             '  obtea run --problem examples/coffee.json --from-state "RobotNear(Bar) HandEmpty"\n'
-            "  obtea run --problem examples/coffee.json --perturb 0.1 --runs 200 --run-seed 1 --replan"
+            "  obtea run --problem examples/coffee.json --perturb 0.1 --runs 200 --run-seed 1 --replan\n"
+            "  obtea run --domain cafe --goal \"On(Coffee,Table2)\" --robot 0.2 --run-seed 3"
         ),
     )
     add_problem_arguments(parser)
@@ -57,6 +61,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="seed of the random start states and perturbations (default 1)")
     robust.add_argument("--replan", action="store_true",
                         help="when the tree returns FAILURE, plan again from the current state and go on")
+    parser.add_argument("--robot", type=float, metavar="P",
+                        help="run once on a simulated robot whose actions take 1-3 ticks (drawn with --run-seed) "
+                             "and fail with probability P per attempt, under the failure policy")
 
 
 def handle(args: argparse.Namespace) -> int:
@@ -65,9 +72,14 @@ def handle(args: argparse.Namespace) -> int:
     robustness = args.runs != 1 or args.perturb or args.replan or args.from_state == "random"
     if robustness and args.log:
         raise ObteaError("--log records one run; leave out --runs, --perturb, --replan and --from-state random")
+    if args.robot is not None and (robustness or args.log):
+        raise ObteaError("--robot is one run of its own; leave out --runs, --perturb, --replan, --from-state random "
+                         "and --log")
     task = load_task(args)
     tree = tree_to_run(args, task)
     start = _start_state(args.from_state, task)
+    if args.robot is not None:
+        return _run_on_robot(dataclasses.replace(task, init=start) if start is not None else task, tree, args)
     if robustness:
         return _measure(task, tree, start, args)
     if start is not None:
@@ -124,6 +136,34 @@ def _measure(task: Task, tree: Node, start: State | str | None, args: argparse.N
             shown = f"{value:.4g}" if isinstance(value, float) else ("-" if value is None else value)
             sys.stdout.write(f"{key}: {shown}\n")
     return 0 if summary.reached == summary.runs else 3
+
+
+def _run_on_robot(task: Task, tree: Node, args: argparse.Namespace) -> int:
+    """``--robot P``: one run of :func:`~obtea.bt.robot_runtime.run_on_robot`, and its summary."""
+    import random
+
+    from ..bt.robot_runtime import run_on_robot
+    from ..bt.simulation import SimulatedWorld
+
+    if not 0 <= args.robot < 1:
+        raise ObteaError(f"--robot is a failure probability in [0, 1), not {args.robot:g}")
+    rng = random.Random(args.run_seed)
+    durations: dict[str, int] = {}
+    world = SimulatedWorld(task, duration=lambda action: durations.setdefault(action.name, rng.randint(1, 3)),
+                           flaky=lambda _action: rng.random() < args.robot)
+    run = run_on_robot(tree, world, tick_limit=args.step_limit, replan=lambda here: run_planner(here, args).tree)
+    report = {
+        "status": run.status.value, "reached": run.reached, "reason": run.reason, "ticks": run.ticks,
+        "cost": world.metrics.cost, "actions": list(world.metrics.actions), "failed_attempts": run.failed_attempts,
+        "halts": run.halts, "spurious_starts": run.spurious_starts, "replans": run.replans, "given_up": run.given_up,
+    }
+    if args.json:
+        print_json(report)
+    else:
+        for key, value in report.items():
+            shown = ", ".join(value) if isinstance(value, list) else ("-" if value is None else value)
+            sys.stdout.write(f"{key}: {shown}\n")
+    return 0 if run.reached else 3
 
 
 def _run_logged(tree, task, args: argparse.Namespace) -> Execution:
