@@ -207,3 +207,19 @@ def test_obtea_run_on_the_simulated_robot(capsys):
     assert capsys.readouterr().err == "error: --robot is a failure probability in [0, 1), not 1\n"
     assert main(["run", *hospital, "--robot", "0.1", "--runs", "3"]) == 1
     assert "--robot is one run of its own" in capsys.readouterr().err
+
+
+def test_the_export_with_the_policy_checks_optimal(cafe):
+    """``obtea check`` (actions of 1-3 ticks, sampled start states) grades the policy form as it
+    grades the contract form."""
+    pytest.importorskip("behaviortreepy")
+    from obtea.bt.btcpp_xml import read_btcpp
+    from obtea.bt.export.btcpp import to_btcpp_xml
+    from obtea.check import check_tree
+
+    domain, task = cafe
+    report = check_tree(read_btcpp(to_btcpp_xml(plan(task).tree, task, domain, retries=RETRY_ATTEMPTS)), task,
+                        domain, samples=4)
+    assert report.verdict == "optimal" and not report.unsafe
+    coverage = report.coverage()
+    assert coverage["reached_where_obtea_covers"] == coverage["same_cost_as_obtea_tree"] == coverage["obtea_covers"]
