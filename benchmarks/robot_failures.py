@@ -16,7 +16,13 @@ random streams:
   BehaviorTree.CPP 4.8 (``behaviortreepy``) the ordinary way, over the same simulated robot;
 * ``btcpp-4.8 policy``: the same with the failure policy written into the XML
   (``to_btcpp_xml(..., retries=RETRY_ATTEMPTS)``: guard and ``RetryUntilSuccessful`` around
-  each action); it cannot replan, so a state no branch covers ends in FAILURE.
+  each action); it cannot replan, so a state no branch covers ends in FAILURE;
+* ``btcpp-4.10`` and ``btcpp-4.10 policy``: the same two XML forms in BehaviorTree.CPP 4.10
+  through the compiled driver (:mod:`obtea.bt.btcpp_driver`, built by
+  ``scripts/build-btcpp.sh``; left out when it is absent), failures only: the driver's
+  random failures (every attempt fails with ``--fail`` at a random tick of its run, its own
+  random stream) and durations drawn as above. Its spurious starts are those whose add
+  effects all hold and delete effects all do not.
 
 Per domain, runtime and scenario it prints: runs, goal reached, runs whose goal was still
 reachable from the state they ended in, reached among those (the ≥ 99 % target), spurious
@@ -167,6 +173,37 @@ def run_once(problem: Problem, runtime: str, seed: int, fail: float, perturb: fl
         tally.over.append(world.metrics.cost - problem.optimum)
 
 
+def run_in_driver(problem: Problem, runtime: str, seed: int, fail: float, tally: Tally) -> None:
+    """One run in BehaviorTree.CPP 4.10 through the compiled driver."""
+    from obtea.bt.btcpp_driver import run_driver, world_json
+    from obtea.bt.btcpp_xml import read_btcpp
+    from obtea.bt.export.btcpp import to_btcpp_xml
+
+    if runtime not in problem.xml:
+        retries = RETRY_ATTEMPTS if runtime.endswith("policy") else 0
+        problem.xml[runtime] = to_btcpp_xml(problem.tree, problem.task, problem.domain, retries=retries)
+    rng = random.Random(seed)
+    durations: dict[str, int] = {}
+    xml = problem.xml[runtime]
+    world = world_json(read_btcpp(xml), problem.task, domain=problem.domain,
+                       ticks=lambda action: durations.setdefault(action.name, rng.randint(1, 3)),
+                       random_failures=(fail, seed))
+    run = run_driver(xml, world, max_ticks=TICK_LIMIT)
+    atoms = problem.task.atoms
+    state = frozenset(atoms.id(name) for name in run.state)
+    reached = run.status == "SUCCESS" and run.goal_reached
+    reachable = reached or reachable_from(problem.task, state)
+    tally.runs += 1
+    tally.reached += reached
+    tally.reachable += reachable
+    tally.reached_where_reachable += reached and reachable
+    tally.spurious += len(run.spurious)
+    tally.halts += len(run.halted)
+    tally.failed_attempts += len(run.failed)
+    if reached:
+        tally.over.append(run.cost - problem.optimum)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--runs", type=int, default=200, help="runs per domain, runtime and scenario (default 200)")
@@ -174,12 +211,20 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--perturb", type=float, default=0.05,
                         help="probability per tick of an atom flip, second scenario (default 0.05)")
     parser.add_argument("--seed", type=int, default=1, help="first run's seed (default 1)")
-    parser.add_argument("--runtime", choices=("obtea", "btcpp", "btcpp-policy", "all"), default="all")
+    parser.add_argument("--runtime", choices=("obtea", "btcpp", "btcpp-policy", "btcpp-4.10", "all"), default="all",
+                        help="btcpp-4.10: both XML forms in BehaviorTree.CPP 4.10 (the compiled driver)")
     args = parser.parse_args(argv)
     if args.runs < 1 or not 0 <= args.fail < 1 or not 0 <= args.perturb <= 1:
         parser.error("--runs must be at least 1, --fail in [0, 1), --perturb in [0, 1]")
-    names = {"obtea": "obtea", "btcpp": "btcpp-4.8", "btcpp-policy": "btcpp-4.8 policy"}
-    runtimes = list(names.values()) if args.runtime == "all" else [names[args.runtime]]
+    from obtea.bt.btcpp_driver import driver_path
+
+    names = {"obtea": ["obtea"], "btcpp": ["btcpp-4.8"], "btcpp-policy": ["btcpp-4.8 policy"],
+             "btcpp-4.10": ["btcpp-4.10", "btcpp-4.10 policy"]}
+    if args.runtime == "all":
+        runtimes = names["obtea"] + names["btcpp"] + names["btcpp-policy"] + (
+            names["btcpp-4.10"] if driver_path() is not None else [])
+    else:
+        runtimes = names[args.runtime]
     scenarios = [("failures", 0.0), ("failures + perturbations", args.perturb)]
     print(f"{args.runs} runs per row; actions take 1-3 ticks; an attempt fails with p = {args.fail:g}; "
           f"seeds {args.seed}..{args.seed + args.runs - 1}")
@@ -190,9 +235,15 @@ def main(argv: list[str] | None = None) -> int:
         problems = [load(spec) for spec in specs]
         for scenario, perturb in scenarios:
             for runtime in runtimes:
+                if "4.10" in runtime and perturb:
+                    continue  # the driver perturbs on a schedule, not at random: failures only
                 tally = Tally()
                 for number in range(args.runs):
-                    run_once(problems[number % len(problems)], runtime, args.seed + number, args.fail, perturb, tally)
+                    problem = problems[number % len(problems)]
+                    if "4.10" in runtime:
+                        run_in_driver(problem, runtime, args.seed + number, args.fail, tally)
+                    else:
+                        run_once(problem, runtime, args.seed + number, args.fail, perturb, tally)
                 share = tally.reached_where_reachable / tally.reachable if tally.reachable else float("nan")
                 over = (f"{sum(tally.over) / len(tally.over):.2f}, {max(tally.over):g}" if tally.over else "-")
                 print(f"| {name} | {runtime} | {scenario} | {tally.reached} | {tally.reachable} | {share:.1%} "
