@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import itertools
 import logging
+import re
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 
@@ -76,8 +77,17 @@ class ProcedureReading:
     warnings: list[str] = field(default_factory=list)
 
     @property
+    def mostly_relaxed(self) -> bool:
+        """More of the steps were relaxed (could not apply) than applied."""
+        relaxed = sum(a.how == "relaxed" for a in self.steps)
+        return relaxed * 2 > sum(a.how not in ("repeated", "skipped") for a in self.steps)
+
+    @property
     def is_procedure(self) -> bool:
         return sum(a.how not in ("repeated", "skipped") for a in self.steps) >= MIN_STEPS and self.goal is not None
+
+
+_FIRST_PERSON = {"i", "me", "my", "we", "our", "us"}
 
 
 def read_procedure(instruction: str, domain: Domain) -> ProcedureReading | None:
@@ -113,6 +123,10 @@ def adopt_procedure(reading: Reading, domain: Domain) -> bool:
     procedure = read_procedure(reading.instruction, domain)
     if procedure is None or not procedure.is_procedure or procedure.goal is None:
         return False
+    if reading.candidates and reading.complete and procedure.mostly_relaxed and not _narrated(reading.instruction):
+        # requests the analysis reads whole, as steps that mostly cannot run from the initial
+        # state ("clean the shelves, put the books in the box"): a list of requests, kept as read
+        return False
     reading.candidates = [procedure.goal]
     names = {name.lower(): name for name in (*domain.objects, *domain.predicates)}
     for fact, step in procedure.sources.items():
@@ -126,6 +140,11 @@ def adopt_procedure(reading: Reading, domain: Domain) -> bool:
     reading.warnings = [f"read as a procedure of {steps} steps: the goal is the state it ends in",
                         *procedure.warnings]
     return True
+
+
+def _narrated(instruction: str) -> bool:
+    """Told in the first person ("I walk to the sofa"): the speaker describes what they do."""
+    return any(word in _FIRST_PERSON for word in re.findall(r"[a-z]+", instruction.lower()))
 
 
 def _call(step: Step) -> str:
