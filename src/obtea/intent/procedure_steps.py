@@ -18,6 +18,7 @@ the initial state a ``room``).
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass, field
 
 from ..domain.model import Domain
@@ -61,6 +62,8 @@ PARTICLES: dict[str, frozenset[str]] = {
     "under": frozenset({"under", "below", "beneath", "underneath"}),
     "onfloor": frozenset({"floor", "ground"}),
 }
+#: Readings kept per step (action and arguments).
+MAX_OPTIONS = 8
 PRONOUNS = frozenset({"it", "them", "this", "that", "these", "those", "one"})
 #: Words that name nothing: a step of only these (and particles) names no object of its own.
 FUNCTION_WORDS = frozenset({"the", "a", "an", "my", "your", "his", "her", "our", "their", "some", "down",
@@ -71,14 +74,22 @@ _ALL_PARTICLES = frozenset().union(*PARTICLES.values())
 
 @dataclass(frozen=True)
 class Step:
-    """One step: the action, its arguments by parameter, and the characters ``start``..``end``
-    of the instruction that describe it (``text``)."""
+    """One step: the actions it may mean with their arguments, best reading first (the
+    simulation takes the first that can apply), and the characters ``start``..``end`` of the
+    instruction that describe it (``text``)."""
 
-    action: str
-    args: tuple[str, ...]
+    options: tuple[tuple[str, tuple[str, ...]], ...]
     start: int
     end: int
     text: str
+
+    @property
+    def action(self) -> str:
+        return self.options[0][0]
+
+    @property
+    def args(self) -> tuple[str, ...]:
+        return self.options[0][1]
 
 
 @dataclass
@@ -153,14 +164,14 @@ class StepReader:
             objects = [obj for _, obj in sorted(named, key=lambda item: item[0])]
             # a step that names nothing ("and sit down") acts on what the step before named
             bare = all(w in PRONOUNS or w in FUNCTION_WORDS or w in _ALL_PARTICLES for w in words[1:])
-            step = self._step(tokens, first, words, objects, previous if bare else [])
+            options = self._step(tokens, first, words, objects, previous if bare else [])
             start, end = tokens[first].start, tokens[last].end
-            if step is None:
+            if not options:
                 result.unread.append(instruction[start:end])
                 continue
-            action, args = step
-            result.steps.append(Step(action, args, start, end, instruction[start:end]))
-            previous = [a for a in args if a not in self.singletons.values()] or previous
+            result.steps.append(Step(tuple(options), start, end, instruction[start:end]))
+            previous = [o for o in objects if o not in self.singletons.values()] or [
+                a for a in options[0][1] if a not in self.singletons.values()] or previous
         return result
 
     def _verb(self, tokens: list[Token], i: int) -> bool:
@@ -168,37 +179,44 @@ class StepReader:
         return token.text in self.verbs or token.form in self.verbs
 
     def _step(self, tokens: list[Token], first: int, words: list[str], objects: list[str],
-              previous: list[str]) -> tuple[str, tuple[str, ...]] | None:
-        """The best action for the step's verb and objects, with its arguments."""
+              previous: list[str]) -> list[tuple[str, tuple[str, ...]]]:
+        """The actions the step's verb may name with arguments from its objects, best first:
+        the name's other words said, roles filled, objects in the order of mention."""
         verb = tokens[first]
         names = self.verbs.get(verb.text) or self.verbs.get(verb.form) or []
         rest = set(words[1:])
-        best: tuple[float, str, tuple[str, ...]] | None = None
-        for name in names:
-            args = self._bind(name, objects, previous)
-            if args is None:
-                continue
-            score = self._fit(name, args, rest)
-            if best is None or score > best[0]:
-                best = (score, name, args)
-        return None if best is None else (best[1], best[2])
+        scored: list[tuple[float, int, str, tuple[str, ...]]] = []
+        for rank, name in enumerate(names):
+            for order, args in enumerate(self._bindings(name, objects, previous)):
+                score = self._fit(name, args, rest) - 0.25 * rank - 0.5 * order
+                scored.append((score, len(scored), name, args))
+        scored.sort(key=lambda item: (-item[0], item[1]))
+        return [(name, args) for _, _, name, args in scored[:MAX_OPTIONS]]
 
-    def _bind(self, name: str, objects: list[str], previous: list[str]) -> tuple[str, ...] | None:
-        """Arguments for ``name``'s parameters: the agent, then the step's objects in order of
-        mention, then the earlier step's; ``None`` when some parameter stays open."""
+    def _bindings(self, name: str, objects: list[str], previous: list[str]) -> list[tuple[str, ...]]:
+        """Arguments for ``name``'s parameters: the agent, then the step's objects (in order of
+        mention first, then other orders), then the earlier step's; none when a parameter stays open."""
         pool = list(dict.fromkeys(objects)) + [o for o in previous if o not in objects]
-        args: list[str] = []
-        for parameter in self.schemas[name].parameters:
+        parameters = self.schemas[name].parameters
+        fixed = {}
+        open_params = []
+        for index, parameter in enumerate(parameters):
             single = self.singletons.get(parameter.type)
             if single is not None and parameter.type != "object":
-                args.append(single)
+                fixed[index] = single
+            else:
+                open_params.append((index, parameter.type))
+        found: list[tuple[str, ...]] = []
+        for chosen in itertools.permutations(pool, len(open_params)):
+            if not all(self.domain.is_subtype(self.domain.objects.get(o, ""), kind)
+                       for o, (_, kind) in zip(chosen, open_params)):
                 continue
-            chosen = next((o for o in pool if self.domain.is_subtype(self.domain.objects.get(o, ""), parameter.type)), None)
-            if chosen is None:
-                return None
-            pool.remove(chosen)
-            args.append(chosen)
-        return tuple(args)
+            args = dict(fixed)
+            args.update({index: o for o, (index, _) in zip(chosen, open_params)})
+            found.append(tuple(args[i] for i in range(len(parameters))))
+            if len(found) >= MAX_OPTIONS:
+                break
+        return found
 
     def _fit(self, name: str, args: tuple[str, ...], rest: set[str]) -> float:
         """How well ``name`` reads the step: its name's other words said, its roles filled."""

@@ -52,11 +52,13 @@ MIN_STEPS = 2
 
 @dataclass
 class Applied:
-    """A step as simulated: how (``applied``, ``completed``, ``relaxed``, ``repeated``), the
-    facts its precondition relied on, the facts it added and deleted."""
+    """A step as simulated: how (``applied``, ``completed``, ``relaxed``, ``repeated``,
+    ``skipped``), the reading taken (``call``: action and arguments), the facts its
+    precondition relied on, the facts it added and deleted, the actions inserted before it."""
 
     step: Step
     how: str
+    call: tuple[str, tuple[str, ...]] = ("", ())
     used: set[Fact] = field(default_factory=set)
     adds: set[Fact] = field(default_factory=set)
     deletes: set[Fact] = field(default_factory=set)
@@ -76,8 +78,13 @@ class ProcedureReading:
     warnings: list[str] = field(default_factory=list)
 
     @property
+    def effective_steps(self) -> int:
+        """The steps simulated (neither repeats nor impossible ones)."""
+        return sum(a.how not in ("repeated", "skipped") for a in self.steps)
+
+    @property
     def is_procedure(self) -> bool:
-        return sum(a.how not in ("repeated", "skipped") for a in self.steps) >= MIN_STEPS and self.goal is not None
+        return self.effective_steps >= MIN_STEPS and self.goal is not None
 
 
 def read_procedure(instruction: str, domain: Domain) -> ProcedureReading | None:
@@ -93,10 +100,10 @@ def read_procedure(instruction: str, domain: Domain) -> ProcedureReading | None:
         result.steps.append(simulation.apply(step))
     for applied in result.steps:
         if applied.how == "relaxed":
-            result.warnings.append(f"step '{applied.step.text}' ({_call(applied.step)}) cannot apply; "
+            result.warnings.append(f"step '{applied.step.text}' ({_call(applied)}) cannot apply; "
                                    "its effects were assumed")
         elif applied.how == "skipped":
-            result.warnings.append(f"step '{applied.step.text}' ({_call(applied.step)}) is impossible "
+            result.warnings.append(f"step '{applied.step.text}' ({_call(applied)}) is impossible "
                                    "for these objects; skipped")
     facts = simulation.goal_facts(result.steps)
     if facts:
@@ -109,10 +116,13 @@ def read_procedure(instruction: str, domain: Domain) -> ProcedureReading | None:
 
 def adopt_procedure(reading: Reading, domain: Domain) -> bool:
     """Make the end state of the instruction's procedure the reading's goal, when the
-    instruction describes one (:data:`MIN_STEPS` steps or more); True when it did."""
+    instruction describes one (:data:`MIN_STEPS` steps or more, or one step where the words
+    read as no request); True when it did."""
     procedure = read_procedure(reading.instruction, domain)
-    if procedure is None or not procedure.is_procedure or procedure.goal is None:
+    if procedure is None or procedure.goal is None:
         return False
+    if not procedure.is_procedure and (reading.candidates or not procedure.effective_steps):
+        return False  # one step, and the words read as a request: the request stands
     reading.candidates = [procedure.goal]
     names = {name.lower(): name for name in (*domain.objects, *domain.predicates)}
     for fact, step in procedure.sources.items():
@@ -122,14 +132,16 @@ def adopt_procedure(reading: Reading, domain: Domain) -> bool:
         reading.anchors[to_text(atom)] = anchor
         for arg in atom.args:
             reading.mentioned.setdefault(arg, anchor)
-    steps = sum(a.how not in ("repeated", "skipped") for a in procedure.steps)
-    reading.warnings = [f"read as a procedure of {steps} steps: the goal is the state it ends in",
+    steps = procedure.effective_steps
+    plural = "s" if steps > 1 else ""
+    reading.warnings = [f"read as a procedure of {steps} step{plural}: the goal is the state it ends in",
                         *procedure.warnings]
     return True
 
 
-def _call(step: Step) -> str:
-    return f"{step.action}({', '.join(step.args)})"
+def _call(applied: Applied) -> str:
+    name, args = applied.call
+    return f"{name}({', '.join(args)})"
 
 
 def _world(domain: Domain) -> PddlWorld | None:
@@ -164,6 +176,15 @@ class _Simulation:
                        for name in objects}
         self.done: set[tuple[str, tuple[str, ...]]] = set()
         self.made: set[Fact] = set()  # what the steps made true: completions do not undo it
+        self.opposite: dict[str, set[str]] = {}
+        for action in world.actions.values():  # a switch: needs Q, ends Q, makes P (closed -> open)
+            adds, deletes = _plain_effects(action.effect)
+            needed = set(_condition_atoms(action.precondition))
+            for deleted in deletes:
+                for added in adds:
+                    if deleted in needed and added[0] != deleted[0] and added[1:] == deleted[1:]:
+                        self.opposite.setdefault(added[0], set()).add(deleted[0])
+                        self.opposite.setdefault(deleted[0], set()).add(added[0])
         self.positional = {fact[0] for action in world.actions.values() if _has_forall(action.effect)
                            for fact in _effect_atoms(action.effect)} - {
             fact[0] for action in world.actions.values() if not _has_forall(action.effect)
@@ -171,30 +192,54 @@ class _Simulation:
 
     # -- applying steps ------------------------------------------------------------------------
     def apply(self, step: Step) -> Applied:
-        name, args = step.action.lower(), tuple(a.lower() for a in step.args)
-        if (name, args) in self.done:
-            return Applied(step, "repeated")
+        """Simulate the step with its first reading that applies or that inserted actions
+        complete, else the first not ruled out by a fixed property (relaxed)."""
+        options = [(name.lower(), tuple(a.lower() for a in args)) for name, args in step.options]
+        if options[0] in self.done:
+            return Applied(step, "repeated", call=options[0])
+        for name, args in options:
+            binding = self._binding(name, args)
+            precondition = self.world.actions[name].precondition
+            if self.world.holds(precondition, self.state, binding):
+                return self._run(step, name, args, "applied", [])
+            if not self._possible(precondition, binding):
+                continue
+            before = set(self.state)
+            inserted = self._complete(precondition, binding, COMPLETION_DEPTH)
+            if self.world.holds(precondition, self.state, binding):
+                return self._run(step, name, args, "completed", inserted)
+            self.state = before
+        for name, args in options:
+            if self._possible(self.world.actions[name].precondition, self._binding(name, args)):
+                return self._run(step, name, args, "relaxed", [])
+        return Applied(step, "skipped", call=options[0])  # a fixed property of the objects forbids it
+
+    def _binding(self, name: str, args: tuple[str, ...]) -> dict[str, str]:
+        return {param: value for (param, _), value in zip(self.world.actions[name].parameters, args)}
+
+    def _run(self, step: Step, name: str, args: tuple[str, ...], how: str, inserted: list[str]) -> Applied:
+        """Apply the chosen reading (its effects, whether or not its precondition holds)."""
         action = self.world.actions[name]
-        binding = {param: value for (param, _), value in zip(action.parameters, args)}
-        applied = Applied(step, "applied", purpose=_empty(action.effect), movement=_has_forall(action.effect))
-        if not self.world.holds(action.precondition, self.state, binding):
-            if not self._possible(action.precondition, binding):
-                applied.how = "skipped"  # a fixed property of the objects forbids it
-                return applied
-            applied.inserted = self._complete(action.precondition, binding, COMPLETION_DEPTH)
-            holds = self.world.holds(action.precondition, self.state, binding)
-            applied.how = "completed" if holds else "relaxed"
+        binding = self._binding(name, args)
+        applied = Applied(step, how, call=(name, args), inserted=inserted, purpose=_empty(action.effect),
+                          movement=_has_forall(action.effect))
         applied.used = self._used(action.precondition, binding)
-        if applied.how == "relaxed" and applied.purpose:  # its point is the state it needs: assume it
+        if how == "relaxed" and applied.purpose:  # its point is the state it needs: assume it
             needed = self._needs(action.precondition, binding) or []
             applied.used |= {fact for fact, positive in needed if positive}
             self.state |= {fact for fact, positive in needed if positive}
         self.world.effects(action.effect, self.state, binding, applied.adds, applied.deletes)
+        applied.deletes |= {opposite for fact in applied.adds for opposite in self._opposites(fact)}
         self.state = (self.state - applied.deletes) | applied.adds
         self.made |= applied.adds
         self.made -= applied.deletes
         self.done.add((name, args))
         return applied
+
+    def _opposites(self, fact: Fact) -> set[Fact]:
+        """The facts ``fact`` excludes: where an action makes one predicate true and another
+        false on the same arguments (``open`` / ``closed``), making the one true ends the other."""
+        return {(other, *fact[1:]) for other in self.opposite.get(fact[0], ())}
 
     def _possible(self, precondition: SExpr | None, binding: dict[str, str]) -> bool:
         """Can the precondition ever hold: do its static literals (of predicates no action
@@ -334,7 +379,7 @@ class _Simulation:
         for index, applied in enumerate(steps):
             for fact in applied.deletes:
                 made.pop(fact, None)
-            named = {a.lower() for a in applied.step.args}
+            named = set(applied.call[1])
             for fact in applied.adds:
                 if set(fact[1:]) <= named:
                     made[fact] = index
@@ -389,6 +434,32 @@ def _effect_atoms(effect: SExpr | None) -> Iterable[tuple[str, ...]]:
         yield from _effect_atoms(effect[1])
     elif head not in ("increase", "decrease", "assign", "scale-up", "scale-down") and isinstance(head, str):
         yield tuple(str(part) for part in effect)
+
+
+def _condition_atoms(condition: SExpr | None) -> Iterable[tuple[str, ...]]:
+    """The atoms a condition asks to be true somewhere in its conjunctions and disjunctions."""
+    if not isinstance(condition, list) or not condition:
+        return
+    if condition[0] in ("and", "or"):
+        for part in condition[1:]:
+            yield from _condition_atoms(part)
+    elif condition[0] not in _CONNECTIVES:
+        yield tuple(str(part) for part in condition)
+
+
+def _plain_effects(effect: SExpr | None) -> tuple[list[tuple[str, ...]], list[tuple[str, ...]]]:
+    """The unconditional atoms an effect adds and deletes (as written)."""
+    adds: list[tuple[str, ...]] = []
+    deletes: list[tuple[str, ...]] = []
+    parts = effect[1:] if isinstance(effect, list) and effect and effect[0] == "and" else [effect]
+    for part in parts:
+        if not isinstance(part, list) or not part:
+            continue
+        if part[0] == "not" and isinstance(part[1], list):
+            deletes.append(tuple(str(p) for p in part[1]))
+        elif part[0] not in _CONNECTIVES and part[0] not in ("increase", "decrease", "assign"):
+            adds.append(tuple(str(p) for p in part))
+    return adds, deletes
 
 
 def _empty(effect: SExpr | None) -> bool:
