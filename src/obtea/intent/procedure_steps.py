@@ -19,6 +19,7 @@ the initial state a ``room``).
 from __future__ import annotations
 
 import itertools
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 
 from ..domain.model import Domain
@@ -70,6 +71,8 @@ FUNCTION_WORDS = frozenset({"the", "a", "an", "my", "your", "his", "her", "our",
                             "there", "here", "again", "back", "now", "then", "for", "while", "with",
                             "and", "of", "from", "so", "just", "all", "around", "away", "too"})
 _ALL_PARTICLES = frozenset().union(*PARTICLES.values())
+#: Where a stretch of words without an action ends.
+_SEGMENT_ENDS = SENTENCE_END | {",", "and", "then"}
 
 
 @dataclass(frozen=True)
@@ -78,17 +81,18 @@ class Step:
     simulation takes the first that can apply), and the characters ``start``..``end`` of the
     instruction that describe it (``text``)."""
 
-    options: tuple[tuple[str, tuple[str, ...]], ...]
+    options: tuple[tuple[str, tuple[str | None, ...]], ...]
     start: int
     end: int
     text: str
+    approach: bool = False  # words naming an object but no action: the agent goes to it
 
     @property
     def action(self) -> str:
         return self.options[0][0]
 
     @property
-    def args(self) -> tuple[str, ...]:
+    def args(self) -> tuple[str | None, ...]:
         return self.options[0][1]
 
 
@@ -138,8 +142,9 @@ def role_objects(domain: Domain) -> dict[str, set[str]]:
 class StepReader:
     """Reads the steps of instructions over one domain (its verb index, roles and agent)."""
 
-    def __init__(self, domain: Domain):
+    def __init__(self, domain: Domain, movements: Iterable[str] = ()):
         self.domain = domain
+        self.movements = [schema.name for schema in domain.actions if schema.name.lower() in set(movements)]
         self.verbs = _verb_index(domain)
         self.schemas = {schema.name: schema for schema in domain.actions}
         self.roles = role_objects(domain)
@@ -171,8 +176,35 @@ class StepReader:
                 continue
             result.steps.append(Step(tuple(options), start, end, instruction[start:end]))
             previous = [o for o in objects if o not in self.singletons.values()] or [
-                a for a in options[0][1] if a not in self.singletons.values()] or previous
+                a for a in options[0][1] if a is not None and a not in self.singletons.values()] or previous
+        result.steps += self._approaches(instruction, tokens, mentions, result.steps)
+        result.steps.sort(key=lambda step: step.start)
         return result
+
+    def _approaches(self, instruction: str, tokens: list[Token], mentions: list[Mention],
+                    steps: list[Step]) -> list[Step]:
+        """A stretch of words that names an object but no action of the domain ("pet the cat")
+        is something done at the object: the agent goes to it (a movement action)."""
+        covered = {k for k, token in enumerate(tokens) for step in steps if step.start <= token.start < step.end}
+        found: list[Step] = []
+        for mention in mentions:
+            if mention.first in covered or not self.movements:
+                continue
+            first, last = mention.first, mention.last
+            while first > 0 and first - 1 not in covered and tokens[first - 1].text not in _SEGMENT_ENDS:
+                first -= 1
+            while last + 1 < len(tokens) and last + 1 not in covered and tokens[last + 1].text not in _SEGMENT_ENDS:
+                last += 1
+            if first == mention.first:  # a bare noun phrase ("Dinner table."), not something done
+                continue
+            covered.update(range(first, last + 1))
+            options = [(name, args) for name in self.movements
+                       for args in self._bindings(name, list(_objects(mention)), []) if None not in args]
+            options.sort(key=lambda option: -self._fit(option[0], option[1], set()))
+            if options:
+                start, end = tokens[first].start, tokens[last].end
+                found.append(Step(tuple(options[:MAX_OPTIONS]), start, end, instruction[start:end], approach=True))
+        return found
 
     def _verb(self, tokens: list[Token], i: int) -> bool:
         token = tokens[i]
@@ -187,15 +219,16 @@ class StepReader:
         rest = set(words[1:])
         scored: list[tuple[float, int, str, tuple[str, ...]]] = []
         for rank, name in enumerate(names):
-            for order, args in enumerate(self._bindings(name, objects, previous)):
-                score = self._fit(name, args, rest) - 0.25 * rank - 0.5 * order
+            for order, args in enumerate(dict.fromkeys(self._bindings(name, objects, previous))):
+                score = self._fit(name, args, rest) - 0.25 * rank - 0.5 * order - 1.5 * args.count(None)
                 scored.append((score, len(scored), name, args))
         scored.sort(key=lambda item: (-item[0], item[1]))
         return [(name, args) for _, _, name, args in scored[:MAX_OPTIONS]]
 
-    def _bindings(self, name: str, objects: list[str], previous: list[str]) -> list[tuple[str, ...]]:
+    def _bindings(self, name: str, objects: list[str], previous: list[str]) -> list[tuple[str | None, ...]]:
         """Arguments for ``name``'s parameters: the agent, then the step's objects (in order of
-        mention first, then other orders), then the earlier step's; none when a parameter stays open."""
+        mention first, then other orders), then the earlier step's; a parameter none of them
+        fills is left open (``None``), for the simulation to fill with the one object that fits."""
         pool = list(dict.fromkeys(objects)) + [o for o in previous if o not in objects]
         parameters = self.schemas[name].parameters
         fixed = {}
@@ -206,9 +239,11 @@ class StepReader:
                 fixed[index] = single
             else:
                 open_params.append((index, parameter.type))
-        found: list[tuple[str, ...]] = []
+        found: list[tuple[str | None, ...]] = []
+        if len(pool) < len(open_params):  # the rest is left open: the one object that fits, if any
+            pool = pool + [None] * (len(open_params) - len(pool))  # type: ignore[list-item]
         for chosen in itertools.permutations(pool, len(open_params)):
-            if not all(self.domain.is_subtype(self.domain.objects.get(o, ""), kind)
+            if not all(o is None or self.domain.is_subtype(self.domain.objects.get(o, ""), kind)
                        for o, (_, kind) in zip(chosen, open_params)):
                 continue
             args = dict(fixed)
@@ -218,7 +253,7 @@ class StepReader:
                 break
         return found
 
-    def _fit(self, name: str, args: tuple[str, ...], rest: set[str]) -> float:
+    def _fit(self, name: str, args: tuple[str | None, ...], rest: set[str]) -> float:
         """How well ``name`` reads the step: its name's other words said, its roles filled."""
         score = 0.0
         for word in action_words(name)[1:]:
@@ -226,7 +261,7 @@ class StepReader:
             score += 2.0 if said & rest or word in rest else -1.0
         for parameter, arg in zip(self.schemas[name].parameters, args):
             role = parameter.name.lstrip("?").lower()
-            if role in self.roles:
+            if role in self.roles and arg is not None:
                 score += 2.0 if arg in self.roles[role] else -3.0
         return score
 

@@ -93,8 +93,8 @@ def read_procedure(instruction: str, domain: Domain) -> ProcedureReading | None:
     world = _world(domain)
     if world is None:
         return None
-    reading = StepReader(domain).read(instruction)
     simulation = _Simulation(world, domain)
+    reading = StepReader(domain, movements=simulation.movements).read(instruction)
     result = ProcedureReading()
     for step in reading.steps:
         result.steps.append(simulation.apply(step))
@@ -176,6 +176,7 @@ class _Simulation:
                        for name in objects}
         self.done: set[tuple[str, tuple[str, ...]]] = set()
         self.made: set[Fact] = set()  # what the steps made true: completions do not undo it
+        self.movements = {name for name, action in world.actions.items() if _has_forall(action.effect)}
         self.opposite: dict[str, set[str]] = {}
         for action in world.actions.values():  # a switch: needs Q, ends Q, makes P (closed -> open)
             adds, deletes = _plain_effects(action.effect)
@@ -194,7 +195,10 @@ class _Simulation:
     def apply(self, step: Step) -> Applied:
         """Simulate the step with its first reading that applies or that inserted actions
         complete, else the first not ruled out by a fixed property (relaxed)."""
-        options = [(name.lower(), tuple(a.lower() for a in args)) for name, args in step.options]
+        options = [filled for name, args in step.options
+                   if (filled := self._fill(name.lower(), tuple(None if a is None else a.lower() for a in args)))]
+        if not options:
+            return Applied(step, "skipped", call=(step.action.lower(), ()))
         if options[0] in self.done:
             return Applied(step, "repeated", call=options[0])
         for name, args in options:
@@ -213,6 +217,29 @@ class _Simulation:
             if self._possible(self.world.actions[name].precondition, self._binding(name, args)):
                 return self._run(step, name, args, "relaxed", [])
         return Applied(step, "skipped", call=options[0])  # a fixed property of the objects forbids it
+
+    def _fill(self, name: str, args: tuple[str | None, ...]) -> tuple[str, tuple[str, ...]] | None:
+        """The reading with its open arguments filled by the one object each that the action's
+        fixed properties allow ("sit down": the one thing to sit on); ``None`` when there is
+        not exactly one."""
+        if None not in args:
+            return name, args  # type: ignore[return-value]
+        action = self.world.actions[name]
+        open_at = [i for i, a in enumerate(args) if a is None]
+        fits: list[tuple[str, ...]] = []
+        for index in open_at:
+            kinds = action.parameters[index][1]
+            fits.append(tuple(o for o in self.world._objects(kinds) if o not in self.agents and o not in args))
+        found = None
+        for chosen in itertools.product(*fits):
+            filled = list(args)
+            for index, obj in zip(open_at, chosen):
+                filled[index] = obj
+            if len(set(chosen)) == len(chosen) and self._possible(action.precondition, self._binding(name, filled)):
+                if found is not None:
+                    return None  # several fit: the words did not say which
+                found = tuple(filled)
+        return None if found is None else (name, found)  # type: ignore[return-value]
 
     def _binding(self, name: str, args: tuple[str, ...]) -> dict[str, str]:
         return {param: value for (param, _), value in zip(self.world.actions[name].parameters, args)}
@@ -394,10 +421,14 @@ class _Simulation:
                 moved[fact] = index
                 continue
             kept[fact] = steps[index].step
-        for applied in steps:
+        for index, applied in enumerate(steps):
             if applied.purpose and applied.how not in ("repeated", "skipped"):
                 for fact in sorted(applied.used):
-                    if fact[0] in self.fluents and fact[0] not in self.positional and fact in self.state:
+                    if fact[0] not in self.fluents or fact not in self.state:
+                        continue
+                    if fact[0] in self.positional:  # "find the cat": where it was done, if nothing else
+                        moved.setdefault(fact, index)
+                    else:
                         kept.setdefault(fact, applied.step)
         for fact, step in list(kept.items()):
             applied = next(a for a in steps if a.step is step)
