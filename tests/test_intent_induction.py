@@ -10,6 +10,7 @@ import pytest
 
 from obtea.domain import load_domain
 from obtea.intent.analysis import analyse
+from obtea.intent.interpreter import interpret
 from obtea.intent.induction import kind_phrases, name_words, opposites, split_name, verb_alternatives
 from obtea.intent.text import singular
 from obtea.intent.wordnet import wordnet
@@ -120,3 +121,13 @@ def test_a_placing_verb_asks_for_the_place_not_for_empty_hands(scullery):
 
 def test_an_action_verb_asks_for_its_effect(scullery):
     assert literals("Slice the pear.", scullery) == {"sliced(pear_n_01_1)"}
+
+
+@needs_wordnet
+def test_a_list_of_requests_is_not_read_as_a_procedure(scullery):
+    # two requests whose steps cannot run from the initial state (nothing is held): the goal
+    # is what they ask for, not the end state of a relaxed simulation
+    result = interpret("Wash the pans, then put the pear in the cabinet.", scullery, None, pipeline="structure")
+    assert set(str(literal) for literal in next(iter(dnf(result.goal)))) == {
+        "~stained(pan_n_01_1)", "~stained(pan_n_01_2)", "inside(pear_n_01_1,cabinet_n_01_1)"}
+    assert not any("procedure" in warning for warning in result.warnings)

@@ -1,7 +1,7 @@
 """The steps of a described procedure: each verb that names an action of the domain, with the
 objects its words name.
 
-"I walk to the kitchen, take a cup and drink" is three steps: ``walk_*`` to the kitchen,
+"I walk to the pantry, take a cup and drink" is three steps: ``walk_*`` to the pantry,
 ``grab`` the cup, ``drink`` it. A step starts at a verb that is the first word of an action's
 name (``switch_on`` → "switch") or an everyday synonym of it (:data:`VERB_SYNONYMS`: "take"
 for "grab"/"grasp", "turn" for "switch"/"toggle"), and runs to the next such verb or the end
@@ -18,6 +18,8 @@ the initial state a ``room``).
 
 from __future__ import annotations
 
+import itertools
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 
 from ..domain.model import Domain
@@ -61,24 +63,37 @@ PARTICLES: dict[str, frozenset[str]] = {
     "under": frozenset({"under", "below", "beneath", "underneath"}),
     "onfloor": frozenset({"floor", "ground"}),
 }
+#: Readings kept per step (action and arguments).
+MAX_OPTIONS = 8
 PRONOUNS = frozenset({"it", "them", "this", "that", "these", "those", "one"})
 #: Words that name nothing: a step of only these (and particles) names no object of its own.
 FUNCTION_WORDS = frozenset({"the", "a", "an", "my", "your", "his", "her", "our", "their", "some", "down",
                             "there", "here", "again", "back", "now", "then", "for", "while", "with",
                             "and", "of", "from", "so", "just", "all", "around", "away", "too"})
 _ALL_PARTICLES = frozenset().union(*PARTICLES.values())
+#: Where a stretch of words without an action ends.
+_SEGMENT_ENDS = SENTENCE_END | {",", "and", "then"}
 
 
 @dataclass(frozen=True)
 class Step:
-    """One step: the action, its arguments by parameter, and the characters ``start``..``end``
-    of the instruction that describe it (``text``)."""
+    """One step: the actions it may mean with their arguments, best reading first (the
+    simulation takes the first that can apply), and the characters ``start``..``end`` of the
+    instruction that describe it (``text``)."""
 
-    action: str
-    args: tuple[str, ...]
+    options: tuple[tuple[str, tuple[str | None, ...]], ...]
     start: int
     end: int
     text: str
+    approach: bool = False  # words naming an object but no action: the agent goes to it
+
+    @property
+    def action(self) -> str:
+        return self.options[0][0]
+
+    @property
+    def args(self) -> tuple[str | None, ...]:
+        return self.options[0][1]
 
 
 @dataclass
@@ -127,8 +142,9 @@ def role_objects(domain: Domain) -> dict[str, set[str]]:
 class StepReader:
     """Reads the steps of instructions over one domain (its verb index, roles and agent)."""
 
-    def __init__(self, domain: Domain):
+    def __init__(self, domain: Domain, movements: Iterable[str] = ()):
         self.domain = domain
+        self.movements = [schema.name for schema in domain.actions if schema.name.lower() in set(movements)]
         self.verbs = _verb_index(domain)
         self.schemas = {schema.name: schema for schema in domain.actions}
         self.roles = role_objects(domain)
@@ -153,54 +169,91 @@ class StepReader:
             objects = [obj for _, obj in sorted(named, key=lambda item: item[0])]
             # a step that names nothing ("and sit down") acts on what the step before named
             bare = all(w in PRONOUNS or w in FUNCTION_WORDS or w in _ALL_PARTICLES for w in words[1:])
-            step = self._step(tokens, first, words, objects, previous if bare else [])
+            options = self._step(tokens, first, words, objects, previous if bare else [])
             start, end = tokens[first].start, tokens[last].end
-            if step is None:
+            if not options:
                 result.unread.append(instruction[start:end])
                 continue
-            action, args = step
-            result.steps.append(Step(action, args, start, end, instruction[start:end]))
-            previous = [a for a in args if a not in self.singletons.values()] or previous
+            result.steps.append(Step(tuple(options), start, end, instruction[start:end]))
+            previous = [o for o in objects if o not in self.singletons.values()] or [
+                a for a in options[0][1] if a is not None and a not in self.singletons.values()] or previous
+        result.steps += self._approaches(instruction, tokens, mentions, result.steps)
+        result.steps.sort(key=lambda step: step.start)
         return result
+
+    def _approaches(self, instruction: str, tokens: list[Token], mentions: list[Mention],
+                    steps: list[Step]) -> list[Step]:
+        """A stretch of words that names an object but no action of the domain ("pet the cat")
+        is something done at the object: the agent goes to it (a movement action)."""
+        covered = {k for k, token in enumerate(tokens) for step in steps if step.start <= token.start < step.end}
+        found: list[Step] = []
+        for mention in mentions:
+            if mention.first in covered or not self.movements:
+                continue
+            first, last = mention.first, mention.last
+            while first > 0 and first - 1 not in covered and tokens[first - 1].text not in _SEGMENT_ENDS:
+                first -= 1
+            while last + 1 < len(tokens) and last + 1 not in covered and tokens[last + 1].text not in _SEGMENT_ENDS:
+                last += 1
+            if first == mention.first:  # a bare noun phrase ("Dinner table."), not something done
+                continue
+            covered.update(range(first, last + 1))
+            options = [(name, args) for name in self.movements
+                       for args in self._bindings(name, list(_objects(mention)), []) if None not in args]
+            options.sort(key=lambda option: -self._fit(option[0], option[1], set()))
+            if options:
+                start, end = tokens[first].start, tokens[last].end
+                found.append(Step(tuple(options[:MAX_OPTIONS]), start, end, instruction[start:end], approach=True))
+        return found
 
     def _verb(self, tokens: list[Token], i: int) -> bool:
         token = tokens[i]
         return token.text in self.verbs or token.form in self.verbs
 
     def _step(self, tokens: list[Token], first: int, words: list[str], objects: list[str],
-              previous: list[str]) -> tuple[str, tuple[str, ...]] | None:
-        """The best action for the step's verb and objects, with its arguments."""
+              previous: list[str]) -> list[tuple[str, tuple[str, ...]]]:
+        """The actions the step's verb may name with arguments from its objects, best first:
+        the name's other words said, roles filled, objects in the order of mention."""
         verb = tokens[first]
         names = self.verbs.get(verb.text) or self.verbs.get(verb.form) or []
         rest = set(words[1:])
-        best: tuple[float, str, tuple[str, ...]] | None = None
-        for name in names:
-            args = self._bind(name, objects, previous)
-            if args is None:
-                continue
-            score = self._fit(name, args, rest)
-            if best is None or score > best[0]:
-                best = (score, name, args)
-        return None if best is None else (best[1], best[2])
+        scored: list[tuple[float, int, str, tuple[str, ...]]] = []
+        for rank, name in enumerate(names):
+            for order, args in enumerate(dict.fromkeys(self._bindings(name, objects, previous))):
+                score = self._fit(name, args, rest) - 0.25 * rank - 0.5 * order - 1.5 * args.count(None)
+                scored.append((score, len(scored), name, args))
+        scored.sort(key=lambda item: (-item[0], item[1]))
+        return [(name, args) for _, _, name, args in scored[:MAX_OPTIONS]]
 
-    def _bind(self, name: str, objects: list[str], previous: list[str]) -> tuple[str, ...] | None:
-        """Arguments for ``name``'s parameters: the agent, then the step's objects in order of
-        mention, then the earlier step's; ``None`` when some parameter stays open."""
+    def _bindings(self, name: str, objects: list[str], previous: list[str]) -> list[tuple[str | None, ...]]:
+        """Arguments for ``name``'s parameters: the agent, then the step's objects (in order of
+        mention first, then other orders), then the earlier step's; a parameter none of them
+        fills is left open (``None``), for the simulation to fill with the one object that fits."""
         pool = list(dict.fromkeys(objects)) + [o for o in previous if o not in objects]
-        args: list[str] = []
-        for parameter in self.schemas[name].parameters:
+        parameters = self.schemas[name].parameters
+        fixed = {}
+        open_params = []
+        for index, parameter in enumerate(parameters):
             single = self.singletons.get(parameter.type)
             if single is not None and parameter.type != "object":
-                args.append(single)
+                fixed[index] = single
+            else:
+                open_params.append((index, parameter.type))
+        found: list[tuple[str | None, ...]] = []
+        if len(pool) < len(open_params):  # the rest is left open: the one object that fits, if any
+            pool = pool + [None] * (len(open_params) - len(pool))  # type: ignore[list-item]
+        for chosen in itertools.permutations(pool, len(open_params)):
+            if not all(o is None or self.domain.is_subtype(self.domain.objects.get(o, ""), kind)
+                       for o, (_, kind) in zip(chosen, open_params)):
                 continue
-            chosen = next((o for o in pool if self.domain.is_subtype(self.domain.objects.get(o, ""), parameter.type)), None)
-            if chosen is None:
-                return None
-            pool.remove(chosen)
-            args.append(chosen)
-        return tuple(args)
+            args = dict(fixed)
+            args.update({index: o for o, (index, _) in zip(chosen, open_params)})
+            found.append(tuple(args[i] for i in range(len(parameters))))
+            if len(found) >= MAX_OPTIONS:
+                break
+        return found
 
-    def _fit(self, name: str, args: tuple[str, ...], rest: set[str]) -> float:
+    def _fit(self, name: str, args: tuple[str | None, ...], rest: set[str]) -> float:
         """How well ``name`` reads the step: its name's other words said, its roles filled."""
         score = 0.0
         for word in action_words(name)[1:]:
@@ -208,7 +261,7 @@ class StepReader:
             score += 2.0 if said & rest or word in rest else -1.0
         for parameter, arg in zip(self.schemas[name].parameters, args):
             role = parameter.name.lstrip("?").lower()
-            if role in self.roles:
+            if role in self.roles and arg is not None:
                 score += 2.0 if arg in self.roles[role] else -3.0
         return score
 
