@@ -24,6 +24,7 @@ from .clauses import AND
 from .cues import (ANAPHORS, CANCEL_NEGATION, CONDITIONS, EVERY, NEGATORS, NOT_NEGATING_AFTER_NO, OPENERS, PAST,
                    PLURAL_ANAPHORS, PRONOUNS, QUANTIFIER_GAP, SPEAKER, SUBJECTS, WEAK_WORDS, WRAPPERS)
 from .grammar import goal_parameter_types, goal_predicates
+from .induction import split_name
 from .lexicon import Phrase, Slot, Word, domain_phrases
 from .mentions import Mention, find_mentions, find_unknowns
 from .reading import Anchor, Reading, Unit, Value
@@ -48,7 +49,7 @@ class ClauseReader:
         self.phrases = [p for p in domain_phrases(domain) if p.words]
         self.reading = Reading(instruction)
         self.param_domains = {
-            name: [set(domain.objects_of_type(t)) for t in goal_parameter_types(domain, name)]
+            name: _named_kinds(domain, name, [set(domain.objects_of_type(t)) for t in goal_parameter_types(domain, name)])
             for name in goal_predicates(domain)
         }
         # where things can be: the last parameter of a relation ("On(item, place)")
@@ -116,7 +117,8 @@ class ClauseReader:
             complete = self.fillable(phrase, unit, bound, used)
             fits = not real or any(o in allowed for m in real for allowed in domains for o in m.objects) \
                 or all(self.default(phrase, i) is not None for i in range(len(domains)))  # "turn the AC down"
-            score = (fits, complete, len(bound), len(cue), not phrase.derived)
+            narrowest = -sum(len(domains[i]) for i in bound)  # "on the floor": onfloor before ontop
+            score = (fits, complete, len(bound), len(cue), not phrase.derived, narrowest)
             if fits and not used:
                 unit.options.append((phrase, bound, cue))
             if best is None or score > best[0]:
@@ -271,6 +273,8 @@ class ClauseReader:
         slots = sum(isinstance(e, Slot) for e in elements)
         if all(self.tokens[j].text in WEAK_WORDS for j in cue) and len(bound) + supplied < slots:
             return None  # "the chips are tasty" is no "{item} are on {place}"
+        if phrase.derived and phrase.bare and elements[0].parameter not in bound:
+            return None  # "stains off the floor": a state word with nothing before it is a noun
         return bound, cue
 
     def fillable(self, phrase: Phrase, unit: Unit, bound: dict[int, Mention], used: set = frozenset()) -> bool:
@@ -406,6 +410,21 @@ class ClauseReader:
             return False
         domains = self.param_domains[predicate]
         return any(o in allowed for m in self.real_mentions(unit) for allowed in domains for o in m.objects)
+
+
+def _named_kinds(domain: Domain, predicate: str, domains: list[set[str]]) -> list[set[str]]:
+    """Parameters whose names name a kind of the problem's objects take only those objects:
+    ``onfloor(?obj1, ?floor1)`` over the floors, even when both are typed ``object``."""
+    kinds: dict[str, set[str]] = {}
+    for name in domain.objects:
+        for word in split_name(name).words:
+            kinds.setdefault(word, set()).add(name)
+    narrowed = []
+    for parameter, allowed in zip(domain.predicates[predicate].parameters, domains):
+        words = split_name(parameter.name.lstrip("?")).words
+        named = kinds.get(words[-1], set()) & allowed if len(words) == 1 and len(words[-1]) >= 3 else set()
+        narrowed.append(named or allowed)
+    return narrowed
 
 
 def _resolve_heads(mentions: list[Mention]) -> list[Mention]:

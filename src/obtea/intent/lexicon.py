@@ -42,7 +42,7 @@ _COMPLAINT_WORDS = {stem(w) for w in (
     "gloomy", "dim", "black", "sweating", "shivering", "glaring", "blinding")}
 #: Everyday alternatives of words in derived phrases ("close" is also said "shut").
 _ALTERNATIVES = {
-    "close": "close|shut", "shut": "shut|close", "switch": "switch|turn", "turn": "turn|switch",
+    "close": "close|shut", "shut": "shut|close", "switch": "switch|turn", "turn": "turn|switch", "toggle": "toggle|turn|switch",
     "go": "go|move|walk|head|drive", "move": "move|go|walk", "pick": "pick|grab|take", "put": "put|place|set",
     "open": "open", "start": "start|activate", "stop": "stop|deactivate", "clean": "clean|wipe|tidy|wash",
     "fill": "fill|refill", "lock": "lock", "unlock": "unlock", "bring": "bring|take|carry|deliver",
