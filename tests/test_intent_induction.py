@@ -10,7 +10,7 @@ import pytest
 
 from obtea.domain import load_domain
 from obtea.intent.analysis import analyse
-from obtea.intent.interpreter import interpret
+from obtea.intent.interpreter import LOW_CONFIDENCE, interpret
 from obtea.intent.induction import kind_phrases, name_words, opposites, split_name, verb_alternatives
 from obtea.intent.text import singular
 from obtea.intent.wordnet import wordnet
@@ -153,3 +153,16 @@ def test_a_state_noun_alone_asks_for_no_state(scullery):
     reading = analyse("The stains on the pans are ugly.", scullery)
     assert not any(str(literal) == "stained(pan_n_01_1)" for c in reading.candidates for term in dnf(c)
                    for literal in term)
+
+
+def test_a_reading_through_induced_words_is_marked_and_less_certain(scullery):
+    result = interpret("Slice the pear.", scullery, None, pipeline="structure")
+    assert result.to_json()["coverage"] == "complete"
+    assert LOW_CONFIDENCE <= result.confidence < 0.9  # a guess from names: below a written lexicon's 0.9
+
+
+def test_partial_and_empty_readings_are_marked(scullery):
+    partial = interpret("Put the pear in the wardrobe.", scullery, None, pipeline="structure")
+    assert partial.to_json()["coverage"] == "partial" and partial.needs_confirmation
+    empty = interpret("What a lovely morning.", scullery, None, pipeline="structure")
+    assert empty.to_json()["coverage"] == "empty" and empty.goal is None

@@ -62,6 +62,7 @@ def analyse(instruction: str, domain: Domain) -> Reading:
     units = drop_contradicted(reader, drop_steps(reader, units))
     for unit in units:
         reader.settle(unit)
+    reading.induced = any(u.phrase is not None and u.phrase.derived for u in units)
     alternatives = [unit_formulas(reader, u) for u in units]
     kept = [(u, a) for u, a in zip(units, alternatives) if a]
     if not kept:

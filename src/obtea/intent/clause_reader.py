@@ -48,10 +48,11 @@ class ClauseReader:
         self.wrapped = self._wrapped()
         self.phrases = [p for p in domain_phrases(domain) if p.words]
         self.reading = Reading(instruction)
-        self.param_domains = {
-            name: _named_kinds(domain, name, [set(domain.objects_of_type(t)) for t in goal_parameter_types(domain, name)])
+        self.typed_domains = {
+            name: [set(domain.objects_of_type(t)) for t in goal_parameter_types(domain, name)]
             for name in goal_predicates(domain)
         }
+        self.param_domains = {name: _named_kinds(domain, name, typed) for name, typed in self.typed_domains.items()}
         # where things can be: the last parameter of a relation ("On(item, place)")
         relations = [d for d in self.param_domains.values() if len(d) >= 2]
         self.places = set().union(*(d[-1] - d[0] for d in relations)) if relations else set()
@@ -300,8 +301,8 @@ class ClauseReader:
                     return Value(element.defaults, "or" if len(element.defaults) > 1 else "one")
         if phrase is not None:
             allowed = self.param_domains[phrase.predicate][index]
-            if len(allowed) == 1:
-                return Value(tuple(allowed))
+            if len(allowed) == 1 and len(self.typed_domains[phrase.predicate][index]) == 1:
+                return Value(tuple(allowed))  # the only object of its type (not just of its name)
         return None
 
     def antecedent(self, unit: Unit, allowed: set[str]) -> Mention | None:

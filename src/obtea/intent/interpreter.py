@@ -61,6 +61,9 @@ DEFAULT_SHOTS = 1  # measured: with the embedded model 1 fixed demonstration bea
 DEFAULT_MAX_FEEDBACK = 5
 #: Below this confidence ``obtea "..."`` asks before planning.
 LOW_CONFIDENCE = 0.6
+#: A reading through phrases induced from the domain's names (no lexicon written for them) is
+#: a guess: it keeps this share of its confidence (0.9 -> 0.68, still above LOW_CONFIDENCE).
+INDUCED_CONFIDENCE = 0.75
 #: The model ranks at most this many readings (more is a question for the user, not the model).
 MAX_RANKED = 3
 
@@ -130,6 +133,7 @@ class Interpretation:
     confidence: float | None = None  # None: not measured (the legacy pipeline)
     ungrounded: list[dict] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
+    coverage: str = "complete"  # complete | partial (a request left open, a word left out) | empty
 
     @property
     def valid(self) -> bool:
@@ -165,6 +169,7 @@ class Interpretation:
             "confidence": None if self.confidence is None else round(self.confidence, 3),
             "ungrounded": self.ungrounded,
             "warnings": self.warnings,
+            "coverage": self.coverage,
         }
 
 
@@ -310,6 +315,8 @@ def _report(result: Interpretation, reading: Reading | None) -> Interpretation:
         return result
     result.ungrounded = list(reading.ungrounded)
     result.warnings = list(reading.warnings)
+    left_out = sum("not part of the goal" in w for w in reading.warnings)
+    result.coverage = "empty" if result.goal is None else "complete" if reading.complete and not left_out else "partial"
     if result.goal is None:
         result.confidence = 0.0
         return result
@@ -320,7 +327,9 @@ def _report(result: Interpretation, reading: Reading | None) -> Interpretation:
         result.warnings.append("the goal was written by the language model: the structure found no request")
     result.warnings += [p.message for p in problems]
     confidence = result.confidence * (0.9 if reading.complete else 0.6)
-    confidence *= 0.65 ** sum("not part of the goal" in w for w in reading.warnings)  # a word left out: ask
+    confidence *= 0.65 ** left_out  # a word left out: ask
+    if reading.induced:  # words guessed from the domain's names, not written for it
+        confidence *= INDUCED_CONFIDENCE
     if result.ungrounded or problems:
         confidence = min(confidence, 0.4)
     result.confidence = confidence

@@ -77,6 +77,7 @@ class Reading:
     ungrounded: list[dict] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
     complete: bool = True
+    induced: bool = False  # some request was read through a phrase induced from the domain's names
 
     @property
     def ambiguous(self) -> bool:
