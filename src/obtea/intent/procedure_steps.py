@@ -139,6 +139,13 @@ def role_objects(domain: Domain) -> dict[str, set[str]]:
     return roles
 
 
+def agents_by_type(domain: Domain) -> dict[str, str]:
+    """Action parameter types (other than the root type) that only one object has: the agent
+    (``?char - character``), which every step binds without naming it."""
+    kinds = sorted({p.type for schema in domain.actions for p in schema.parameters} - {"object"})
+    return {kind: objects[0] for kind in kinds if len(objects := domain.objects_of_type(kind)) == 1}
+
+
 class StepReader:
     """Reads the steps of instructions over one domain (its verb index, roles and agent)."""
 
@@ -148,8 +155,7 @@ class StepReader:
         self.verbs = _verb_index(domain)
         self.schemas = {schema.name: schema for schema in domain.actions}
         self.roles = role_objects(domain)
-        self.singletons = {kind: objects[0] for kind in set(domain.objects.values())
-                           if len(objects := domain.objects_of_type(kind)) == 1}
+        self.singletons = agents_by_type(domain)
 
     def read(self, instruction: str) -> StepReading:
         tokens = tokenize(instruction)

@@ -39,7 +39,7 @@ from ..domain.pddl.replay import Fact, PddlWorld, ReplayError, SExpr, _show
 from ..errors import ObteaError
 from ..logic import Atom, Formula, to_text
 from ..logic.formula import conjunction
-from .procedure_steps import Step, StepReader
+from .procedure_steps import Step, StepReader, agents_by_type
 from .reading import Anchor, Reading
 
 log = logging.getLogger(__name__)
@@ -171,9 +171,7 @@ class _Simulation:
         self.start = frozenset(world.init)
         self.fluents = {fact[0] for action in world.actions.values()
                         for fact in _effect_atoms(action.effect)}
-        self.agents = {name.lower() for kind in set(domain.objects.values())
-                       if len(objects := domain.objects_of_type(kind)) == 1 and kind != "object"
-                       for name in objects}
+        self.agents = sorted({name.lower() for name in agents_by_type(domain).values()})
         self.done: set[tuple[str, tuple[str, ...]]] = set()
         self.made: set[Fact] = set()  # what the steps made true: completions do not undo it
         self.movements = {name for name, action in world.actions.items() if _has_forall(action.effect)}
@@ -443,7 +441,7 @@ class _Simulation:
 
     def _means(self, fact: Fact, index: int, steps: list[Applied]) -> bool:
         """A relation of the agent that a later step with effects relied on."""
-        if not set(fact[1:]) & self.agents:
+        if not set(fact[1:]) & set(self.agents):
             return False
         return any(fact in later.used and not later.purpose for later in steps[index + 1 :])
 
