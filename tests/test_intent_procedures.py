@@ -18,7 +18,7 @@ DOMAIN = """(define (domain greenhouse)
   (:types agent thing)
   (:predicates (near ?a - agent ?t - thing) (within ?a - agent ?room - thing) (in_room ?t - thing ?room - thing)
                (holding ?a - agent ?t - thing) (seated ?a - agent) (seated_on ?a - agent ?t - thing)
-               (lit ?t - thing) (dark ?t - thing) (plugged ?t - thing) (switchable ?t - thing)
+               (lit ?t - thing) (dark ?t - thing) (plugged ?t - thing) (unplugged ?t - thing) (switchable ?t - thing)
                (portable ?t - thing) (readable ?t - thing) (seat ?t - thing) (resting_on ?t - thing ?s - thing) (watered ?t - thing))
   (:action walk_to :parameters (?a - agent ?t - thing) :precondition (not (seated ?a))
     :effect (and (near ?a ?t) (forall (?o - thing) (when (not (= ?o ?t)) (not (near ?a ?o))))))
@@ -33,14 +33,16 @@ DOMAIN = """(define (domain greenhouse)
     :effect (and (seated ?a) (seated_on ?a ?t)))
   (:action put_on :parameters (?a - agent ?t - thing ?s - thing) :precondition (and (holding ?a ?t) (near ?a ?s))
     :effect (and (resting_on ?t ?s) (not (holding ?a ?t))))
-  (:action plug_in :parameters (?a - agent ?t - thing) :precondition (near ?a ?t) :effect (plugged ?t))
+  (:action plug_in :parameters (?a - agent ?t - thing) :precondition (and (near ?a ?t) (unplugged ?t))
+    :effect (and (plugged ?t) (not (unplugged ?t))))
   (:action water :parameters (?a - agent ?t - thing) :precondition (or (holding ?a ?t) (near ?a ?t)) :effect ())
   (:action read :parameters (?a - agent ?t - thing) :precondition (and (readable ?t) (holding ?a ?t)) :effect ()))
 """
 PROBLEM = """(define (problem morning) (:domain greenhouse)
-  (:objects gardener - agent potting_room lamp bench watering_can fern shelf seed_catalog - thing)
+  (:objects gardener - agent potting_room lamp heater bench watering_can fern shelf seed_catalog - thing)
   (:init (in_room lamp potting_room) (in_room bench potting_room) (in_room fern potting_room)
-         (switchable lamp) (plugged lamp) (dark lamp) (dark bench) (seat bench) (portable watering_can)
+         (switchable lamp) (plugged lamp) (dark lamp)
+         (switchable heater) (unplugged heater) (dark heater) (dark bench) (seat bench) (portable watering_can)
          (portable seed_catalog) (readable seed_catalog))
   (:goal (lit lamp)))
 """
@@ -74,6 +76,12 @@ def test_the_goal_is_the_end_state_not_the_means(domain):
     # walking to the lamp serves switching it on; the lamp stays plugged in; the agent ends seated
     assert goal_of("I walk to the lamp and switch it on, then I walk to the bench and sit on it.", domain) == (
         "lit(lamp) & plugged(lamp) & seated(gardener) & seated_on(gardener,bench)")
+
+
+def test_what_inserted_actions_make_is_a_means(domain):
+    procedure = read_procedure("I go to the heater and switch it on.", domain)
+    assert procedure.steps[1].inserted == ["plug_in(gardener, heater)"]
+    assert to_text(procedure.goal) == "lit(heater)"  # the lamp above stayed plugged in: it counts
 
 
 def test_a_false_precondition_is_completed_by_an_inserted_action(domain):

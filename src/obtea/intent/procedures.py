@@ -21,8 +21,10 @@ from the domain: the fluents (the predicates some action's effect changes; the s
 * plus the agent's relations an action without effects needed (watching needs facing the
   television, reading needs holding the book: the point of such a step is the state it is
   done in);
-* plus the one-object states a step's effect relied on for the same object (a lamp switched
-  on stays plugged in);
+* plus, for an object a step switched (``open`` / ``closed``, ``on`` / ``off``: predicates
+  that a domain action turns into each other), its other such states as they were and still
+  are (a lamp switched on stays plugged in and a stereo closed); states made by inserted
+  actions are means and do not count;
 * the agent's position (facts made by actions with universal effects, i.e. movements) only
   when the procedure achieves nothing else, and then only the last movement's.
 """
@@ -429,11 +431,12 @@ class _Simulation:
                     else:
                         kept.setdefault(fact, applied.step)
         for fact, step in list(kept.items()):
-            applied = next(a for a in steps if a.step is step)
-            for support in applied.used:
-                if len(support) == 2 and support[1] in fact[1:] and support[0] in self.fluents \
-                        and support in self.state and support[1] not in self.agents:
-                    kept.setdefault(support, step)
+            if fact[0] not in self.opposite or len(fact) != 2:
+                continue
+            for mode in sorted(self.opposite):  # the switched object's other modes, as they were
+                other = (mode, fact[1])
+                if other[0] != fact[0] and other in self.state and other in self.start:
+                    kept.setdefault(other, step)
         if not kept and moved:
             last = max(moved.values())
             kept = {fact: steps[index].step for fact, index in moved.items() if index == last}
