@@ -207,7 +207,7 @@ def interpret(
     pipeline = Pipeline(pipeline)
     reading = analyse(instruction, domain) if pipeline.anchors else None
     if reading is not None and pipeline.uses_structure:
-        adopt_procedure(reading, domain)  # "I walk to ..., take ... and drink": the end state
+        adopt_procedure(reading, domain)  # a described procedure asks for the state it ends in
     if pool is None:
         pool = retrieval_pool(domain.name) if retrieve else demonstration_pool(domain.name)
     demonstrations = choose_demonstrations(instruction, pool, shots, retrieve, difficulty)

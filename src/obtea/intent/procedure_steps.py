@@ -1,8 +1,8 @@
 """The steps of a described procedure: each verb that names an action of the domain, with the
 objects its words name.
 
-"I walk to the kitchen, take a cup and drink" is three steps: ``walk_*`` to the kitchen,
-``grab`` the cup, ``drink`` it. A step starts at a verb that is the first word of an action's
+"I go over to the desk, pick up the lamp and switch it on" is three steps: ``walk_*`` to the
+desk, ``grab`` the lamp, ``switch_on`` it. A step starts at a verb that is the first word of an action's
 name (``switch_on`` → "switch") or an everyday synonym of it (:data:`VERB_SYNONYMS`: "take"
 for "grab"/"grasp", "turn" for "switch"/"toggle"), and runs to the next such verb or the end
 of the sentence. Among the actions a verb may name, the one whose other name words appear in
@@ -102,6 +102,7 @@ class StepReading:
 
     steps: list[Step] = field(default_factory=list)
     unread: list[str] = field(default_factory=list)
+    moves: bool = False  # a verb names a movement ("walk to the office"), read or not
 
 
 def action_words(name: str) -> list[str]:
@@ -163,6 +164,9 @@ class StepReader:
         inside = {k for m in mentions for k in range(m.first, m.last + 1)}  # "washing machine" names a thing
         starts = [i for i in range(len(tokens)) if i not in inside and self._verb(tokens, i)]
         result = StepReading()
+        movements = set(self.movements)
+        result.moves = any(movements & set(self.verbs.get(tokens[i].text) or self.verbs.get(tokens[i].form) or ())
+                           for i in starts)
         previous: list[str] = []
         for number, first in enumerate(starts):
             last = (starts[number + 1] - 1) if number + 1 < len(starts) else len(tokens) - 1

@@ -1,5 +1,5 @@
-"""Procedures to end states: "I walk to the kitchen, take a cup and drink" asks for the state
-the procedure ends in, not for a literal per noun.
+"""Procedures to end states: "I go over to the desk, pick up the lamp and switch it on" asks for
+the state the procedure ends in, not for a literal per noun.
 
 The steps (:mod:`obtea.intent.procedure_steps`) are simulated from the problem's initial state
 with the domain's own PDDL semantics (:class:`obtea.domain.pddl.replay.PddlWorld`: conditional
@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import itertools
 import logging
+import re
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 
@@ -78,15 +79,25 @@ class ProcedureReading:
     goal: Formula | None = None
     sources: dict[Fact, Step] = field(default_factory=dict)
     warnings: list[str] = field(default_factory=list)
+    moves: bool = False  # the words move the agent about ("go to the kitchen")
 
     @property
     def effective_steps(self) -> int:
         """The steps simulated (neither repeats nor impossible ones)."""
         return sum(a.how not in ("repeated", "skipped") for a in self.steps)
 
+
+    @property
+    def mostly_relaxed(self) -> bool:
+        """More of the steps were relaxed (could not apply) than applied."""
+        return sum(a.how == "relaxed" for a in self.steps) * 2 > self.effective_steps
+
     @property
     def is_procedure(self) -> bool:
         return self.effective_steps >= MIN_STEPS and self.goal is not None
+
+
+_FIRST_PERSON = {"i", "me", "my", "we", "our", "us"}
 
 
 def read_procedure(instruction: str, domain: Domain) -> ProcedureReading | None:
@@ -97,7 +108,7 @@ def read_procedure(instruction: str, domain: Domain) -> ProcedureReading | None:
         return None
     simulation = _Simulation(world, domain)
     reading = StepReader(domain, movements=simulation.movements).read(instruction)
-    result = ProcedureReading()
+    result = ProcedureReading(moves=reading.moves)
     for step in reading.steps:
         result.steps.append(simulation.apply(step))
     for applied in result.steps:
@@ -125,6 +136,10 @@ def adopt_procedure(reading: Reading, domain: Domain) -> bool:
         return False
     if not procedure.is_procedure and (reading.candidates or not procedure.effective_steps):
         return False  # one step, and the words read as a request: the request stands
+    if reading.candidates and reading.complete and not procedure.moves and not _narrated(reading.instruction):
+        # requests the analysis reads whole, as steps that mostly cannot run from the initial
+        # state ("clean the shelves, put the books in the box"): a list of requests, kept as read
+        return False
     reading.candidates = [procedure.goal]
     names = {name.lower(): name for name in (*domain.objects, *domain.predicates)}
     for fact, step in procedure.sources.items():
@@ -139,6 +154,11 @@ def adopt_procedure(reading: Reading, domain: Domain) -> bool:
     reading.warnings = [f"read as a procedure of {steps} step{plural}: the goal is the state it ends in",
                         *procedure.warnings]
     return True
+
+
+def _narrated(instruction: str) -> bool:
+    """Told in the first person ("I walk to the sofa"): the speaker describes what they do."""
+    return any(word in _FIRST_PERSON for word in re.findall(r"[a-z]+", instruction.lower()))
 
 
 def _call(applied: Applied) -> str:
