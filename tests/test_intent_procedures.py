@@ -124,3 +124,14 @@ def test_the_interpreter_reads_a_procedure_as_its_end_state(domain):
     assert to_text(result.goal) == "lit(lamp) & plugged(lamp) & seated(gardener) & seated_on(gardener,bench)"
     assert result.warnings[0].startswith("read as a procedure of 4 steps")
     assert set(result.anchors) == {"lit(lamp)", "plugged(lamp)", "seated(gardener)", "seated_on(gardener,bench)"}
+
+
+@pytest.mark.parametrize("text, procedure", [
+    ("Switch on the lamp and put the watering can on the shelf.", False),  # requests, read whole
+    ("I switch on the lamp and put the watering can on the shelf.", True),  # the person tells what they do
+    ("Walk to the lamp, switch it on and put the watering can on the shelf.", True),  # and walks about
+])
+def test_a_list_of_requests_stays_one_unless_it_is_told_as_a_procedure(domain, text, procedure):
+    result = interpret(text, domain, None, pipeline="structure")
+    assert {"lit(lamp)", "resting_on(watering_can,shelf)"} <= set(result.anchors)
+    assert any(w.startswith("read as a procedure") for w in result.warnings) == procedure

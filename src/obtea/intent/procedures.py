@@ -88,11 +88,6 @@ class ProcedureReading:
 
 
     @property
-    def mostly_relaxed(self) -> bool:
-        """More of the steps were relaxed (could not apply) than applied."""
-        return sum(a.how == "relaxed" for a in self.steps) * 2 > self.effective_steps
-
-    @property
     def is_procedure(self) -> bool:
         return self.effective_steps >= MIN_STEPS and self.goal is not None
 
@@ -137,8 +132,8 @@ def adopt_procedure(reading: Reading, domain: Domain) -> bool:
     if not procedure.is_procedure and (reading.candidates or not procedure.effective_steps):
         return False  # one step, and the words read as a request: the request stands
     if reading.candidates and reading.complete and not procedure.moves and not _narrated(reading.instruction):
-        # requests the analysis reads whole, as steps that mostly cannot run from the initial
-        # state ("clean the shelves, put the books in the box"): a list of requests, kept as read
+        # requests the analysis reads whole, and nobody walks about or speaks of themselves
+        # ("clean the shelves, put the books in the box"): a list of requests, kept as read
         return False
     reading.candidates = [procedure.goal]
     names = {name.lower(): name for name in (*domain.objects, *domain.predicates)}
