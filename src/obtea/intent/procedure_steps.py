@@ -174,8 +174,9 @@ class StepReader:
             last = stop - 1 if stop is not None else last
             words = [t.text for t in tokens[first : last + 1]]
             named = [(m.first, obj) for m in mentions if first <= m.first and m.last <= last for obj in _objects(m)]
-            if previous:  # a pronoun stands for the objects of the step before, where it is said
-                named += [(k, previous[0]) for k in range(first + 1, last + 1) if tokens[k].text in PRONOUNS]
+            for k in range(first + 1, last + 1):  # a pronoun stands for the last thing named before it
+                if tokens[k].text in PRONOUNS and (antecedent := self._antecedent(mentions, first, k)):
+                    named.append((k, antecedent))
             objects = [obj for _, obj in sorted(named, key=lambda item: item[0])]
             # a step that names nothing ("and sit down") acts on what the step before named
             bare = all(w in PRONOUNS or w in FUNCTION_WORDS or w in _ALL_PARTICLES for w in words[1:])
@@ -215,6 +216,13 @@ class StepReader:
                 start, end = tokens[first].start, tokens[last].end
                 found.append(Step(tuple(options[:MAX_OPTIONS]), start, end, instruction[start:end], approach=True))
         return found
+
+    def _antecedent(self, mentions: list[Mention], first: int, position: int) -> str | None:
+        """The object of the last mention before the step (``first``) or inside it before the
+        pronoun at ``position``, that is not the agent."""
+        agents = set(self.singletons.values())
+        before = [m for m in mentions if m.last < position and not set(_objects(m)) <= agents]
+        return _objects(before[-1])[0] if before else None
 
     def _verb(self, tokens: list[Token], i: int) -> bool:
         token = tokens[i]

@@ -18,9 +18,9 @@ from the domain: the fluents (the predicates some action's effect changes; the s
   that still hold at the end and did not hold at the start;
 * minus the agent's relations that a later step with effects relied on (walking *to* the
   sofa in order to sit on it: a means, not an end); the states of the other objects stay;
-* plus the agent's relations an action without effects needed (watching needs facing the
-  television, reading needs holding the book: the point of such a step is the state it is
-  done in);
+* plus the agent's relations the last action without effects needed (watching needs facing
+  the television, reading needs holding the book: the point of the activity a procedure ends
+  with is the state it is done in; earlier ones, like looking at something, pass);
 * plus, for an object a step switched (``open`` / ``closed``, ``on`` / ``off``: predicates
   that a domain action turns into each other), its other such states as they were and still
   are (a lamp switched on stays plugged in and a stereo closed); states made by inserted
@@ -436,8 +436,9 @@ class _Simulation:
                 moved[fact] = index
                 continue
             kept[fact] = steps[index].step
+        purposes = [i for i, a in enumerate(steps) if a.purpose and a.how not in ("repeated", "skipped")]
         for index, applied in enumerate(steps):
-            if applied.purpose and applied.how not in ("repeated", "skipped"):
+            if purposes and index == purposes[-1]:  # the activity the procedure ends with
                 for fact in sorted(applied.used):
                     if fact[0] not in self.fluents or fact not in self.state:
                         continue
