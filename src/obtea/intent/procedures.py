@@ -86,6 +86,10 @@ class ProcedureReading:
         """The steps simulated (neither repeats nor impossible ones)."""
         return sum(a.how not in ("repeated", "skipped") for a in self.steps)
 
+    @property
+    def mostly_relaxed(self) -> bool:
+        """More of the steps were relaxed (could not apply) than applied."""
+        return sum(a.how == "relaxed" for a in self.steps) * 2 > self.effective_steps
 
     @property
     def is_procedure(self) -> bool:
@@ -131,9 +135,12 @@ def adopt_procedure(reading: Reading, domain: Domain) -> bool:
         return False
     if not procedure.is_procedure and (reading.candidates or not procedure.effective_steps):
         return False  # one step, and the words read as a request: the request stands
-    if reading.candidates and reading.complete and not procedure.moves and not _narrated(reading.instruction):
-        # requests the analysis reads whole, and nobody walks about or speaks of themselves
-        # ("clean the shelves, put the books in the box"): a list of requests, kept as read
+    if (reading.candidates and reading.complete and not _narrated(reading.instruction)
+            and (procedure.mostly_relaxed or not procedure.moves)):
+        # requests the analysis reads whole, with no one telling what they do, and either no
+        # way walked (no verb of the domain's movements) or steps that mostly cannot run from
+        # the initial state ("clean the shelves, put the books in the box"): a list of
+        # requests, kept as read
         return False
     reading.candidates = [procedure.goal]
     names = {name.lower(): name for name in (*domain.objects, *domain.predicates)}
