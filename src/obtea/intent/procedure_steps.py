@@ -18,13 +18,17 @@ the initial state a ``room``).
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 from collections.abc import Iterable
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 from ..domain.model import Domain
+from .induction import split_name
 from .mentions import Mention, find_mentions
 from .text import SENTENCE_END, Token, tokenize
+from .wordnet import wordnet
 
 #: Everyday verbs and the first words of action names they may stand for (general English,
 #: for domains whose action names use other verbs); an action's own first word always counts.
@@ -147,6 +151,44 @@ def agents_by_type(domain: Domain) -> dict[str, str]:
     return {kind: objects[0] for kind in kinds if len(objects := domain.objects_of_type(kind)) == 1}
 
 
+#: Senses of a plain object name whose words name it ("television": the set, not the broadcast).
+NAME_SENSES = 2
+
+
+def plain_name_synonyms(domain: Domain) -> dict[str, str]:
+    """Phrases for objects whose names carry no WordNet sense (``television``, ``couch``): the
+    words of the name's first :data:`NAME_SENSES` noun senses whose own first sense that is,
+    and of their direct hypernyms whose first or second sense it is ("tv", "sofa", "book" for
+    ``novel``; not "place" for ``chair``), each kept only where it names one object of the problem, not the agent, and
+    is not some object's own name. Names with a sense suffix are the lexicon
+    induction's (:func:`obtea.intent.induction.kind_phrases`)."""
+    candidates: dict[str, set[str]] = {}
+    own = {" ".join(w for w in name.lower().replace("-", "_").split("_") if w) for name in domain.objects}
+    agents = set(agents_by_type(domain).values())
+    for name in domain.objects:
+        if split_name(name).sense is None and name not in agents:
+            for phrase in _name_phrases(name.lower()):
+                candidates.setdefault(phrase, set()).add(name)
+    return {phrase: next(iter(names)) for phrase, names in sorted(candidates.items())
+            if len(names) == 1 and phrase not in own and phrase not in domain.synonyms}
+
+
+@lru_cache(maxsize=4096)
+def _name_phrases(name: str) -> tuple[str, ...]:
+    net = wordnet()
+    if net is None:
+        return ()
+    lemma = "_".join(w for w in name.replace("-", "_").split("_") if w)
+    phrases: list[str] = []
+    for synset in net.synsets(lemma, "n")[:NAME_SENSES]:
+        for level, entry in [(0, synset), *((1, above) for above, _ in net.hypernyms(synset, 1))]:
+            for word in entry.lemmas:  # what the word means first (a kind: first or second)
+                senses = [sense.offset for sense in net.synsets(word, "n")[: 1 + level]]
+                if entry.offset in senses:
+                    phrases.append(word.replace("_", " ").lower())
+    return tuple(dict.fromkeys(phrases))
+
+
 class StepReader:
     """Reads the steps of instructions over one domain (its verb index, roles and agent)."""
 
@@ -157,10 +199,12 @@ class StepReader:
         self.schemas = {schema.name: schema for schema in domain.actions}
         self.roles = role_objects(domain)
         self.singletons = agents_by_type(domain)
+        # the domain as the steps' nouns are matched against it: with WordNet's words for plain names
+        self.named = dataclasses.replace(domain, synonyms={**plain_name_synonyms(domain), **domain.synonyms})
 
     def read(self, instruction: str) -> StepReading:
         tokens = tokenize(instruction)
-        mentions = find_mentions(tokens, self.domain)
+        mentions = find_mentions(tokens, self.named)
         inside = {k for m in mentions for k in range(m.first, m.last + 1)}  # "washing machine" names a thing
         starts = [i for i in range(len(tokens)) if i not in inside and self._verb(tokens, i)]
         result = StepReading()
