@@ -1,8 +1,8 @@
 """The steps of a described procedure: each verb that names an action of the domain, with the
 objects its words name.
 
-"I walk to the pantry, take a cup and drink" is three steps: ``walk_*`` to the pantry,
-``grab`` the cup, ``drink`` it. A step starts at a verb that is the first word of an action's
+"I go over to the desk, pick up the lamp and switch it on" is three steps: ``walk_*`` to the
+desk, ``grab`` the lamp, ``switch_on`` it. A step starts at a verb that is the first word of an action's
 name (``switch_on`` → "switch") or an everyday synonym of it (:data:`VERB_SYNONYMS`: "take"
 for "grab"/"grasp", "turn" for "switch"/"toggle"), and runs to the next such verb or the end
 of the sentence. Among the actions a verb may name, the one whose other name words appear in
@@ -18,13 +18,17 @@ the initial state a ``room``).
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 from collections.abc import Iterable
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 from ..domain.model import Domain
+from .induction import split_name
 from .mentions import Mention, find_mentions
 from .text import SENTENCE_END, Token, tokenize
+from .wordnet import wordnet
 
 #: Everyday verbs and the first words of action names they may stand for (general English,
 #: for domains whose action names use other verbs); an action's own first word always counts.
@@ -102,6 +106,7 @@ class StepReading:
 
     steps: list[Step] = field(default_factory=list)
     unread: list[str] = field(default_factory=list)
+    moves: bool = False  # a verb names a movement ("walk to the office"), read or not
 
 
 def action_words(name: str) -> list[str]:
@@ -139,6 +144,51 @@ def role_objects(domain: Domain) -> dict[str, set[str]]:
     return roles
 
 
+def agents_by_type(domain: Domain) -> dict[str, str]:
+    """Action parameter types (other than the root type) that only one object has: the agent
+    (``?char - character``), which every step binds without naming it."""
+    kinds = sorted({p.type for schema in domain.actions for p in schema.parameters} - {"object"})
+    return {kind: objects[0] for kind in kinds if len(objects := domain.objects_of_type(kind)) == 1}
+
+
+#: Senses of a plain object name whose words name it ("television": the set, not the broadcast).
+NAME_SENSES = 2
+
+
+def plain_name_synonyms(domain: Domain) -> dict[str, str]:
+    """Phrases for objects whose names carry no WordNet sense (``television``, ``couch``): the
+    words of the name's first :data:`NAME_SENSES` noun senses whose own first sense that is,
+    and of their direct hypernyms whose first or second sense it is ("tv", "sofa", "book" for
+    ``novel``; not "place" for ``chair``), each kept only where it names one object of the problem, not the agent, and
+    is not some object's own name. Names with a sense suffix are the lexicon
+    induction's (:func:`obtea.intent.induction.kind_phrases`)."""
+    candidates: dict[str, set[str]] = {}
+    own = {" ".join(w for w in name.lower().replace("-", "_").split("_") if w) for name in domain.objects}
+    agents = set(agents_by_type(domain).values())
+    for name in domain.objects:
+        if split_name(name).sense is None and name not in agents:
+            for phrase in _name_phrases(name.lower()):
+                candidates.setdefault(phrase, set()).add(name)
+    return {phrase: next(iter(names)) for phrase, names in sorted(candidates.items())
+            if len(names) == 1 and phrase not in own and phrase not in domain.synonyms}
+
+
+@lru_cache(maxsize=4096)
+def _name_phrases(name: str) -> tuple[str, ...]:
+    net = wordnet()
+    if net is None:
+        return ()
+    lemma = "_".join(w for w in name.replace("-", "_").split("_") if w)
+    phrases: list[str] = []
+    for synset in net.synsets(lemma, "n")[:NAME_SENSES]:
+        for level, entry in [(0, synset), *((1, above) for above, _ in net.hypernyms(synset, 1))]:
+            for word in entry.lemmas:  # what the word means first (a kind: first or second)
+                senses = [sense.offset for sense in net.synsets(word, "n")[: 1 + level]]
+                if entry.offset in senses:
+                    phrases.append(word.replace("_", " ").lower())
+    return tuple(dict.fromkeys(phrases))
+
+
 class StepReader:
     """Reads the steps of instructions over one domain (its verb index, roles and agent)."""
 
@@ -148,15 +198,19 @@ class StepReader:
         self.verbs = _verb_index(domain)
         self.schemas = {schema.name: schema for schema in domain.actions}
         self.roles = role_objects(domain)
-        self.singletons = {kind: objects[0] for kind in set(domain.objects.values())
-                           if len(objects := domain.objects_of_type(kind)) == 1}
+        self.singletons = agents_by_type(domain)
+        # the domain as the steps' nouns are matched against it: with WordNet's words for plain names
+        self.named = dataclasses.replace(domain, synonyms={**plain_name_synonyms(domain), **domain.synonyms})
 
     def read(self, instruction: str) -> StepReading:
         tokens = tokenize(instruction)
-        mentions = find_mentions(tokens, self.domain)
+        mentions = find_mentions(tokens, self.named)
         inside = {k for m in mentions for k in range(m.first, m.last + 1)}  # "washing machine" names a thing
         starts = [i for i in range(len(tokens)) if i not in inside and self._verb(tokens, i)]
         result = StepReading()
+        movements = set(self.movements)
+        result.moves = any(movements & set(self.verbs.get(tokens[i].text) or self.verbs.get(tokens[i].form) or ())
+                           for i in starts)
         previous: list[str] = []
         for number, first in enumerate(starts):
             last = (starts[number + 1] - 1) if number + 1 < len(starts) else len(tokens) - 1
@@ -164,8 +218,9 @@ class StepReader:
             last = stop - 1 if stop is not None else last
             words = [t.text for t in tokens[first : last + 1]]
             named = [(m.first, obj) for m in mentions if first <= m.first and m.last <= last for obj in _objects(m)]
-            if previous:  # a pronoun stands for the objects of the step before, where it is said
-                named += [(k, previous[0]) for k in range(first + 1, last + 1) if tokens[k].text in PRONOUNS]
+            for k in range(first + 1, last + 1):  # a pronoun stands for the last thing named before it
+                if tokens[k].text in PRONOUNS and (antecedent := self._antecedent(mentions, first, k)):
+                    named.append((k, antecedent))
             objects = [obj for _, obj in sorted(named, key=lambda item: item[0])]
             # a step that names nothing ("and sit down") acts on what the step before named
             bare = all(w in PRONOUNS or w in FUNCTION_WORDS or w in _ALL_PARTICLES for w in words[1:])
@@ -205,6 +260,13 @@ class StepReader:
                 start, end = tokens[first].start, tokens[last].end
                 found.append(Step(tuple(options[:MAX_OPTIONS]), start, end, instruction[start:end], approach=True))
         return found
+
+    def _antecedent(self, mentions: list[Mention], first: int, position: int) -> str | None:
+        """The object of the last mention before the step (``first``) or inside it before the
+        pronoun at ``position``, that is not the agent."""
+        agents = set(self.singletons.values())
+        before = [m for m in mentions if m.last < position and not set(_objects(m)) <= agents]
+        return _objects(before[-1])[0] if before else None
 
     def _verb(self, tokens: list[Token], i: int) -> bool:
         token = tokens[i]

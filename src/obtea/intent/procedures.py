@@ -1,5 +1,5 @@
-"""Procedures to end states: "I walk to the pantry, take a cup and drink" asks for the state
-the procedure ends in, not for a literal per noun.
+"""Procedures to end states: "I go over to the desk, pick up the lamp and switch it on" asks for
+the state the procedure ends in, not for a literal per noun.
 
 The steps (:mod:`obtea.intent.procedure_steps`) are simulated from the problem's initial state
 with the domain's own PDDL semantics (:class:`obtea.domain.pddl.replay.PddlWorld`: conditional
@@ -18,11 +18,13 @@ from the domain: the fluents (the predicates some action's effect changes; the s
   that still hold at the end and did not hold at the start;
 * minus the agent's relations that a later step with effects relied on (walking *to* the
   sofa in order to sit on it: a means, not an end); the states of the other objects stay;
-* plus the agent's relations an action without effects needed (watching needs facing the
-  television, reading needs holding the book: the point of such a step is the state it is
-  done in);
-* plus the one-object states a step's effect relied on for the same object (a lamp switched
-  on stays plugged in);
+* plus the agent's relations the last action without effects needed (watching needs facing
+  the television, reading needs holding the book: the point of the activity a procedure ends
+  with is the state it is done in; earlier ones, like looking at something, pass);
+* plus, for an object a step switched (``open`` / ``closed``, ``on`` / ``off``: predicates
+  that a domain action turns into each other), its other such states as they were and still
+  are (a lamp switched on stays plugged in and a stereo closed); states made by inserted
+  actions are means and do not count;
 * the agent's position (facts made by actions with universal effects, i.e. movements) only
   when the procedure achieves nothing else, and then only the last movement's.
 """
@@ -40,7 +42,7 @@ from ..domain.pddl.replay import Fact, PddlWorld, ReplayError, SExpr, _show
 from ..errors import ObteaError
 from ..logic import Atom, Formula, to_text
 from ..logic.formula import conjunction
-from .procedure_steps import Step, StepReader
+from .procedure_steps import Step, StepReader, agents_by_type
 from .reading import Anchor, Reading
 
 log = logging.getLogger(__name__)
@@ -77,6 +79,7 @@ class ProcedureReading:
     goal: Formula | None = None
     sources: dict[Fact, Step] = field(default_factory=dict)
     warnings: list[str] = field(default_factory=list)
+    moves: bool = False  # the words move the agent about ("go to the kitchen")
 
     @property
     def effective_steps(self) -> int:
@@ -94,8 +97,6 @@ class ProcedureReading:
 
 
 _FIRST_PERSON = {"i", "me", "my", "we", "our", "us"}
-_MOTION_VERBS = {"walk", "walks", "go", "goes", "run", "runs", "head", "heads", "enter", "enters", "move",
-                 "moves", "come", "comes", "return", "returns", "approach", "approaches"}
 
 
 def read_procedure(instruction: str, domain: Domain) -> ProcedureReading | None:
@@ -106,7 +107,7 @@ def read_procedure(instruction: str, domain: Domain) -> ProcedureReading | None:
         return None
     simulation = _Simulation(world, domain)
     reading = StepReader(domain, movements=simulation.movements).read(instruction)
-    result = ProcedureReading()
+    result = ProcedureReading(moves=reading.moves)
     for step in reading.steps:
         result.steps.append(simulation.apply(step))
     for applied in result.steps:
@@ -135,10 +136,11 @@ def adopt_procedure(reading: Reading, domain: Domain) -> bool:
     if not procedure.is_procedure and (reading.candidates or not procedure.effective_steps):
         return False  # one step, and the words read as a request: the request stands
     if (reading.candidates and reading.complete and not _narrated(reading.instruction)
-            and (procedure.mostly_relaxed or not _travels(reading.instruction))):
+            and (procedure.mostly_relaxed or not procedure.moves)):
         # requests the analysis reads whole, with no one telling what they do, and either no
-        # way walked or steps that mostly cannot run from the initial state ("clean the
-        # shelves, put the books in the box"): a list of requests, kept as read
+        # way walked (no verb of the domain's movements) or steps that mostly cannot run from
+        # the initial state ("clean the shelves, put the books in the box"): a list of
+        # requests, kept as read
         return False
     reading.candidates = [procedure.goal]
     names = {name.lower(): name for name in (*domain.objects, *domain.predicates)}
@@ -159,12 +161,6 @@ def adopt_procedure(reading: Reading, domain: Domain) -> bool:
 def _narrated(instruction: str) -> bool:
     """Told in the first person ("I walk to the sofa"): the speaker describes what they do."""
     return any(word in _FIRST_PERSON for word in re.findall(r"[a-z]+", instruction.lower()))
-
-
-def _travels(instruction: str) -> bool:
-    """Some word of going somewhere ("walk to the hall"): a described procedure walks its
-    way, a list of requests does not."""
-    return bool(_MOTION_VERBS & set(re.findall(r"[a-z]+", instruction.lower())))
 
 
 def _call(applied: Applied) -> str:
@@ -199,9 +195,7 @@ class _Simulation:
         self.start = frozenset(world.init)
         self.fluents = {fact[0] for action in world.actions.values()
                         for fact in _effect_atoms(action.effect)}
-        self.agents = {name.lower() for kind in set(domain.objects.values())
-                       if len(objects := domain.objects_of_type(kind)) == 1 and kind != "object"
-                       for name in objects}
+        self.agents = sorted({name.lower() for name in agents_by_type(domain).values()})
         self.done: set[tuple[str, tuple[str, ...]]] = set()
         self.made: set[Fact] = set()  # what the steps made true: completions do not undo it
         self.movements = {name for name, action in world.actions.items() if _has_forall(action.effect)}
@@ -449,8 +443,9 @@ class _Simulation:
                 moved[fact] = index
                 continue
             kept[fact] = steps[index].step
+        purposes = [i for i, a in enumerate(steps) if a.purpose and a.how not in ("repeated", "skipped")]
         for index, applied in enumerate(steps):
-            if applied.purpose and applied.how not in ("repeated", "skipped"):
+            if purposes and index == purposes[-1]:  # the activity the procedure ends with
                 for fact in sorted(applied.used):
                     if fact[0] not in self.fluents or fact not in self.state:
                         continue
@@ -459,11 +454,12 @@ class _Simulation:
                     else:
                         kept.setdefault(fact, applied.step)
         for fact, step in list(kept.items()):
-            applied = next(a for a in steps if a.step is step)
-            for support in applied.used:
-                if len(support) == 2 and support[1] in fact[1:] and support[0] in self.fluents \
-                        and support in self.state and support[1] not in self.agents:
-                    kept.setdefault(support, step)
+            if fact[0] not in self.opposite or len(fact) != 2:
+                continue
+            for mode in sorted(self.opposite):  # the switched object's other modes, as they were
+                other = (mode, fact[1])
+                if other[0] != fact[0] and other in self.state and other in self.start:
+                    kept.setdefault(other, step)
         if not kept and moved:
             last = max(moved.values())
             kept = {fact: steps[index].step for fact, index in moved.items() if index == last}
@@ -471,7 +467,7 @@ class _Simulation:
 
     def _means(self, fact: Fact, index: int, steps: list[Applied]) -> bool:
         """A relation of the agent that a later step with effects relied on."""
-        if not set(fact[1:]) & self.agents:
+        if not set(fact[1:]) & set(self.agents):
             return False
         return any(fact in later.used and not later.purpose for later in steps[index + 1 :])
 
