@@ -10,8 +10,14 @@ import pytest
 
 from obtea.domain import load_domain
 from obtea.intent.analysis import analyse
+from obtea.intent.induction import (
+    kind_phrases,
+    name_words,
+    opposites,
+    split_name,
+    verb_alternatives,
+)
 from obtea.intent.interpreter import LOW_CONFIDENCE, interpret
-from obtea.intent.induction import kind_phrases, name_words, opposites, split_name, verb_alternatives
 from obtea.intent.text import singular
 from obtea.intent.wordnet import wordnet
 from obtea.logic import dnf
@@ -134,7 +140,7 @@ def test_a_list_of_requests_is_not_read_as_a_procedure(scullery):
     # two requests whose steps cannot run from the initial state (nothing is held): the goal
     # is what they ask for, not the end state of a relaxed simulation
     result = interpret("Wash the pans, then put the pear in the cabinet.", scullery, None, pipeline="structure")
-    assert set(str(literal) for literal in next(iter(dnf(result.goal)))) == {
+    assert {str(literal) for literal in next(iter(dnf(result.goal)))} == {
         "~stained(pan_n_01_1)", "~stained(pan_n_01_2)", "inside(pear_n_01_1,cabinet_n_01_1)"}
     assert not any("procedure" in warning for warning in result.warnings)
 

@@ -4,14 +4,13 @@ the wrong sign is sent back, the right one accepted (the fake server of the back
 from __future__ import annotations
 
 import pytest
+from test_backend_openai import FakeServer
 
 from obtea.domain import load_domain
 from obtea.intent.backends import make_backend
 from obtea.intent.interpreter import interpret
 from obtea.intent.wordnet import wordnet
 from obtea.logic import to_text
-
-from test_backend_openai import FakeServer
 
 DOMAIN = """(define (domain attic) (:requirements :strips :typing :negative-preconditions)
   (:types shelf rag crate - object)

@@ -21,8 +21,8 @@ The problems feed the reflective feedback like syntax and name errors
 from __future__ import annotations
 
 from ..logic import And, Atom, Formula, Not, Or, nnf, to_text
-from .reading import Anchor, Reading
 from .checker import Problem
+from .reading import Anchor, Reading
 
 
 def signed_literals(formula: Formula) -> list[tuple[Atom, bool]]:

@@ -21,8 +21,23 @@ from dataclasses import replace
 
 from ..domain.model import Domain
 from .clauses import AND
-from .cues import (ANAPHORS, CANCEL_NEGATION, CONDITIONS, EVERY, NEGATORS, NOT_NEGATING_AFTER_NO, OPENERS, PAST,
-                   PLURAL_ANAPHORS, PRONOUNS, QUANTIFIER_GAP, SPEAKER, SUBJECTS, WEAK_WORDS, WRAPPERS)
+from .cues import (
+    ANAPHORS,
+    CANCEL_NEGATION,
+    CONDITIONS,
+    EVERY,
+    NEGATORS,
+    NOT_NEGATING_AFTER_NO,
+    OPENERS,
+    PAST,
+    PLURAL_ANAPHORS,
+    PRONOUNS,
+    QUANTIFIER_GAP,
+    SPEAKER,
+    SUBJECTS,
+    WEAK_WORDS,
+    WRAPPERS,
+)
 from .grammar import goal_parameter_types, goal_predicates
 from .induction import split_name
 from .lexicon import Phrase, Slot, Word, domain_phrases

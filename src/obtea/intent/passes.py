@@ -108,7 +108,7 @@ def _except(reader: ClauseReader, request: Unit, exception: Unit) -> None:
 def align(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
     """A verb read one way alone may belong to the request the next unit completes:
     "take a cake and a coffee over to table 1" is a delivery of both, not a cake held."""
-    for unit, following in zip(units, units[1:]):
+    for unit, following in itertools.pairwise(units):
         if (unit.phrase is None or unit.inherited or following.sentence != unit.sentence
                 or following.join not in (AND, OR) or following.predicate in (None, unit.predicate)
                 or not (following.inherited or following.phrase is not None and following.phrase.bare)):

@@ -8,7 +8,14 @@ from __future__ import annotations
 
 from ..suggest import closest_names
 from .clause_reader import ClauseReader
-from .cues import COMMON, DETERMINERS, FUNCTION_WORDS, NEGATORS, PLACE_PREPOSITIONS, PRONOUNS
+from .cues import (
+    COMMON,
+    DETERMINERS,
+    FUNCTION_WORDS,
+    NEGATORS,
+    PLACE_PREPOSITIONS,
+    PRONOUNS,
+)
 from .grammar import goal_parameter_types
 from .lexicon import Word
 from .reading import Unit

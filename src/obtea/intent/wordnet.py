@@ -177,7 +177,8 @@ class WordNet:
         pointers = []
         for i in range(pointer_count):
             symbol, target, target_pos, numbers = fields[at + 1 + 4 * i : at + 5 + 4 * i]
-            pointers.append(Pointer(symbol, int(target), target_pos, int(numbers[:2], 16), int(numbers[2:], 16)))
+            source, word = divmod(int(numbers, 16), 256)  # "0102": source word 1, target word 2
+            pointers.append(Pointer(symbol, int(target), target_pos, source, word))
         return Synset(offset, fields[2], lemmas, tuple(pointers))
 
     def follow(self, pointer: Pointer) -> Synset:
