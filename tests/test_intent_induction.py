@@ -172,3 +172,11 @@ def test_partial_and_empty_readings_are_marked(scullery):
     assert partial.to_json()["coverage"] == "partial" and partial.needs_confirmation
     empty = interpret("What a lovely morning.", scullery, None, pipeline="structure")
     assert empty.to_json()["coverage"] == "empty" and empty.goal is None
+
+
+def test_what_a_request_is_done_with_is_no_object_of_it(scullery):
+    # the rag is a tool here: neither cleaned nor reported as left out of the goal
+    for instruction in ("Use the rag and the apple to wash the pans.", "Wash the pans using the rag."):
+        reading = analyse(instruction, scullery)
+        assert literals(instruction, scullery) == {"~stained(pan_n_01_1)", "~stained(pan_n_01_2)"}
+        assert not any("rag" in warning for warning in reading.warnings)

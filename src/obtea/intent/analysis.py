@@ -80,7 +80,8 @@ def _read_units(reader: ClauseReader) -> list[Unit]:
     without a place go there), conditions and reports drop out (their connective passes on)."""
     raw_units = cut_clauses(reader.tokens, reader.in_mention, Unit)
     for unit in raw_units:
-        unit.mentions = [m for m in reader.mentions if unit.first <= m.first and m.last <= unit.last]
+        unit.mentions = [m for m in reader.mentions if unit.first <= m.first and m.last <= unit.last
+                         and m.first not in reader.instruments]  # "use the rag to ...": a means
         if reader.speaker_place(unit, [t.text for t in reader.tokens[unit.first : unit.last + 1]]):
             reader.context = reader.context or unit.context
     units: list[Unit] = []

@@ -73,6 +73,7 @@ class ClauseReader:
         self.places = set().union(*(d[-1] - d[0] for d in relations)) if relations else set()
         self.context: str | None = None  # where the speaker is ("I'm at table 3")
         self.init = set(domain.init)
+        self.instruments = self._instruments()
 
     def anchor(self, first: int, last: int) -> Anchor:
         return Anchor(self.tokens[first].start, self.tokens[last].end, span_text(self.text, self.tokens, first, last))
@@ -80,6 +81,23 @@ class ClauseReader:
     def raw(self, index: int) -> str:
         token = self.tokens[index]
         return self.text[token.start : token.end].lower()
+
+    def _instruments(self) -> set[int]:
+        """Positions of the words naming what a request is done *with*: between "use" and its
+        "to" ("use the rag and the brush to scrub ..."), and after "using" to the next
+        connective or sentence end ("... using a wet cloth")."""
+        positions: set[int] = set()
+        words = [t.text for t in self.tokens]
+        for i, word in enumerate(words):
+            if word == "use":
+                end = next((j for j in range(i + 1, len(words)) if words[j] == "to" or words[j] in SENTENCE_END), None)
+                if end is not None and words[end] == "to":
+                    positions.update(range(i + 1, end))
+            elif word == "using":
+                end = next((j for j in range(i + 1, len(words)) if words[j] in SENTENCE_END or words[j] == "then"),
+                           len(words))
+                positions.update(range(i + 1, end))
+        return positions
 
     def _wrapped(self) -> set[int]:
         """Positions of words that only wrap a request ("make" of "make sure")."""

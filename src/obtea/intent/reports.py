@@ -27,7 +27,8 @@ def report_unused(reader: ClauseReader, units: list[Unit]) -> None:
     used = {v.mention for u in units for v in u.values.values() if v.mention is not None}
     used_objects = {o for u in units for v in u.values.values() for o in v.objects}
     for mention in reader.mentions:
-        if mention in used or not mention.exact or reader.tokens[mention.first].text in PRONOUNS:
+        if (mention in used or not mention.exact or reader.tokens[mention.first].text in PRONOUNS
+                or mention.first in reader.instruments):  # a tool to do it with is no goal
             continue
         if set(mention.objects) & used_objects:
             continue
