@@ -135,11 +135,18 @@ def test_the_interpreter_reads_a_procedure_as_its_end_state(domain):
 
 
 @pytest.mark.parametrize("text, procedure", [
-    ("Switch on the lamp and put the watering can on the shelf.", False),  # requests, read whole
-    ("I switch on the lamp and put the watering can on the shelf.", True),  # the person tells what they do
-    ("Walk to the lamp, switch it on and put the watering can on the shelf.", True),  # and walks about
+    ("Put the watering can on the shelf and switch on the heater.", False),  # requests, read whole
+    ("I put the watering can on the shelf and switch on the heater.", True),  # told by the person
+    ("Walk to the shelf, put the watering can on it and switch on the heater.", True),  # walking
 ])
 def test_a_list_of_requests_stays_one_unless_it_is_told_as_a_procedure(domain, text, procedure):
     result = interpret(text, domain, None, pipeline="structure")
-    assert {"lit(lamp)", "resting_on(watering_can,shelf)"} <= set(result.anchors)
+    assert {"lit(heater)", "resting_on(watering_can,shelf)"} <= set(result.anchors)
     assert any(w.startswith("read as a procedure") for w in result.warnings) == procedure
+
+
+def test_one_step_that_extends_the_request_gives_the_fuller_end_state(domain):
+    result = interpret("Switch on the lamp.", domain, None, pipeline="structure")
+    assert to_text(result.goal) == "lit(lamp) & plugged(lamp)"  # what was asked, and its plug as it was
+    other = interpret("Put the watering can on the shelf.", domain, None, pipeline="structure")
+    assert to_text(other.goal) == "resting_on(watering_can,shelf)"

@@ -219,7 +219,7 @@ class StepReader:
             words = [t.text for t in tokens[first : last + 1]]
             named = [(m.first, obj) for m in mentions if first <= m.first and m.last <= last for obj in _objects(m)]
             for k in range(first + 1, last + 1):  # a pronoun stands for the last thing named before it
-                if tokens[k].text in PRONOUNS and (antecedent := self._antecedent(mentions, first, k)):
+                if tokens[k].text in PRONOUNS and (antecedent := self._antecedent(mentions, first)):
                     named.append((k, antecedent))
             objects = [obj for _, obj in sorted(named, key=lambda item: item[0])]
             # a step that names nothing ("and sit down") acts on what the step before named
@@ -261,11 +261,11 @@ class StepReader:
                 found.append(Step(tuple(options[:MAX_OPTIONS]), start, end, instruction[start:end], approach=True))
         return found
 
-    def _antecedent(self, mentions: list[Mention], first: int, position: int) -> str | None:
-        """The object of the last mention before the step (``first``) or inside it before the
-        pronoun at ``position``, that is not the agent."""
+    def _antecedent(self, mentions: list[Mention], first: int) -> str | None:
+        """The object of the last mention before the step (``first``) that is not the agent
+        ("put the can on it": the shelf of the step before, not the can)."""
         agents = set(self.singletons.values())
-        before = [m for m in mentions if m.last < position and not set(_objects(m)) <= agents]
+        before = [m for m in mentions if m.last < first and not set(_objects(m)) <= agents]
         return _objects(before[-1])[0] if before else None
 
     def _verb(self, tokens: list[Token], i: int) -> bool:

@@ -40,7 +40,7 @@ from dataclasses import dataclass, field
 from ..domain.model import Domain
 from ..domain.pddl.replay import Fact, PddlWorld, ReplayError, SExpr, _show
 from ..errors import ObteaError
-from ..logic import Atom, Formula, to_text
+from ..logic import Atom, Formula, dnf, to_text
 from ..logic.formula import conjunction
 from .procedure_steps import Step, StepReader, agents_by_type
 from .reading import Anchor, Reading
@@ -133,9 +133,10 @@ def adopt_procedure(reading: Reading, domain: Domain) -> bool:
     procedure = read_procedure(reading.instruction, domain)
     if procedure is None or procedure.goal is None:
         return False
-    if not procedure.is_procedure and (reading.candidates or not procedure.effective_steps):
-        return False  # one step, and the words read as a request: the request stands
-    if (reading.candidates and reading.complete and not _narrated(reading.instruction)
+    extends = bool(reading.candidates) and _extends(procedure.goal, reading.candidates[0])
+    if not procedure.is_procedure and (not procedure.effective_steps or (reading.candidates and not extends)):
+        return False  # one step, and the words read as another request: the request stands
+    if (reading.candidates and reading.complete and not extends and not _narrated(reading.instruction)
             and (procedure.mostly_relaxed or not procedure.moves)):
         # requests the analysis reads whole, with no one telling what they do, and either no
         # way walked (no verb of the domain's movements) or steps that mostly cannot run from
@@ -156,6 +157,14 @@ def adopt_procedure(reading: Reading, domain: Domain) -> bool:
     reading.warnings = [f"read as a procedure of {steps} step{plural}: the goal is the state it ends in",
                         *procedure.warnings]
     return True
+
+
+def _extends(goal: Formula, request: Formula) -> bool:
+    """Does the end state ask for everything the request asks for (and more: the lamp switched
+    on also stays plugged in)?"""
+    wanted = dnf(request)
+    held = dnf(goal)
+    return len(wanted) == 1 and len(held) == 1 and wanted[0] < held[0]
 
 
 def _narrated(instruction: str) -> bool:
@@ -345,7 +354,8 @@ class _Simulation:
                 adds: set[Fact] = set()
                 deletes: set[Fact] = set()
                 self.world.effects(action.effect, self.state, binding, adds, deletes)
-                if fact not in (adds if positive else deletes) or deletes & self.made:
+                undone = {f for f in deletes & self.made if f[0] not in self.positional}  # moving on is fine
+                if fact not in (adds if positive else deletes) or undone:
                     continue
                 before = set(self.state)
                 inserted = []
@@ -453,9 +463,10 @@ class _Simulation:
                         moved.setdefault(fact, index)
                     else:
                         kept.setdefault(fact, applied.step)
+        how = {id(a.step): a.how for a in steps}
         for fact, step in list(kept.items()):
-            if fact[0] not in self.opposite or len(fact) != 2:
-                continue
+            if fact[0] not in self.opposite or len(fact) != 2 or how.get(id(step)) == "relaxed":
+                continue  # (a relaxed switch says nothing of the states it needed)
             for mode in sorted(self.opposite):  # the switched object's other modes, as they were
                 other = (mode, fact[1])
                 if other[0] != fact[0] and other in self.state and other in self.start:
