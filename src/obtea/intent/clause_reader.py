@@ -24,6 +24,7 @@ from .clauses import AND
 from .cues import (ANAPHORS, CANCEL_NEGATION, CONDITIONS, EVERY, NEGATORS, NOT_NEGATING_AFTER_NO, OPENERS, PAST,
                    PLURAL_ANAPHORS, PRONOUNS, QUANTIFIER_GAP, SPEAKER, SUBJECTS, WEAK_WORDS, WRAPPERS)
 from .grammar import goal_parameter_types, goal_predicates
+from .induction import split_name
 from .lexicon import Phrase, Slot, Word, domain_phrases
 from .mentions import Mention, find_mentions, find_unknowns
 from .reading import Anchor, Reading, Unit, Value
@@ -47,10 +48,11 @@ class ClauseReader:
         self.wrapped = self._wrapped()
         self.phrases = [p for p in domain_phrases(domain) if p.words]
         self.reading = Reading(instruction)
-        self.param_domains = {
+        self.typed_domains = {
             name: [set(domain.objects_of_type(t)) for t in goal_parameter_types(domain, name)]
             for name in goal_predicates(domain)
         }
+        self.param_domains = {name: _named_kinds(domain, name, typed) for name, typed in self.typed_domains.items()}
         # where things can be: the last parameter of a relation ("On(item, place)")
         relations = [d for d in self.param_domains.values() if len(d) >= 2]
         self.places = set().union(*(d[-1] - d[0] for d in relations)) if relations else set()
@@ -116,7 +118,8 @@ class ClauseReader:
             complete = self.fillable(phrase, unit, bound, used)
             fits = not real or any(o in allowed for m in real for allowed in domains for o in m.objects) \
                 or all(self.default(phrase, i) is not None for i in range(len(domains)))  # "turn the AC down"
-            score = (fits, complete, len(bound), len(cue), not phrase.derived)
+            narrowest = -sum(len(domains[i]) for i in bound)  # "on the floor": onfloor before ontop
+            score = (fits, complete, len(bound), len(cue), not phrase.derived, narrowest)
             if fits and not used:
                 unit.options.append((phrase, bound, cue))
             if best is None or score > best[0]:
@@ -271,6 +274,8 @@ class ClauseReader:
         slots = sum(isinstance(e, Slot) for e in elements)
         if all(self.tokens[j].text in WEAK_WORDS for j in cue) and len(bound) + supplied < slots:
             return None  # "the chips are tasty" is no "{item} are on {place}"
+        if phrase.derived and phrase.bare and elements[0].parameter not in bound:
+            return None  # "stains off the floor": a state word with nothing before it is a noun
         return bound, cue
 
     def fillable(self, phrase: Phrase, unit: Unit, bound: dict[int, Mention], used: set = frozenset()) -> bool:
@@ -296,8 +301,8 @@ class ClauseReader:
                     return Value(element.defaults, "or" if len(element.defaults) > 1 else "one")
         if phrase is not None:
             allowed = self.param_domains[phrase.predicate][index]
-            if len(allowed) == 1:
-                return Value(tuple(allowed))
+            if len(allowed) == 1 and len(self.typed_domains[phrase.predicate][index]) == 1:
+                return Value(tuple(allowed))  # the only object of its type (not just of its name)
         return None
 
     def antecedent(self, unit: Unit, allowed: set[str]) -> Mention | None:
@@ -406,6 +411,21 @@ class ClauseReader:
             return False
         domains = self.param_domains[predicate]
         return any(o in allowed for m in self.real_mentions(unit) for allowed in domains for o in m.objects)
+
+
+def _named_kinds(domain: Domain, predicate: str, domains: list[set[str]]) -> list[set[str]]:
+    """Parameters whose names name a kind of the problem's objects take only those objects:
+    ``onfloor(?obj1, ?floor1)`` over the floors, even when both are typed ``object``."""
+    kinds: dict[str, set[str]] = {}
+    for name in domain.objects:
+        for word in split_name(name).words:
+            kinds.setdefault(word, set()).add(name)
+    narrowed = []
+    for parameter, allowed in zip(domain.predicates[predicate].parameters, domains):
+        words = split_name(parameter.name.lstrip("?")).words
+        named = kinds.get(words[-1], set()) & allowed if len(words) == 1 and len(words[-1]) >= 3 else set()
+        narrowed.append(named or allowed)
+    return narrowed
 
 
 def _resolve_heads(mentions: list[Mention]) -> list[Mention]:
