@@ -150,3 +150,12 @@ def test_one_step_that_extends_the_request_gives_the_fuller_end_state(domain):
     assert to_text(result.goal) == "lit(lamp) & plugged(lamp)"  # what was asked, and its plug as it was
     other = interpret("Put the watering can on the shelf.", domain, None, pipeline="structure")
     assert to_text(other.goal) == "resting_on(watering_can,shelf)"
+
+
+def test_a_posture_taken_before_acting_on_other_things_is_a_means(domain):
+    # sitting down to switch the lamp on: the lamp is the point; sitting last would be the point
+    procedure = read_procedure("I sit down on the bench and then switch on the lamp.", domain)
+    assert procedure.steps[1].how == "relaxed"  # seated, and this domain has no standing up
+    assert to_text(procedure.goal) == "lit(lamp)"
+    assert goal_of("I switch on the lamp and then sit down on the bench.", domain) == (
+        "lit(lamp) & plugged(lamp) & seated(gardener) & seated_on(gardener,bench)")

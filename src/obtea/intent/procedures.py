@@ -477,10 +477,19 @@ class _Simulation:
         return dict(sorted(kept.items()))
 
     def _means(self, fact: Fact, index: int, steps: list[Applied]) -> bool:
-        """A relation of the agent that a later step with effects relied on."""
+        """A relation of the agent that a later step with effects relied on, or a posture
+        taken before acting on other things."""
         if not set(fact[1:]) & set(self.agents):
             return False
-        return any(fact in later.used and not later.purpose for later in steps[index + 1 :])
+        if any(fact in later.used and not later.purpose for later in steps[index + 1 :]):
+            return True
+        # a posture (a step that changes the agent's own state: sitting, lying) taken for what
+        # comes next with other things (sitting down to switch the computer on)
+        if not any(len(made) == 2 and made[1] in self.agents for made in steps[index].adds):
+            return False
+        own = set(steps[index].call[1])
+        return any(later.how not in ("repeated", "skipped") and not later.step.approach
+                   and set(later.call[1]) - own - set(self.agents) for later in steps[index + 1 :])
 
 
 _CONNECTIVES = {"and", "or", "not", "imply", "exists", "forall", "when", "="}
