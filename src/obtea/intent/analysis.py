@@ -62,6 +62,7 @@ def analyse(instruction: str, domain: Domain) -> Reading:
     units = drop_contradicted(reader, drop_steps(reader, units))
     for unit in units:
         reader.settle(unit)
+    reading.induced = any(u.phrase is not None and u.phrase.derived for u in units)
     alternatives = [unit_formulas(reader, u) for u in units]
     kept = [(u, a) for u, a in zip(units, alternatives) if a]
     if not kept:
@@ -79,7 +80,8 @@ def _read_units(reader: ClauseReader) -> list[Unit]:
     without a place go there), conditions and reports drop out (their connective passes on)."""
     raw_units = cut_clauses(reader.tokens, reader.in_mention, Unit)
     for unit in raw_units:
-        unit.mentions = [m for m in reader.mentions if unit.first <= m.first and m.last <= unit.last]
+        unit.mentions = [m for m in reader.mentions if unit.first <= m.first and m.last <= unit.last
+                         and m.first not in reader.instruments]  # "use the rag to ...": a means
         if reader.speaker_place(unit, [t.text for t in reader.tokens[unit.first : unit.last + 1]]):
             reader.context = reader.context or unit.context
     units: list[Unit] = []

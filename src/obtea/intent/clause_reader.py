@@ -21,9 +21,25 @@ from dataclasses import replace
 
 from ..domain.model import Domain
 from .clauses import AND
-from .cues import (ANAPHORS, CANCEL_NEGATION, CONDITIONS, EVERY, NEGATORS, NOT_NEGATING_AFTER_NO, OPENERS, PAST,
-                   PLURAL_ANAPHORS, PRONOUNS, QUANTIFIER_GAP, SPEAKER, SUBJECTS, WEAK_WORDS, WRAPPERS)
+from .cues import (
+    ANAPHORS,
+    CANCEL_NEGATION,
+    CONDITIONS,
+    EVERY,
+    NEGATORS,
+    NOT_NEGATING_AFTER_NO,
+    OPENERS,
+    PAST,
+    PLURAL_ANAPHORS,
+    PRONOUNS,
+    QUANTIFIER_GAP,
+    SPEAKER,
+    SUBJECTS,
+    WEAK_WORDS,
+    WRAPPERS,
+)
 from .grammar import goal_parameter_types, goal_predicates
+from .induction import split_name
 from .lexicon import Phrase, Slot, Word, domain_phrases
 from .mentions import Mention, find_mentions, find_unknowns
 from .reading import Anchor, Reading, Unit, Value
@@ -47,15 +63,17 @@ class ClauseReader:
         self.wrapped = self._wrapped()
         self.phrases = [p for p in domain_phrases(domain) if p.words]
         self.reading = Reading(instruction)
-        self.param_domains = {
+        self.typed_domains = {
             name: [set(domain.objects_of_type(t)) for t in goal_parameter_types(domain, name)]
             for name in goal_predicates(domain)
         }
+        self.param_domains = {name: _named_kinds(domain, name, typed) for name, typed in self.typed_domains.items()}
         # where things can be: the last parameter of a relation ("On(item, place)")
         relations = [d for d in self.param_domains.values() if len(d) >= 2]
         self.places = set().union(*(d[-1] - d[0] for d in relations)) if relations else set()
         self.context: str | None = None  # where the speaker is ("I'm at table 3")
         self.init = set(domain.init)
+        self.instruments = self._instruments()
 
     def anchor(self, first: int, last: int) -> Anchor:
         return Anchor(self.tokens[first].start, self.tokens[last].end, span_text(self.text, self.tokens, first, last))
@@ -63,6 +81,23 @@ class ClauseReader:
     def raw(self, index: int) -> str:
         token = self.tokens[index]
         return self.text[token.start : token.end].lower()
+
+    def _instruments(self) -> set[int]:
+        """Positions of the words naming what a request is done *with*: between "use" and its
+        "to" ("use the rag and the brush to scrub ..."), and after "using" to the next
+        connective or sentence end ("... using a wet cloth")."""
+        positions: set[int] = set()
+        words = [t.text for t in self.tokens]
+        for i, word in enumerate(words):
+            if word == "use":
+                end = next((j for j in range(i + 1, len(words)) if words[j] == "to" or words[j] in SENTENCE_END), None)
+                if end is not None and words[end] == "to":
+                    positions.update(range(i + 1, end))
+            elif word == "using":
+                end = next((j for j in range(i + 1, len(words)) if words[j] in SENTENCE_END or words[j] == "then"),
+                           len(words))
+                positions.update(range(i + 1, end))
+        return positions
 
     def _wrapped(self) -> set[int]:
         """Positions of words that only wrap a request ("make" of "make sure")."""
@@ -116,7 +151,8 @@ class ClauseReader:
             complete = self.fillable(phrase, unit, bound, used)
             fits = not real or any(o in allowed for m in real for allowed in domains for o in m.objects) \
                 or all(self.default(phrase, i) is not None for i in range(len(domains)))  # "turn the AC down"
-            score = (fits, complete, len(bound), len(cue), not phrase.derived)
+            narrowest = -sum(len(domains[i]) for i in bound)  # "on the floor": onfloor before ontop
+            score = (fits, complete, len(bound), len(cue), not phrase.derived, narrowest)
             if fits and not used:
                 unit.options.append((phrase, bound, cue))
             if best is None or score > best[0]:
@@ -271,6 +307,8 @@ class ClauseReader:
         slots = sum(isinstance(e, Slot) for e in elements)
         if all(self.tokens[j].text in WEAK_WORDS for j in cue) and len(bound) + supplied < slots:
             return None  # "the chips are tasty" is no "{item} are on {place}"
+        if phrase.derived and phrase.bare and elements[0].parameter not in bound:
+            return None  # "stains off the floor": a state word with nothing before it is a noun
         return bound, cue
 
     def fillable(self, phrase: Phrase, unit: Unit, bound: dict[int, Mention], used: set = frozenset()) -> bool:
@@ -296,8 +334,8 @@ class ClauseReader:
                     return Value(element.defaults, "or" if len(element.defaults) > 1 else "one")
         if phrase is not None:
             allowed = self.param_domains[phrase.predicate][index]
-            if len(allowed) == 1:
-                return Value(tuple(allowed))
+            if len(allowed) == 1 and len(self.typed_domains[phrase.predicate][index]) == 1:
+                return Value(tuple(allowed))  # the only object of its type (not just of its name)
         return None
 
     def antecedent(self, unit: Unit, allowed: set[str]) -> Mention | None:
@@ -406,6 +444,21 @@ class ClauseReader:
             return False
         domains = self.param_domains[predicate]
         return any(o in allowed for m in self.real_mentions(unit) for allowed in domains for o in m.objects)
+
+
+def _named_kinds(domain: Domain, predicate: str, domains: list[set[str]]) -> list[set[str]]:
+    """Parameters whose names name a kind of the problem's objects take only those objects:
+    ``onfloor(?obj1, ?floor1)`` over the floors, even when both are typed ``object``."""
+    kinds: dict[str, set[str]] = {}
+    for name in domain.objects:
+        for word in split_name(name).words:
+            kinds.setdefault(word, set()).add(name)
+    narrowed = []
+    for parameter, allowed in zip(domain.predicates[predicate].parameters, domains):
+        words = split_name(parameter.name.lstrip("?")).words
+        named = kinds.get(words[-1], set()) & allowed if len(words) == 1 and len(words[-1]) >= 3 else set()
+        narrowed.append(named or allowed)
+    return narrowed
 
 
 def _resolve_heads(mentions: list[Mention]) -> list[Mention]:

@@ -1,8 +1,8 @@
 """The steps of a described procedure: each verb that names an action of the domain, with the
 objects its words name.
 
-"I walk to the kitchen, take a cup and drink" is three steps: ``walk_*`` to the kitchen,
-``grab`` the cup, ``drink`` it. A step starts at a verb that is the first word of an action's
+"I go over to the desk, pick up the lamp and switch it on" is three steps: ``walk_*`` to the
+desk, ``grab`` the lamp, ``switch_on`` it. A step starts at a verb that is the first word of an action's
 name (``switch_on`` → "switch") or an everyday synonym of it (:data:`VERB_SYNONYMS`: "take"
 for "grab"/"grasp", "turn" for "switch"/"toggle"), and runs to the next such verb or the end
 of the sentence. Among the actions a verb may name, the one whose other name words appear in
@@ -18,11 +18,17 @@ the initial state a ``room``).
 
 from __future__ import annotations
 
+import dataclasses
+import itertools
+from collections.abc import Iterable
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 from ..domain.model import Domain
+from .induction import split_name
 from .mentions import Mention, find_mentions
 from .text import SENTENCE_END, Token, tokenize
+from .wordnet import wordnet
 
 #: Everyday verbs and the first words of action names they may stand for (general English,
 #: for domains whose action names use other verbs); an action's own first word always counts.
@@ -61,24 +67,37 @@ PARTICLES: dict[str, frozenset[str]] = {
     "under": frozenset({"under", "below", "beneath", "underneath"}),
     "onfloor": frozenset({"floor", "ground"}),
 }
+#: Readings kept per step (action and arguments).
+MAX_OPTIONS = 8
 PRONOUNS = frozenset({"it", "them", "this", "that", "these", "those", "one"})
 #: Words that name nothing: a step of only these (and particles) names no object of its own.
 FUNCTION_WORDS = frozenset({"the", "a", "an", "my", "your", "his", "her", "our", "their", "some", "down",
                             "there", "here", "again", "back", "now", "then", "for", "while", "with",
                             "and", "of", "from", "so", "just", "all", "around", "away", "too"})
 _ALL_PARTICLES = frozenset().union(*PARTICLES.values())
+#: Where a stretch of words without an action ends.
+_SEGMENT_ENDS = SENTENCE_END | {",", "and", "then"}
 
 
 @dataclass(frozen=True)
 class Step:
-    """One step: the action, its arguments by parameter, and the characters ``start``..``end``
-    of the instruction that describe it (``text``)."""
+    """One step: the actions it may mean with their arguments, best reading first (the
+    simulation takes the first that can apply), and the characters ``start``..``end`` of the
+    instruction that describe it (``text``)."""
 
-    action: str
-    args: tuple[str, ...]
+    options: tuple[tuple[str, tuple[str | None, ...]], ...]
     start: int
     end: int
     text: str
+    approach: bool = False  # words naming an object but no action: the agent goes to it
+
+    @property
+    def action(self) -> str:
+        return self.options[0][0]
+
+    @property
+    def args(self) -> tuple[str | None, ...]:
+        return self.options[0][1]
 
 
 @dataclass
@@ -87,6 +106,7 @@ class StepReading:
 
     steps: list[Step] = field(default_factory=list)
     unread: list[str] = field(default_factory=list)
+    moves: bool = False  # a verb names a movement ("walk to the office"), read or not
 
 
 def action_words(name: str) -> list[str]:
@@ -124,23 +144,73 @@ def role_objects(domain: Domain) -> dict[str, set[str]]:
     return roles
 
 
+def agents_by_type(domain: Domain) -> dict[str, str]:
+    """Action parameter types (other than the root type) that only one object has: the agent
+    (``?char - character``), which every step binds without naming it."""
+    kinds = sorted({p.type for schema in domain.actions for p in schema.parameters} - {"object"})
+    return {kind: objects[0] for kind in kinds if len(objects := domain.objects_of_type(kind)) == 1}
+
+
+#: Senses of a plain object name whose words name it ("television": the set, not the broadcast).
+NAME_SENSES = 2
+
+
+def plain_name_synonyms(domain: Domain) -> dict[str, str]:
+    """Phrases for objects whose names carry no WordNet sense (``television``, ``couch``): the
+    words of the name's first :data:`NAME_SENSES` noun senses whose own first sense that is,
+    and of their direct hypernyms whose first or second sense it is ("tv", "sofa", "book" for
+    ``novel``; not "place" for ``chair``), each kept only where it names one object of the problem, not the agent, and
+    is not some object's own name. Names with a sense suffix are the lexicon
+    induction's (:func:`obtea.intent.induction.kind_phrases`)."""
+    candidates: dict[str, set[str]] = {}
+    own = {" ".join(w for w in name.lower().replace("-", "_").split("_") if w) for name in domain.objects}
+    agents = set(agents_by_type(domain).values())
+    for name in domain.objects:
+        if split_name(name).sense is None and name not in agents:
+            for phrase in _name_phrases(name.lower()):
+                candidates.setdefault(phrase, set()).add(name)
+    return {phrase: next(iter(names)) for phrase, names in sorted(candidates.items())
+            if len(names) == 1 and phrase not in own and phrase not in domain.synonyms}
+
+
+@lru_cache(maxsize=4096)
+def _name_phrases(name: str) -> tuple[str, ...]:
+    net = wordnet()
+    if net is None:
+        return ()
+    lemma = "_".join(w for w in name.replace("-", "_").split("_") if w)
+    phrases: list[str] = []
+    for synset in net.synsets(lemma, "n")[:NAME_SENSES]:
+        for level, entry in [(0, synset), *((1, above) for above, _ in net.hypernyms(synset, 1))]:
+            for word in entry.lemmas:  # what the word means first (a kind: first or second)
+                senses = [sense.offset for sense in net.synsets(word, "n")[: 1 + level]]
+                if entry.offset in senses:
+                    phrases.append(word.replace("_", " ").lower())
+    return tuple(dict.fromkeys(phrases))
+
+
 class StepReader:
     """Reads the steps of instructions over one domain (its verb index, roles and agent)."""
 
-    def __init__(self, domain: Domain):
+    def __init__(self, domain: Domain, movements: Iterable[str] = ()):
         self.domain = domain
+        self.movements = [schema.name for schema in domain.actions if schema.name.lower() in set(movements)]
         self.verbs = _verb_index(domain)
         self.schemas = {schema.name: schema for schema in domain.actions}
         self.roles = role_objects(domain)
-        self.singletons = {kind: objects[0] for kind in set(domain.objects.values())
-                           if len(objects := domain.objects_of_type(kind)) == 1}
+        self.singletons = agents_by_type(domain)
+        # the domain as the steps' nouns are matched against it: with WordNet's words for plain names
+        self.named = dataclasses.replace(domain, synonyms={**plain_name_synonyms(domain), **domain.synonyms})
 
     def read(self, instruction: str) -> StepReading:
         tokens = tokenize(instruction)
-        mentions = find_mentions(tokens, self.domain)
+        mentions = find_mentions(tokens, self.named)
         inside = {k for m in mentions for k in range(m.first, m.last + 1)}  # "washing machine" names a thing
         starts = [i for i in range(len(tokens)) if i not in inside and self._verb(tokens, i)]
         result = StepReading()
+        movements = set(self.movements)
+        result.moves = any(movements & set(self.verbs.get(tokens[i].text) or self.verbs.get(tokens[i].form) or ())
+                           for i in starts)
         previous: list[str] = []
         for number, first in enumerate(starts):
             last = (starts[number + 1] - 1) if number + 1 < len(starts) else len(tokens) - 1
@@ -148,59 +218,104 @@ class StepReader:
             last = stop - 1 if stop is not None else last
             words = [t.text for t in tokens[first : last + 1]]
             named = [(m.first, obj) for m in mentions if first <= m.first and m.last <= last for obj in _objects(m)]
-            if previous:  # a pronoun stands for the objects of the step before, where it is said
-                named += [(k, previous[0]) for k in range(first + 1, last + 1) if tokens[k].text in PRONOUNS]
+            for k in range(first + 1, last + 1):  # a pronoun stands for the last thing named before it
+                if tokens[k].text in PRONOUNS and (antecedent := self._antecedent(mentions, first)):
+                    named.append((k, antecedent))
             objects = [obj for _, obj in sorted(named, key=lambda item: item[0])]
             # a step that names nothing ("and sit down") acts on what the step before named
             bare = all(w in PRONOUNS or w in FUNCTION_WORDS or w in _ALL_PARTICLES for w in words[1:])
-            step = self._step(tokens, first, words, objects, previous if bare else [])
+            options = self._step(tokens, first, words, objects, previous if bare else [])
             start, end = tokens[first].start, tokens[last].end
-            if step is None:
+            if not options:
                 result.unread.append(instruction[start:end])
                 continue
-            action, args = step
-            result.steps.append(Step(action, args, start, end, instruction[start:end]))
-            previous = [a for a in args if a not in self.singletons.values()] or previous
+            result.steps.append(Step(tuple(options), start, end, instruction[start:end]))
+            previous = [o for o in objects if o not in self.singletons.values()] or [
+                a for a in options[0][1] if a is not None and a not in self.singletons.values()] or previous
+        result.steps += self._approaches(instruction, tokens, mentions, result.steps)
+        result.steps.sort(key=lambda step: step.start)
         return result
+
+    def _approaches(self, instruction: str, tokens: list[Token], mentions: list[Mention],
+                    steps: list[Step]) -> list[Step]:
+        """A stretch of words that names an object but no action of the domain ("pet the cat")
+        is something done at the object: the agent goes to it (a movement action)."""
+        covered = {k for k, token in enumerate(tokens) for step in steps if step.start <= token.start < step.end}
+        found: list[Step] = []
+        for mention in mentions:
+            if mention.first in covered or not self.movements:
+                continue
+            first, last = mention.first, mention.last
+            while first > 0 and first - 1 not in covered and tokens[first - 1].text not in _SEGMENT_ENDS:
+                first -= 1
+            while last + 1 < len(tokens) and last + 1 not in covered and tokens[last + 1].text not in _SEGMENT_ENDS:
+                last += 1
+            if first == mention.first:  # a bare noun phrase ("Dinner table."), not something done
+                continue
+            covered.update(range(first, last + 1))
+            options = [(name, args) for name in self.movements
+                       for args in self._bindings(name, list(_objects(mention)), []) if None not in args]
+            options.sort(key=lambda option: -self._fit(option[0], option[1], set()))
+            if options:
+                start, end = tokens[first].start, tokens[last].end
+                found.append(Step(tuple(options[:MAX_OPTIONS]), start, end, instruction[start:end], approach=True))
+        return found
+
+    def _antecedent(self, mentions: list[Mention], first: int) -> str | None:
+        """The object of the last mention before the step (``first``) that is not the agent
+        ("put the can on it": the shelf of the step before, not the can)."""
+        agents = set(self.singletons.values())
+        before = [m for m in mentions if m.last < first and not set(_objects(m)) <= agents]
+        return _objects(before[-1])[0] if before else None
 
     def _verb(self, tokens: list[Token], i: int) -> bool:
         token = tokens[i]
         return token.text in self.verbs or token.form in self.verbs
 
     def _step(self, tokens: list[Token], first: int, words: list[str], objects: list[str],
-              previous: list[str]) -> tuple[str, tuple[str, ...]] | None:
-        """The best action for the step's verb and objects, with its arguments."""
+              previous: list[str]) -> list[tuple[str, tuple[str, ...]]]:
+        """The actions the step's verb may name with arguments from its objects, best first:
+        the name's other words said, roles filled, objects in the order of mention."""
         verb = tokens[first]
         names = self.verbs.get(verb.text) or self.verbs.get(verb.form) or []
         rest = set(words[1:])
-        best: tuple[float, str, tuple[str, ...]] | None = None
-        for name in names:
-            args = self._bind(name, objects, previous)
-            if args is None:
-                continue
-            score = self._fit(name, args, rest)
-            if best is None or score > best[0]:
-                best = (score, name, args)
-        return None if best is None else (best[1], best[2])
+        scored: list[tuple[float, int, str, tuple[str, ...]]] = []
+        for rank, name in enumerate(names):
+            for order, args in enumerate(dict.fromkeys(self._bindings(name, objects, previous))):
+                score = self._fit(name, args, rest) - 0.25 * rank - 0.5 * order - 1.5 * args.count(None)
+                scored.append((score, len(scored), name, args))
+        scored.sort(key=lambda item: (-item[0], item[1]))
+        return [(name, args) for _, _, name, args in scored[:MAX_OPTIONS]]
 
-    def _bind(self, name: str, objects: list[str], previous: list[str]) -> tuple[str, ...] | None:
-        """Arguments for ``name``'s parameters: the agent, then the step's objects in order of
-        mention, then the earlier step's; ``None`` when some parameter stays open."""
+    def _bindings(self, name: str, objects: list[str], previous: list[str]) -> list[tuple[str | None, ...]]:
+        """Arguments for ``name``'s parameters: the agent, then the step's objects (in order of
+        mention first, then other orders), then the earlier step's; a parameter none of them
+        fills is left open (``None``), for the simulation to fill with the one object that fits."""
         pool = list(dict.fromkeys(objects)) + [o for o in previous if o not in objects]
-        args: list[str] = []
-        for parameter in self.schemas[name].parameters:
+        parameters = self.schemas[name].parameters
+        fixed = {}
+        open_params = []
+        for index, parameter in enumerate(parameters):
             single = self.singletons.get(parameter.type)
             if single is not None and parameter.type != "object":
-                args.append(single)
+                fixed[index] = single
+            else:
+                open_params.append((index, parameter.type))
+        found: list[tuple[str | None, ...]] = []
+        if len(pool) < len(open_params):  # the rest is left open: the one object that fits, if any
+            pool = pool + [None] * (len(open_params) - len(pool))  # type: ignore[list-item]
+        for chosen in itertools.permutations(pool, len(open_params)):
+            if not all(o is None or self.domain.is_subtype(self.domain.objects.get(o, ""), kind)
+                       for o, (_, kind) in zip(chosen, open_params)):
                 continue
-            chosen = next((o for o in pool if self.domain.is_subtype(self.domain.objects.get(o, ""), parameter.type)), None)
-            if chosen is None:
-                return None
-            pool.remove(chosen)
-            args.append(chosen)
-        return tuple(args)
+            args = dict(fixed)
+            args.update({index: o for o, (index, _) in zip(chosen, open_params)})
+            found.append(tuple(args[i] for i in range(len(parameters))))
+            if len(found) >= MAX_OPTIONS:
+                break
+        return found
 
-    def _fit(self, name: str, args: tuple[str, ...], rest: set[str]) -> float:
+    def _fit(self, name: str, args: tuple[str | None, ...], rest: set[str]) -> float:
         """How well ``name`` reads the step: its name's other words said, its roles filled."""
         score = 0.0
         for word in action_words(name)[1:]:
@@ -208,7 +323,7 @@ class StepReader:
             score += 2.0 if said & rest or word in rest else -1.0
         for parameter, arg in zip(self.schemas[name].parameters, args):
             role = parameter.name.lstrip("?").lower()
-            if role in self.roles:
+            if role in self.roles and arg is not None:
                 score += 2.0 if arg in self.roles[role] else -3.0
         return score
 

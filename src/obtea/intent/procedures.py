@@ -1,5 +1,5 @@
-"""Procedures to end states: "I walk to the kitchen, take a cup and drink" asks for the state
-the procedure ends in, not for a literal per noun.
+"""Procedures to end states: "I go over to the desk, pick up the lamp and switch it on" asks for
+the state the procedure ends in, not for a literal per noun.
 
 The steps (:mod:`obtea.intent.procedure_steps`) are simulated from the problem's initial state
 with the domain's own PDDL semantics (:class:`obtea.domain.pddl.replay.PddlWorld`: conditional
@@ -18,11 +18,13 @@ from the domain: the fluents (the predicates some action's effect changes; the s
   that still hold at the end and did not hold at the start;
 * minus the agent's relations that a later step with effects relied on (walking *to* the
   sofa in order to sit on it: a means, not an end); the states of the other objects stay;
-* plus the agent's relations an action without effects needed (watching needs facing the
-  television, reading needs holding the book: the point of such a step is the state it is
-  done in);
-* plus the one-object states a step's effect relied on for the same object (a lamp switched
-  on stays plugged in);
+* plus the agent's relations the last action without effects needed (watching needs facing
+  the television, reading needs holding the book: the point of the activity a procedure ends
+  with is the state it is done in; earlier ones, like looking at something, pass);
+* plus, for an object a step switched (``open`` / ``closed``, ``on`` / ``off``: predicates
+  that a domain action turns into each other), its other such states as they were and still
+  are (a lamp switched on stays plugged in and a stereo closed); states made by inserted
+  actions are means and do not count;
 * the agent's position (facts made by actions with universal effects, i.e. movements) only
   when the procedure achieves nothing else, and then only the last movement's.
 """
@@ -31,15 +33,16 @@ from __future__ import annotations
 
 import itertools
 import logging
+import re
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 
 from ..domain.model import Domain
 from ..domain.pddl.replay import Fact, PddlWorld, ReplayError, SExpr, _show
 from ..errors import ObteaError
-from ..logic import Atom, Formula, to_text
+from ..logic import Atom, Formula, dnf, to_text
 from ..logic.formula import conjunction
-from .procedure_steps import Step, StepReader
+from .procedure_steps import Step, StepReader, agents_by_type
 from .reading import Anchor, Reading
 
 log = logging.getLogger(__name__)
@@ -52,11 +55,13 @@ MIN_STEPS = 2
 
 @dataclass
 class Applied:
-    """A step as simulated: how (``applied``, ``completed``, ``relaxed``, ``repeated``), the
-    facts its precondition relied on, the facts it added and deleted."""
+    """A step as simulated: how (``applied``, ``completed``, ``relaxed``, ``repeated``,
+    ``skipped``), the reading taken (``call``: action and arguments), the facts its
+    precondition relied on, the facts it added and deleted, the actions inserted before it."""
 
     step: Step
     how: str
+    call: tuple[str, tuple[str, ...]] = ("", ())
     used: set[Fact] = field(default_factory=set)
     adds: set[Fact] = field(default_factory=set)
     deletes: set[Fact] = field(default_factory=set)
@@ -74,10 +79,24 @@ class ProcedureReading:
     goal: Formula | None = None
     sources: dict[Fact, Step] = field(default_factory=dict)
     warnings: list[str] = field(default_factory=list)
+    moves: bool = False  # the words move the agent about ("go to the kitchen")
+
+    @property
+    def effective_steps(self) -> int:
+        """The steps simulated (neither repeats nor impossible ones)."""
+        return sum(a.how not in ("repeated", "skipped") for a in self.steps)
+
+    @property
+    def mostly_relaxed(self) -> bool:
+        """More of the steps were relaxed (could not apply) than applied."""
+        return sum(a.how == "relaxed" for a in self.steps) * 2 > self.effective_steps
 
     @property
     def is_procedure(self) -> bool:
-        return sum(a.how not in ("repeated", "skipped") for a in self.steps) >= MIN_STEPS and self.goal is not None
+        return self.effective_steps >= MIN_STEPS and self.goal is not None
+
+
+_FIRST_PERSON = {"i", "me", "my", "we", "our", "us"}
 
 
 def read_procedure(instruction: str, domain: Domain) -> ProcedureReading | None:
@@ -86,17 +105,17 @@ def read_procedure(instruction: str, domain: Domain) -> ProcedureReading | None:
     world = _world(domain)
     if world is None:
         return None
-    reading = StepReader(domain).read(instruction)
     simulation = _Simulation(world, domain)
-    result = ProcedureReading()
+    reading = StepReader(domain, movements=simulation.movements).read(instruction)
+    result = ProcedureReading(moves=reading.moves)
     for step in reading.steps:
         result.steps.append(simulation.apply(step))
     for applied in result.steps:
         if applied.how == "relaxed":
-            result.warnings.append(f"step '{applied.step.text}' ({_call(applied.step)}) cannot apply; "
+            result.warnings.append(f"step '{applied.step.text}' ({_call(applied)}) cannot apply; "
                                    "its effects were assumed")
         elif applied.how == "skipped":
-            result.warnings.append(f"step '{applied.step.text}' ({_call(applied.step)}) is impossible "
+            result.warnings.append(f"step '{applied.step.text}' ({_call(applied)}) is impossible "
                                    "for these objects; skipped")
     facts = simulation.goal_facts(result.steps)
     if facts:
@@ -109,9 +128,20 @@ def read_procedure(instruction: str, domain: Domain) -> ProcedureReading | None:
 
 def adopt_procedure(reading: Reading, domain: Domain) -> bool:
     """Make the end state of the instruction's procedure the reading's goal, when the
-    instruction describes one (:data:`MIN_STEPS` steps or more); True when it did."""
+    instruction describes one (:data:`MIN_STEPS` steps or more, or one step where the words
+    read as no request); True when it did."""
     procedure = read_procedure(reading.instruction, domain)
-    if procedure is None or not procedure.is_procedure or procedure.goal is None:
+    if procedure is None or procedure.goal is None:
+        return False
+    extends = bool(reading.candidates) and _extends(procedure.goal, reading.candidates[0])
+    if not procedure.is_procedure and (not procedure.effective_steps or (reading.candidates and not extends)):
+        return False  # one step, and the words read as another request: the request stands
+    if (reading.candidates and reading.complete and not extends and not _narrated(reading.instruction)
+            and (procedure.mostly_relaxed or not procedure.moves)):
+        # requests the analysis reads whole, with no one telling what they do, and either no
+        # way walked (no verb of the domain's movements) or steps that mostly cannot run from
+        # the initial state ("clean the shelves, put the books in the box"): a list of
+        # requests, kept as read
         return False
     reading.candidates = [procedure.goal]
     names = {name.lower(): name for name in (*domain.objects, *domain.predicates)}
@@ -122,14 +152,29 @@ def adopt_procedure(reading: Reading, domain: Domain) -> bool:
         reading.anchors[to_text(atom)] = anchor
         for arg in atom.args:
             reading.mentioned.setdefault(arg, anchor)
-    steps = sum(a.how not in ("repeated", "skipped") for a in procedure.steps)
-    reading.warnings = [f"read as a procedure of {steps} steps: the goal is the state it ends in",
+    steps = procedure.effective_steps
+    plural = "s" if steps > 1 else ""
+    reading.warnings = [f"read as a procedure of {steps} step{plural}: the goal is the state it ends in",
                         *procedure.warnings]
     return True
 
 
-def _call(step: Step) -> str:
-    return f"{step.action}({', '.join(step.args)})"
+def _extends(goal: Formula, request: Formula) -> bool:
+    """Does the end state ask for everything the request asks for (and more: the lamp switched
+    on also stays plugged in)?"""
+    wanted = dnf(request)
+    held = dnf(goal)
+    return len(wanted) == 1 and len(held) == 1 and wanted[0] < held[0]
+
+
+def _narrated(instruction: str) -> bool:
+    """Told in the first person ("I walk to the sofa"): the speaker describes what they do."""
+    return any(word in _FIRST_PERSON for word in re.findall(r"[a-z]+", instruction.lower()))
+
+
+def _call(applied: Applied) -> str:
+    name, args = applied.call
+    return f"{name}({', '.join(args)})"
 
 
 def _world(domain: Domain) -> PddlWorld | None:
@@ -159,11 +204,19 @@ class _Simulation:
         self.start = frozenset(world.init)
         self.fluents = {fact[0] for action in world.actions.values()
                         for fact in _effect_atoms(action.effect)}
-        self.agents = {name.lower() for kind in set(domain.objects.values())
-                       if len(objects := domain.objects_of_type(kind)) == 1 and kind != "object"
-                       for name in objects}
+        self.agents = sorted({name.lower() for name in agents_by_type(domain).values()})
         self.done: set[tuple[str, tuple[str, ...]]] = set()
         self.made: set[Fact] = set()  # what the steps made true: completions do not undo it
+        self.movements = {name for name, action in world.actions.items() if _has_forall(action.effect)}
+        self.opposite: dict[str, set[str]] = {}
+        for action in world.actions.values():  # a switch: needs Q, ends Q, makes P (closed -> open)
+            adds, deletes = _plain_effects(action.effect)
+            needed = set(_condition_atoms(action.precondition))
+            for deleted in deletes:
+                for added in adds:
+                    if deleted in needed and added[0] != deleted[0] and added[1:] == deleted[1:]:
+                        self.opposite.setdefault(added[0], set()).add(deleted[0])
+                        self.opposite.setdefault(deleted[0], set()).add(added[0])
         self.positional = {fact[0] for action in world.actions.values() if _has_forall(action.effect)
                            for fact in _effect_atoms(action.effect)} - {
             fact[0] for action in world.actions.values() if not _has_forall(action.effect)
@@ -171,30 +224,80 @@ class _Simulation:
 
     # -- applying steps ------------------------------------------------------------------------
     def apply(self, step: Step) -> Applied:
-        name, args = step.action.lower(), tuple(a.lower() for a in step.args)
-        if (name, args) in self.done:
-            return Applied(step, "repeated")
+        """Simulate the step with its first reading that applies or that inserted actions
+        complete, else the first not ruled out by a fixed property (relaxed)."""
+        options = [filled for name, args in step.options
+                   if (filled := self._fill(name.lower(), tuple(None if a is None else a.lower() for a in args)))]
+        if not options:
+            return Applied(step, "skipped", call=(step.action.lower(), ()))
+        if options[0] in self.done:
+            return Applied(step, "repeated", call=options[0])
+        for name, args in options:
+            binding = self._binding(name, args)
+            precondition = self.world.actions[name].precondition
+            if self.world.holds(precondition, self.state, binding):
+                return self._run(step, name, args, "applied", [])
+            if not self._possible(precondition, binding):
+                continue
+            before = set(self.state)
+            inserted = self._complete(precondition, binding, COMPLETION_DEPTH)
+            if self.world.holds(precondition, self.state, binding):
+                return self._run(step, name, args, "completed", inserted)
+            self.state = before
+        for name, args in options:
+            if self._possible(self.world.actions[name].precondition, self._binding(name, args)):
+                return self._run(step, name, args, "relaxed", [])
+        return Applied(step, "skipped", call=options[0])  # a fixed property of the objects forbids it
+
+    def _fill(self, name: str, args: tuple[str | None, ...]) -> tuple[str, tuple[str, ...]] | None:
+        """The reading with its open arguments filled by the one object each that the action's
+        fixed properties allow ("sit down": the one thing to sit on); ``None`` when there is
+        not exactly one."""
+        if None not in args:
+            return name, args  # type: ignore[return-value]
         action = self.world.actions[name]
-        binding = {param: value for (param, _), value in zip(action.parameters, args)}
-        applied = Applied(step, "applied", purpose=_empty(action.effect), movement=_has_forall(action.effect))
-        if not self.world.holds(action.precondition, self.state, binding):
-            if not self._possible(action.precondition, binding):
-                applied.how = "skipped"  # a fixed property of the objects forbids it
-                return applied
-            applied.inserted = self._complete(action.precondition, binding, COMPLETION_DEPTH)
-            holds = self.world.holds(action.precondition, self.state, binding)
-            applied.how = "completed" if holds else "relaxed"
+        open_at = [i for i, a in enumerate(args) if a is None]
+        fits: list[tuple[str, ...]] = []
+        for index in open_at:
+            kinds = action.parameters[index][1]
+            fits.append(tuple(o for o in self.world._objects(kinds) if o not in self.agents and o not in args))
+        found = None
+        for chosen in itertools.product(*fits):
+            filled = list(args)
+            for index, obj in zip(open_at, chosen):
+                filled[index] = obj
+            if len(set(chosen)) == len(chosen) and self._possible(action.precondition, self._binding(name, filled)):
+                if found is not None:
+                    return None  # several fit: the words did not say which
+                found = tuple(filled)
+        return None if found is None else (name, found)  # type: ignore[return-value]
+
+    def _binding(self, name: str, args: tuple[str, ...]) -> dict[str, str]:
+        return {param: value for (param, _), value in zip(self.world.actions[name].parameters, args)}
+
+    def _run(self, step: Step, name: str, args: tuple[str, ...], how: str, inserted: list[str]) -> Applied:
+        """Apply the chosen reading (its effects, whether or not its precondition holds)."""
+        action = self.world.actions[name]
+        binding = self._binding(name, args)
+        applied = Applied(step, how, call=(name, args), inserted=inserted, purpose=_empty(action.effect),
+                          movement=_has_forall(action.effect))
         applied.used = self._used(action.precondition, binding)
-        if applied.how == "relaxed" and applied.purpose:  # its point is the state it needs: assume it
+        if how == "relaxed" and applied.purpose:  # its point is the state it needs: assume it
             needed = self._needs(action.precondition, binding) or []
             applied.used |= {fact for fact, positive in needed if positive}
             self.state |= {fact for fact, positive in needed if positive}
         self.world.effects(action.effect, self.state, binding, applied.adds, applied.deletes)
+        applied.deletes |= {opposite for fact in applied.adds for opposite in self._opposites(fact)}
         self.state = (self.state - applied.deletes) | applied.adds
         self.made |= applied.adds
         self.made -= applied.deletes
         self.done.add((name, args))
         return applied
+
+    def _opposites(self, fact: Fact) -> set[Fact]:
+        """The facts ``fact`` excludes: where an action makes one predicate true and another
+        false on the same arguments (``open`` / ``closed``), making the one true ends the other."""
+        return {(other, *fact[1:]) for other in self.opposite.get(fact[0], ())}
 
     def _possible(self, precondition: SExpr | None, binding: dict[str, str]) -> bool:
         """Can the precondition ever hold: do its static literals (of predicates no action
@@ -251,7 +354,8 @@ class _Simulation:
                 adds: set[Fact] = set()
                 deletes: set[Fact] = set()
                 self.world.effects(action.effect, self.state, binding, adds, deletes)
-                if fact not in (adds if positive else deletes) or deletes & self.made:
+                undone = {f for f in deletes & self.made if f[0] not in self.positional}  # moving on is fine
+                if fact not in (adds if positive else deletes) or undone:
                     continue
                 before = set(self.state)
                 inserted = []
@@ -334,7 +438,7 @@ class _Simulation:
         for index, applied in enumerate(steps):
             for fact in applied.deletes:
                 made.pop(fact, None)
-            named = {a.lower() for a in applied.step.args}
+            named = set(applied.call[1])
             for fact in applied.adds:
                 if set(fact[1:]) <= named:
                     made[fact] = index
@@ -349,27 +453,43 @@ class _Simulation:
                 moved[fact] = index
                 continue
             kept[fact] = steps[index].step
-        for applied in steps:
-            if applied.purpose and applied.how not in ("repeated", "skipped"):
+        purposes = [i for i, a in enumerate(steps) if a.purpose and a.how not in ("repeated", "skipped")]
+        for index, applied in enumerate(steps):
+            if purposes and index == purposes[-1]:  # the activity the procedure ends with
                 for fact in sorted(applied.used):
-                    if fact[0] in self.fluents and fact[0] not in self.positional and fact in self.state:
+                    if fact[0] not in self.fluents or fact not in self.state:
+                        continue
+                    if fact[0] in self.positional:  # "find the cat": where it was done, if nothing else
+                        moved.setdefault(fact, index)
+                    else:
                         kept.setdefault(fact, applied.step)
+        how = {id(a.step): a.how for a in steps}
         for fact, step in list(kept.items()):
-            applied = next(a for a in steps if a.step is step)
-            for support in applied.used:
-                if len(support) == 2 and support[1] in fact[1:] and support[0] in self.fluents \
-                        and support in self.state and support[1] not in self.agents:
-                    kept.setdefault(support, step)
+            if fact[0] not in self.opposite or len(fact) != 2 or how.get(id(step)) == "relaxed":
+                continue  # (a relaxed switch says nothing of the states it needed)
+            for mode in sorted(self.opposite):  # the switched object's other modes, as they were
+                other = (mode, fact[1])
+                if other[0] != fact[0] and other in self.state and other in self.start:
+                    kept.setdefault(other, step)
         if not kept and moved:
             last = max(moved.values())
             kept = {fact: steps[index].step for fact, index in moved.items() if index == last}
         return dict(sorted(kept.items()))
 
     def _means(self, fact: Fact, index: int, steps: list[Applied]) -> bool:
-        """A relation of the agent that a later step with effects relied on."""
-        if not set(fact[1:]) & self.agents:
+        """A relation of the agent that a later step with effects relied on, or a posture
+        taken before acting on other things."""
+        if not set(fact[1:]) & set(self.agents):
             return False
-        return any(fact in later.used and not later.purpose for later in steps[index + 1 :])
+        if any(fact in later.used and not later.purpose for later in steps[index + 1 :]):
+            return True
+        # a posture (a step that changes the agent's own state: sitting, lying) taken for what
+        # comes next with other things (sitting down to switch the computer on)
+        if not any(len(made) == 2 and made[1] in self.agents for made in steps[index].adds):
+            return False
+        own = set(steps[index].call[1])
+        return any(later.how not in ("repeated", "skipped") and not later.step.approach
+                   and set(later.call[1]) - own - set(self.agents) for later in steps[index + 1 :])
 
 
 _CONNECTIVES = {"and", "or", "not", "imply", "exists", "forall", "when", "="}
@@ -389,6 +509,32 @@ def _effect_atoms(effect: SExpr | None) -> Iterable[tuple[str, ...]]:
         yield from _effect_atoms(effect[1])
     elif head not in ("increase", "decrease", "assign", "scale-up", "scale-down") and isinstance(head, str):
         yield tuple(str(part) for part in effect)
+
+
+def _condition_atoms(condition: SExpr | None) -> Iterable[tuple[str, ...]]:
+    """The atoms a condition asks to be true somewhere in its conjunctions and disjunctions."""
+    if not isinstance(condition, list) or not condition:
+        return
+    if condition[0] in ("and", "or"):
+        for part in condition[1:]:
+            yield from _condition_atoms(part)
+    elif condition[0] not in _CONNECTIVES:
+        yield tuple(str(part) for part in condition)
+
+
+def _plain_effects(effect: SExpr | None) -> tuple[list[tuple[str, ...]], list[tuple[str, ...]]]:
+    """The unconditional atoms an effect adds and deletes (as written)."""
+    adds: list[tuple[str, ...]] = []
+    deletes: list[tuple[str, ...]] = []
+    parts = effect[1:] if isinstance(effect, list) and effect and effect[0] == "and" else [effect]
+    for part in parts:
+        if not isinstance(part, list) or not part:
+            continue
+        if part[0] == "not" and isinstance(part[1], list):
+            deletes.append(tuple(str(p) for p in part[1]))
+        elif part[0] not in _CONNECTIVES and part[0] not in ("increase", "decrease", "assign"):
+            adds.append(tuple(str(p) for p in part))
+    return adds, deletes
 
 
 def _empty(effect: SExpr | None) -> bool:

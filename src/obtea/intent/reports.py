@@ -8,7 +8,14 @@ from __future__ import annotations
 
 from ..suggest import closest_names
 from .clause_reader import ClauseReader
-from .cues import COMMON, DETERMINERS, FUNCTION_WORDS, NEGATORS, PLACE_PREPOSITIONS, PRONOUNS
+from .cues import (
+    COMMON,
+    DETERMINERS,
+    FUNCTION_WORDS,
+    NEGATORS,
+    PLACE_PREPOSITIONS,
+    PRONOUNS,
+)
 from .grammar import goal_parameter_types
 from .lexicon import Word
 from .reading import Unit
@@ -20,7 +27,8 @@ def report_unused(reader: ClauseReader, units: list[Unit]) -> None:
     used = {v.mention for u in units for v in u.values.values() if v.mention is not None}
     used_objects = {o for u in units for v in u.values.values() for o in v.objects}
     for mention in reader.mentions:
-        if mention in used or not mention.exact or reader.tokens[mention.first].text in PRONOUNS:
+        if (mention in used or not mention.exact or reader.tokens[mention.first].text in PRONOUNS
+                or mention.first in reader.instruments):  # a tool to do it with is no goal
             continue
         if set(mention.objects) & used_objects:
             continue
