@@ -131,6 +131,7 @@ def test_the_interpreter_reads_a_procedure_as_its_end_state(domain):
                        None, pipeline="structure")
     assert to_text(result.goal) == "lit(lamp) & plugged(lamp) & seated(gardener) & seated_on(gardener,bench)"
     assert result.warnings[0].startswith("read as a procedure of 4 steps")
+    assert result.confidence < 0.9  # an end state inferred from the steps, not asked for literally
     assert set(result.anchors) == {"lit(lamp)", "plugged(lamp)", "seated(gardener)", "seated_on(gardener,bench)"}
 
 

@@ -144,6 +144,7 @@ def adopt_procedure(reading: Reading, domain: Domain) -> bool:
         # requests, kept as read
         return False
     reading.candidates = [procedure.goal]
+    reading.induced = True  # inferred through the domain's actions, not asked for in so many words
     names = {name.lower(): name for name in (*domain.objects, *domain.predicates)}
     for fact, step in procedure.sources.items():
         atom = Atom(names.get(fact[0], fact[0]), tuple(names.get(a, a) for a in fact[1:]))
