@@ -3,10 +3,11 @@
 Two engines give it:
 
 * **Fast Downward** (``up-fast-downward``, the package obtea cross-checks its costs with), run
-  through its own driver on the ground task written as PDDL: A* with LM-cut, optimal. The
-  task's actions are written under their index (``a0``, ``a1``, …), so every step of Fast
-  Downward's plan names exactly one ground action of the task, conditional-effect variants
-  included; a goal of several DNF terms becomes one goal atom that a zero-cost action per term
+  through its own driver on the ground task written in its translator's output format
+  (:mod:`.sas`; the search alone runs, the task being ground already): A* with LM-cut,
+  optimal. The task's actions are written under their index (``a0``, ``a1``, …), so every
+  step of Fast Downward's plan names exactly one ground action of the task, conditional-effect
+  variants included; a goal of several DNF terms becomes one goal atom that a zero-cost action per term
   achieves, so one search finds the cheapest term. Costs that are not integers are scaled by
   the smallest power of ten that makes them integers (up to 10^6; beyond, the engine is not
   used). The time limit Fast Downward gets is what is left of the planning call's, or of this
@@ -36,6 +37,7 @@ from ..errors import BackendError, LimitExceededError, ObteaError
 from ..strips import Action, AtomTable, Condition, State, Task, condition_holds
 from .heuristic import hmax_values, relaxation_of
 from .limits import Budget
+from .sas import task_to_sas
 
 log = logging.getLogger(__name__)
 
@@ -112,15 +114,14 @@ def fast_downward_plan(task: Task, terms: list[Condition], scale: int = 1,
     Raises :class:`~obtea.errors.LimitExceededError` when it runs out of time or memory and
     :class:`~obtea.errors.BackendError` when it fails otherwise.
     """
-    from ..domain.pddl.fast_downward import solve_pddl_files
-    from ..domain.pddl.writer import write_pddl
+    from ..domain.pddl.fast_downward import solve_sas_file
 
     written, goal = _single_goal_task(task, terms)
     time_limit, memory_mb = _limits_left(budget)
     with tempfile.TemporaryDirectory(prefix="obtea-guide-") as folder:
-        domain_file, problem_file = Path(folder, "domain.pddl"), Path(folder, "problem.pddl")
-        write_pddl(written, domain_file, problem_file, goal, cost_scale=scale)
-        result = solve_pddl_files(domain_file, problem_file, time_limit=time_limit, memory_mb=memory_mb)
+        sas_file = Path(folder, "task.sas")
+        sas_file.write_text(task_to_sas(written, goal, scale))
+        result = solve_sas_file(sas_file, time_limit=time_limit, memory_mb=memory_mb)
     if result.status == "UNSOLVABLE_PROVEN":
         return None
     if result.status in ("TIMEOUT", "OUT_OF_MEMORY"):

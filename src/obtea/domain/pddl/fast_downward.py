@@ -112,18 +112,29 @@ def solve_pddl_files(domain_file: str | Path, problem_file: str | Path, *, time_
     the task (conditional effects, axioms), the ``fallback`` search runs instead (with a fresh
     time limit); ``search`` says which one answered.
     """
-    result = _solve_files(domain_file, problem_file, SEARCH, time_limit, memory_mb)
+    result = _solve_files([domain_file, problem_file], SEARCH, time_limit, memory_mb)
     if result.status == "UNSUPPORTED" and fallback:
         log.info("%s: LM-cut does not support the task; running %s", problem_file, fallback)
         refused = result.seconds or 0.0
-        result = _solve_files(domain_file, problem_file, fallback, time_limit, memory_mb)
+        result = _solve_files([domain_file, problem_file], fallback, time_limit, memory_mb)
         result.seconds = (result.seconds or 0.0) + refused
     if result.status == "UNSUPPORTED":
         result.status = "ERROR"
     return result
 
 
-def _solve_files(domain_file: str | Path, problem_file: str | Path, search: str, time_limit: float | None,
+def solve_sas_file(sas_file: str | Path, *, time_limit: float | None = 300,
+                   memory_mb: int | None = None) -> FastDownwardResult:
+    """Plan optimally on a task in the translator's output format (``.sas``): the driver runs
+    the search alone, A* with LM-cut; the result is that of :func:`solve_pddl_files`, with the
+    plan's steps naming the file's operators."""
+    result = _solve_files([sas_file], SEARCH, time_limit, memory_mb)
+    if result.status == "UNSUPPORTED":
+        result.status = "ERROR"
+    return result
+
+
+def _solve_files(inputs: list[str | Path], search: str, time_limit: float | None,
                  memory_mb: int | None) -> FastDownwardResult:
     from ...processes import run_limited
 
@@ -135,7 +146,7 @@ def _solve_files(domain_file: str | Path, problem_file: str | Path, search: str,
             command += ["--overall-time-limit", f"{max(1, int(time_limit))}s"]
         if memory_mb is not None:
             command += ["--overall-memory-limit", f"{int(memory_mb)}M"]
-        command += [str(Path(domain_file).resolve()), str(Path(problem_file).resolve()), "--search", search]
+        command += [*(str(Path(name).resolve()) for name in inputs), "--search", search]
         done = run_limited(command, time_limit=None if time_limit is None else time_limit + 10, cwd=folder,
                            wall_factor=10)
         code = done.returncode
