@@ -26,6 +26,7 @@ def task_to_sas(task: Task, goal: Condition, scale: int = 1) -> str:
     lines.append("end_state")
     lines += ["begin_goal", str(len(goal)), *(f"{lit >> 1} {lit & 1}" for lit in sorted(goal)), "end_goal"]
     operators: list[str] = []
+    count = 0
     for index, action in enumerate(task.actions):
         required = {lit >> 1: lit & 1 for lit in action.pre}
         effects = {atom: 0 for atom in action.add}
@@ -37,9 +38,10 @@ def task_to_sas(task: Task, goal: Condition, scale: int = 1) -> str:
         cost = action.cost * scale
         if abs(cost - round(cost)) > 1e-9:
             raise ValueError(f"action {action.name} costs {action.cost}: not an integer once scaled by {scale}")
+        count += 1
         operators += ["begin_operator", f"a{index}", str(len(prevail)), *(f"{a} {v}" for a, v in prevail),
                   str(len(changed)),
                   *(f"0 {atom} {required.get(atom, -1)} {value}" for atom, value in sorted(changed.items())),
-                  str(int(round(cost))), "end_operator"]
-    lines += [str(operators.count("begin_operator")), *operators, "0"]  # no axioms
+                  str(round(cost)), "end_operator"]
+    lines += [str(count), *operators, "0"]  # no axioms
     return "\n".join(lines) + "\n"
