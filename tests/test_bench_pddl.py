@@ -83,6 +83,29 @@ def test_cpu_time_memory_and_wall_clock_limits() -> None:
     assert not hog.timed_out and hog.returncode == 1 and "MemoryError" in hog.stderr
 
 
+def test_a_limited_process_starts_limited_children_within_its_own_hard_limits() -> None:
+    # a benchmark's worker (limited) starting Fast Downward with a limit of its own
+    script = ("import resource, sys; from obtea.processes import run_limited; "
+              "resource.setrlimit(resource.RLIMIT_CPU, (30, 35)); "
+              "done = run_limited([sys.executable, '-c', 'import resource; "
+              "print(resource.getrlimit(resource.RLIMIT_CPU))'], time_limit=100); "
+              "print(done.returncode, done.stdout.strip())")
+    nested = run_limited([sys.executable, "-c", script], time_limit=60)
+    assert nested.returncode == 0 and nested.stdout.strip() == "0 (35, 35)"
+
+
+@needs_fd
+@pytest.mark.slow
+def test_bench_plans_guided_at_fast_downwards_cost_under_the_limits(capsys, tmp_path) -> None:
+    problem = str(GRIPPER / "prob01.pddl")
+    code, out, _ = run(capsys, "bench", "pddl", problem, "--search", "guided", "--check", "fd",
+                       "--memory-limit", "4096", "--no-progress", "--json")
+    assert code == 0
+    (row,) = json.loads(out)["rows"]
+    assert row["solved"] and row["valid"] and row["same_cost"] and row["search"] == "guided"
+    assert row["forward_planner"] == "fast-downward" and row["cost"] == row["fd_cost"] == 11
+
+
 def test_bench_solves_replays_and_reports_refusals(capsys, tmp_path) -> None:
     code, out, _ = run(capsys, "bench", "pddl", str(GRIPPER), str(tmp_path / "missing"))
     assert code == 1

@@ -47,10 +47,10 @@ def run_limited(command: Sequence[str], *, time_limit: float | None, memory_mb: 
     def limit_resources() -> None:  # runs in the child before exec
         if time_limit is not None:
             seconds = max(1, int(time_limit + 0.999))
-            resource.setrlimit(resource.RLIMIT_CPU, (seconds, seconds + 5))
+            resource.setrlimit(resource.RLIMIT_CPU, _within_hard(resource.RLIMIT_CPU, seconds, seconds + 5))
         if memory_mb is not None:
             size = int(memory_mb) * 1024 * 1024
-            resource.setrlimit(resource.RLIMIT_AS, (size, size))
+            resource.setrlimit(resource.RLIMIT_AS, _within_hard(resource.RLIMIT_AS, size, size))
 
     deadline = None if time_limit is None else time.monotonic() + wall_factor * time_limit + grace
     with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
@@ -70,6 +70,15 @@ def run_limited(command: Sequence[str], *, time_limit: float | None, memory_mb: 
     timed_out = killed or code == -signal.SIGXCPU or (
         code == -signal.SIGKILL and time_limit is not None and cpu >= time_limit - 1)
     return LimitedRun(code, stdout, stderr, cpu, wall, timed_out)
+
+
+def _within_hard(kind: int, soft: int, hard: int) -> tuple[int, int]:
+    """The limits asked for, lowered to the hard limit already in force: a process that runs
+    under limits itself (a benchmark's worker starting Fast Downward) may not raise them."""
+    _, current = resource.getrlimit(kind)
+    if current == resource.RLIM_INFINITY:
+        return soft, hard
+    return min(soft, current), min(hard, current)
 
 
 def _wait(process: subprocess.Popen, deadline: float | None):
