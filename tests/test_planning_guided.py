@@ -17,6 +17,7 @@ from obtea.errors import ObteaError, UnreachableGoalError
 from obtea.logic import Atom, Literal, Or, dnf_formula
 from obtea.planning import forward, plan
 from obtea.planning.guided import spine
+from obtea.planning.sas import relevant, task_to_sas
 from obtea.strips import Action, AtomTable, Task
 
 SEEDS = st.integers(min_value=0, max_value=2**32 - 1)
@@ -171,3 +172,14 @@ def test_bt_expansion_refuses_a_search_order(capsys) -> None:
     err = capsys.readouterr().err.strip().splitlines()
     assert code != 0
     assert len(err) == 1 and "BT Expansion" in err[0] and "--search astar" in err[0]
+
+
+def test_fast_downward_is_given_only_the_part_of_the_task_relevant_to_the_goal() -> None:
+    table = AtomTable(["key", "door", "lamp", "light"])
+    actions = [Action("take-key", [], [0], [], 1), Action("open", [0 << 1], [1], [0], 1),
+               Action("switch", [], [3], [], 1), Action("buy-lamp", [], [2], [], 1)]
+    task = Task(table, actions, frozenset(), Atom("door"))
+    atoms, chosen = relevant(task, frozenset({1 << 1}))
+    assert atoms == [0, 1] and chosen == [0, 1]
+    text = task_to_sas(task, frozenset({1 << 1}))
+    assert "a2" not in text.split() and "a3" not in text.split() and "Atom light" not in text
