@@ -16,6 +16,7 @@ integer action costs. Two routes lead there:
 from __future__ import annotations
 
 import importlib.resources
+import importlib.util
 import logging
 import re
 import subprocess
@@ -55,12 +56,23 @@ class FastDownwardResult:
 
 
 def fast_downward_available() -> bool:
-    """True when ``up-fast-downward`` (and so the Fast Downward driver) is importable."""
+    """True when ``up-fast-downward``'s Fast Downward driver is installed."""
+    return _driver_path() is not None
+
+
+def _driver_path() -> Path | None:
+    """The driver script inside the installed package, found without importing the package
+    (its import loads unified-planning: seconds of CPU time that a run of the driver does
+    not need)."""
     try:
-        import up_fast_downward  # noqa: F401
-    except ImportError:
-        return False
-    return True
+        spec = importlib.util.find_spec("up_fast_downward")
+    except (ImportError, ValueError):
+        return None
+    for folder in (spec.submodule_search_locations or []) if spec else []:
+        script = Path(folder, "downward", "fast-downward.py")
+        if script.is_file():
+            return script
+    return None
 
 
 def solve_with_fast_downward(task: Task, goal: Formula | Condition | None = None, *,
@@ -94,11 +106,11 @@ def _result(task: Task, plan: list[str]) -> FastDownwardResult:
     return FastDownwardResult("SOLVED_OPTIMALLY", sum(by_name[name].cost for name in plan), plan)
 
 
-def _driver_script():
-    try:
-        return importlib.resources.files("up_fast_downward").joinpath("downward/fast-downward.py")
-    except ModuleNotFoundError:
-        raise BackendError("Fast Downward cross-checks need the up-fast-downward package") from None
+def _driver_script() -> Path:
+    script = _driver_path()
+    if script is None:
+        raise BackendError("Fast Downward cross-checks need the up-fast-downward package")
+    return script
 
 
 def solve_pddl_files(domain_file: str | Path, problem_file: str | Path, *, time_limit: float | None = 300,
