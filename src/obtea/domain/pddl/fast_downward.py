@@ -16,6 +16,7 @@ integer action costs. Two routes lead there:
 from __future__ import annotations
 
 import importlib.resources
+import importlib.util
 import logging
 import re
 import subprocess
@@ -55,12 +56,23 @@ class FastDownwardResult:
 
 
 def fast_downward_available() -> bool:
-    """True when ``up-fast-downward`` (and so the Fast Downward driver) is importable."""
+    """True when ``up-fast-downward``'s Fast Downward driver is installed."""
+    return _driver_path() is not None
+
+
+def _driver_path() -> Path | None:
+    """The driver script inside the installed package, found without importing the package
+    (its import loads unified-planning: seconds of CPU time that a run of the driver does
+    not need)."""
     try:
-        import up_fast_downward  # noqa: F401
-    except ImportError:
-        return False
-    return True
+        spec = importlib.util.find_spec("up_fast_downward")
+    except (ImportError, ValueError):
+        return None
+    for folder in (spec.submodule_search_locations or []) if spec else []:
+        script = Path(folder, "downward", "fast-downward.py")
+        if script.is_file():
+            return script
+    return None
 
 
 def solve_with_fast_downward(task: Task, goal: Formula | Condition | None = None, *,
@@ -94,11 +106,11 @@ def _result(task: Task, plan: list[str]) -> FastDownwardResult:
     return FastDownwardResult("SOLVED_OPTIMALLY", sum(by_name[name].cost for name in plan), plan)
 
 
-def _driver_script():
-    try:
-        return importlib.resources.files("up_fast_downward").joinpath("downward/fast-downward.py")
-    except ModuleNotFoundError:
-        raise BackendError("Fast Downward cross-checks need the up-fast-downward package") from None
+def _driver_script() -> Path:
+    script = _driver_path()
+    if script is None:
+        raise BackendError("Fast Downward cross-checks need the up-fast-downward package")
+    return script
 
 
 def solve_pddl_files(domain_file: str | Path, problem_file: str | Path, *, time_limit: float | None = 300,
@@ -112,18 +124,29 @@ def solve_pddl_files(domain_file: str | Path, problem_file: str | Path, *, time_
     the task (conditional effects, axioms), the ``fallback`` search runs instead (with a fresh
     time limit); ``search`` says which one answered.
     """
-    result = _solve_files(domain_file, problem_file, SEARCH, time_limit, memory_mb)
+    result = _solve_files([domain_file, problem_file], SEARCH, time_limit, memory_mb)
     if result.status == "UNSUPPORTED" and fallback:
         log.info("%s: LM-cut does not support the task; running %s", problem_file, fallback)
         refused = result.seconds or 0.0
-        result = _solve_files(domain_file, problem_file, fallback, time_limit, memory_mb)
+        result = _solve_files([domain_file, problem_file], fallback, time_limit, memory_mb)
         result.seconds = (result.seconds or 0.0) + refused
     if result.status == "UNSUPPORTED":
         result.status = "ERROR"
     return result
 
 
-def _solve_files(domain_file: str | Path, problem_file: str | Path, search: str, time_limit: float | None,
+def solve_sas_file(sas_file: str | Path, *, time_limit: float | None = 300,
+                   memory_mb: int | None = None) -> FastDownwardResult:
+    """Plan optimally on a task in the translator's output format (``.sas``): the driver runs
+    the search alone, A* with LM-cut; the result is that of :func:`solve_pddl_files`, with the
+    plan's steps naming the file's operators."""
+    result = _solve_files([sas_file], SEARCH, time_limit, memory_mb)
+    if result.status == "UNSUPPORTED":
+        result.status = "ERROR"
+    return result
+
+
+def _solve_files(inputs: list[str | Path], search: str, time_limit: float | None,
                  memory_mb: int | None) -> FastDownwardResult:
     from ...processes import run_limited
 
@@ -135,7 +158,7 @@ def _solve_files(domain_file: str | Path, problem_file: str | Path, search: str,
             command += ["--overall-time-limit", f"{max(1, int(time_limit))}s"]
         if memory_mb is not None:
             command += ["--overall-memory-limit", f"{int(memory_mb)}M"]
-        command += [str(Path(domain_file).resolve()), str(Path(problem_file).resolve()), "--search", search]
+        command += [*(str(Path(name).resolve()) for name in inputs), "--search", search]
         done = run_limited(command, time_limit=None if time_limit is None else time_limit + 10, cwd=folder,
                            wall_factor=10)
         code = done.returncode
