@@ -147,6 +147,14 @@ def test_dnf_drops_contradictions_and_absorbed_terms() -> None:
     assert dnf(And((Or((a, b)), Not(a)))) == (frozenset({Literal(b), Literal(a, False)}),)
 
 
+def test_a_conjunction_of_literals_is_its_own_single_term() -> None:
+    a, b = Atom("a"), Atom("b")
+    assert dnf(And((a, Not(b), a))) == (frozenset({Literal(a), Literal(b, False)}),)
+    assert dnf(Not(a)) == (frozenset({Literal(a, False)}),)
+    assert dnf(And((Not(b), a, Not(a)))) == ()
+    assert dnf(And((a, Not(Not(b))))) == (frozenset({Literal(a), Literal(b)}),)  # not literals: expanded
+
+
 def test_nnf_applies_de_morgan() -> None:
     a, b = Atom("a"), Atom("b")
     assert nnf(Not(Or((a, Not(b))))) == And((Not(a), b))

@@ -46,6 +46,9 @@ def dnf(formula: Formula, max_terms: int | None = MAX_DNF_TERMS) -> DNF:
     empty, which the planner treats as "already holds". Raises :class:`LimitExceededError`
     when the expansion would produce more than ``max_terms`` terms (``None``: no limit).
     """
+    term = _literal_conjunction(formula)
+    if term is not None:
+        return (term,) if consistent(term) else ()
     normal = nnf(formula)
     if max_terms is not None:
         size = dnf_size(normal)
@@ -56,6 +59,23 @@ def dnf(formula: Formula, max_terms: int | None = MAX_DNF_TERMS) -> DNF:
                 "write the goal with fewer disjunctions inside conjunctions"
             )
     return absorb(_dnf(normal))
+
+
+def _literal_conjunction(formula: Formula) -> Term | None:
+    """The one term of a literal or a conjunction of literals (the shape of most goals: every
+    random-set goal, most café goals), ``None`` for any other formula. Such a formula is its
+    own DNF, so the general expansion, its size check and the absorption are skipped: on small
+    tasks they took a fifth of a whole planning call."""
+    parts = formula.operands if isinstance(formula, And) else (formula,)
+    term: list[Literal] = []
+    for part in parts:
+        if isinstance(part, Atom):
+            term.append(Literal(part, True))
+        elif isinstance(part, Not) and isinstance(part.operand, Atom):
+            term.append(Literal(part.operand, False))
+        else:
+            return None
+    return frozenset(term)
 
 
 def dnf_size(formula: Formula) -> int:
@@ -104,7 +124,8 @@ def _dnf(formula: Formula) -> list[Term]:
 
 def consistent(term: Term) -> bool:
     """True when the term does not hold a literal together with its negation."""
-    return not any(lit.negated() in term for lit in term if lit.positive)
+    positive = {lit.atom for lit in term if lit.positive}
+    return len(positive) == len(term) or not any(lit.atom in positive for lit in term if not lit.positive)
 
 
 def absorb(terms: list[Term] | tuple[Term, ...]) -> DNF:
