@@ -30,6 +30,12 @@ def reference():
 
 
 @pytest.fixture(scope="module")
+def reference_obtea():
+    yield _script("reference_obtea")
+    sys.modules.pop("reference_obtea", None)
+
+
+@pytest.fixture(scope="module")
 def redundant():
     yield _script("redundant_checks")
     sys.modules.pop("redundant_checks", None)
@@ -70,3 +76,17 @@ def test_dropping_a_branch_before_one_of_the_same_action_keeps_the_plan_and_save
     after = execute(redundant.without_redundant_branches(tree), task.init, 500).metrics
     assert after.actions == before.actions
     assert (before.reference_condition_ticks, after.reference_condition_ticks) == (28, 27)
+
+
+@pytest.mark.parametrize(("goal_id", "cost", "ticks"), [
+    ("easy-1", 27, 4), ("easy-3", 316, 26), ("medium-1", 61, 4), ("hard-4", 0, 1),
+])
+def test_the_re_created_obtea_gives_the_paper_codes_figures(reference_obtea, goal_id, cost, ticks):
+    # REFERENCE §6.2: the paper's code's OBTEA on these goals, one list without copies
+    setting = reference_obtea.CafeSetting(costs="paper", lists=1, copies=0, domain="cafe-reference",
+                                          assembly="reference")
+    task = reference_obtea.cafe_task_for(setting, 0)
+    formula = reference_obtea.goal_formula(_goal(reference_obtea.cafe_goals, goal_id))
+    terms = task.conditions(sympy_term_order(dnf(formula)))
+    metrics = execute(reference_obtea.reference_tree(task, terms), task.init, 500).metrics
+    assert (metrics.cost, metrics.reference_condition_ticks) == (cost, ticks)
