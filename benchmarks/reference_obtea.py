@@ -46,6 +46,7 @@ from obtea.logic.sympy_order import sympy_term_order
 from obtea.planning import plan
 from obtea.planning.mutex import MutexIndex
 from obtea.strips import Action, Task, condition_holds
+from obtea.subset_index import SubsetIndex
 
 STEP_LIMIT = 500
 ONE_TERM_DEPTH, MANY_TERMS_DEPTH = 3, 500
@@ -65,10 +66,23 @@ class _Queued:
 
 @dataclass
 class _Shared:
-    """The queue and the expanded conditions, shared by the terms of one goal."""
+    """The queue and the expanded conditions (indexed for the subset test), shared by the
+    terms of one goal."""
 
     queue: list[_Queued] = field(default_factory=list)
-    expanded: list[frozenset[int]] = field(default_factory=list)
+    expanded: SubsetIndex = field(default_factory=SubsetIndex)
+
+
+def _relevant_actions(task: Task) -> dict[int, list[int]]:
+    """For each literal, the indices of the actions that add or require it: the only ones the
+    paper's code's scan of every action can keep (built once per task)."""
+    if "reference_relevant" not in task.derived:
+        index: dict[int, list[int]] = {}
+        for number, action in enumerate(task.actions):
+            for literal in action.pre | {atom << 1 for atom in action.add - action.delete}:
+                index.setdefault(literal, []).append(number)
+        task.derived["reference_relevant"] = index
+    return task.derived["reference_relevant"]
 
 
 # The compaction works on small mutable trees: ("cond", literals), ("act", action),
@@ -148,7 +162,8 @@ def plan_term(task: Task, goal: frozenset[int], shared: _Shared, mutex: MutexInd
     term holds initially, infinite otherwise: it never records another)."""
     children: list[_Tree] = [("cond", goal)]
     heapq.heappush(shared.queue, _Queued(goal, None, 0.0))
-    shared.expanded.append(goal)
+    shared.expanded.add(goal)
+    relevant = _relevant_actions(task)
     if condition_holds(goal, task.init):
         return ("sel", children), 0.0
     while shared.queue:
@@ -157,13 +172,13 @@ def plan_term(task: Task, goal: frozenset[int], shared: _Shared, mutex: MutexInd
         if condition != goal:
             children.append(("seq", [("cond", condition), ("act", popped.action)]) if condition
                             else ("act", popped.action))
-            shared.expanded.append(condition)
+            shared.expanded.add(condition)
             if condition_holds(condition, task.init):
                 break
-        for action in task.actions:
+        candidates = sorted({number for literal in condition for number in relevant.get(literal, ())})
+        for action in (task.actions[number] for number in candidates):  # in the list's order
             regressed = _regressed(action, condition)
-            if (regressed is None or mutex.violated(regressed)
-                    or any(expanded <= regressed for expanded in shared.expanded)):
+            if regressed is None or mutex.violated(regressed) or shared.expanded.has_subset_of(regressed):
                 continue
             heapq.heappush(shared.queue, _Queued(regressed, action, popped.cost + action.cost))
     return compact(children, depth), math.inf
