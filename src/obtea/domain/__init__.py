@@ -1,8 +1,8 @@
 """Typed first-order domains: the model, native and PDDL readers, grounding, mutex analysis,
 goal validation, and the built-in café domain."""
 
-from .goals import GoalProblem, check_goal, validate_goal
-from .grounding import GroundingReport, ground, ground_with_report, resolve_goal
+from .goals import GoalProblem, check_goal, resolve_goal, validate_goal
+from .grounding import GroundingReport, ground, ground_with_report
 from .loading import BUILTIN_DOMAINS, load_domain
 from .model import (
     ActionSchema,

@@ -21,7 +21,8 @@ from ..logic import Formula
 from ..strips import Task
 from .cafe_reference import reference_initial_state
 from .costs import paper_cost_action_lists
-from .grounding import ground, resolve_goal, true_static_goal_atoms
+from .goals import resolve_goal, true_static_goal_atoms
+from .grounding import ground
 from .model import Domain
 from .native import parse_native
 

@@ -1,4 +1,5 @@
-"""Checking a goal formula against a domain: every predicate, object, arity and type.
+"""Goal formulas of a domain: reading them (:func:`resolve_goal`, either syntax), and checking
+them against it: every predicate, object, arity and type.
 
 :func:`validate_goal` returns *all* problems (the intent stage's semantic checker turns them
 into feedback for the language model); :func:`check_goal` raises the first as an error.
@@ -6,10 +7,11 @@ into feedback for the language model); :func:`check_goal` raises the first as an
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
-from ..errors import DomainError, ObteaError, UnknownNameError
-from ..logic import Atom, Formula, atoms
+from ..errors import DomainError, ObteaError, UnknownNameError, UnreachableGoalError
+from ..logic import Atom, Formula, Not, atoms, parse_goal
 from ..suggest import closest_names
 from .model import Domain
 
@@ -107,3 +109,54 @@ def _unknown_predicate(domain: Domain, atom: Atom) -> GoalProblem:
         name = name.split("_", 1)[0]
     suggestions = closest_names(name, domain.predicate_names())
     return GoalProblem("predicate", name, str(atom), f"unknown predicate {name!r}", suggestions)
+
+
+def resolve_goal(domain: Domain, goal: str | Formula | None) -> Formula | None:
+    """The goal as a validated formula: parsed from text (either syntax) or taken as given;
+    the domain's own goal when ``goal`` is None."""
+    if goal is None:
+        return domain.goal  # checked by the domain's reader
+    if isinstance(goal, str) and domain.pddl is not None and _PDDL_GOAL.match(goal):
+        from .pddl import parse_pddl_goal
+
+        formula = parse_pddl_goal(goal, domain)
+        if formula is False:  # e.g. (= a b): no state reaches it
+            raise UnreachableGoalError(f"--goal {goal}: the goal is false in every state")
+        if formula is True:
+            raise DomainError(f"--goal {goal}: the goal is true in every state; there is nothing to do")
+    elif isinstance(goal, str):
+        formula = parse_goal(goal, domain.predicate_names())
+    else:
+        formula = goal
+    if domain.case_insensitive:
+        formula = canonical_names(domain, formula)
+    check_goal(domain, formula)
+    return formula
+
+
+_PDDL_GOAL = re.compile(r"^\s*\(\s*(?:(?:and|or|not|imply|exists|forall)\s*\(|[^\s(),&|~!]+\s+[^\s(),&|~!])",
+                        re.IGNORECASE)  # (and (...)) or (pred arg ...), not (A & B) nor (P(a))
+
+
+def canonical_names(domain: Domain, formula: Formula) -> Formula:
+    """The formula with predicates and objects in the domain's spelling, matched without
+    regard to case (PDDL names are case-insensitive: ``At(Cup,Dining)`` is ``at(cup,dining)``)."""
+    predicates = {name.lower(): name for name in domain.predicates}
+    objects = {name.lower(): name for name in domain.objects}
+
+    def rename(node: Formula) -> Formula:
+        if isinstance(node, Atom):
+            return Atom(predicates.get(node.predicate.lower(), node.predicate),
+                        tuple(objects.get(arg.lower(), arg) for arg in node.args))
+        if isinstance(node, Not):
+            return Not(rename(node.operand))
+        return type(node)(tuple(rename(part) for part in node.operands))
+
+    return rename(formula)
+
+
+def true_static_goal_atoms(domain: Domain, formula: Formula) -> list[str]:
+    """The goal's atoms of static predicates that hold initially (so always)."""
+    static = set(domain.static_predicates())
+    facts = {str(Atom.from_text(text)) for text in domain.init}
+    return [str(atom) for atom in atoms(formula) if atom.predicate in static and str(atom) in facts]

@@ -15,15 +15,14 @@
 from __future__ import annotations
 
 import logging
-import re
 import time
 from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 
 from ..errors import DomainError
-from ..logic import Atom, Formula, Not, atoms, parse_goal
+from ..logic import Atom, Formula, atoms
 from ..strips import Action, AtomTable, Task, consistent
-from .goals import check_goal
+from .goals import resolve_goal
 from .model import ActionSchema, AtomTemplate, Domain, ForallEffect, LiteralTemplate, Parameter
 from .validation import check_ground_atoms
 
@@ -179,67 +178,6 @@ def _merged(*families: list[frozenset[int]]) -> list[frozenset[int]]:
     """The groups of several analyses, without repeats or groups inside a larger one."""
     groups = list(dict.fromkeys(g for family in families for g in family))
     return [g for g in groups if not any(g < other for other in groups)]
-
-
-def resolve_goal(domain: Domain, goal: str | Formula | None) -> Formula | None:
-    """The goal as a validated formula: parsed from text (either syntax) or taken as given;
-    the domain's own goal when ``goal`` is None."""
-    if goal is None:
-        return domain.goal  # checked by the domain's reader
-    if isinstance(goal, str) and domain.pddl is not None and _PDDL_GOAL.match(goal):
-        from .pddl import parse_pddl_goal
-
-        formula = parse_pddl_goal(goal, domain)
-        if isinstance(formula, bool):
-            raise DomainError(f"--goal {goal}: the goal is {'true' if formula else 'false'} in every state")
-    elif isinstance(goal, str):
-        formula = parse_goal(goal, domain.predicate_names())
-    else:
-        formula = goal
-    if domain.case_insensitive:
-        formula = canonical_names(domain, formula)
-    check_goal(domain, formula)
-    return formula
-
-
-_PDDL_GOAL = re.compile(r"^\s*\(\s*(?:(?:and|or|not|imply|exists|forall)\s*\(|[^\s(),&|~!]+\s+[^\s(),&|~!])",
-                        re.IGNORECASE)  # (and (...)) or (pred arg ...), not (A & B) nor (P(a))
-
-
-def canonical_names(domain: Domain, formula: Formula) -> Formula:
-    """The formula with predicates and objects in the domain's spelling, matched without
-    regard to case (PDDL names are case-insensitive: ``At(Cup,Dining)`` is ``at(cup,dining)``)."""
-    predicates = {name.lower(): name for name in domain.predicates}
-    objects = {name.lower(): name for name in domain.objects}
-
-    def rename(node: Formula) -> Formula:
-        if isinstance(node, Atom):
-            return Atom(predicates.get(node.predicate.lower(), node.predicate),
-                        tuple(objects.get(arg.lower(), arg) for arg in node.args))
-        if isinstance(node, Not):
-            return Not(rename(node.operand))
-        return type(node)(tuple(rename(part) for part in node.operands))
-
-    return rename(formula)
-
-
-def function_value(domain: Domain, function: AtomTemplate, binding: Mapping[str, str]) -> float | None:
-    """The value of a function term for a parameter binding (``travel-slow(?f1,?f2)`` →
-    ``domain.functions["travel-slow(n0,n1)"]``), None when ``:init`` gives none; integral
-    values as ints."""
-    lowered = {key.lower(): value for key, value in binding.items()}
-    args = [lowered.get(a.lower(), a) for a in function.args]
-    value = domain.functions.get(f"{function.predicate}({','.join(args)})" if args else function.predicate)
-    if value is None:
-        return None
-    return int(value) if float(value).is_integer() else value
-
-
-def true_static_goal_atoms(domain: Domain, formula: Formula) -> list[str]:
-    """The goal's atoms of static predicates that hold initially (so always)."""
-    static = set(domain.static_predicates())
-    facts = {str(Atom.from_text(text)) for text in domain.init}
-    return [str(atom) for atom in atoms(formula) if atom.predicate in static and str(atom) in facts]
 
 
 class _Grounder:
@@ -425,7 +363,7 @@ class _Grounder:
     def function_cost(self, function: AtomTemplate, binding: Mapping[str, str]) -> float | None:
         """The value of a static cost function for one binding (``road-length(a,b)``), None
         when ``:init`` gives none."""
-        return function_value(self.domain, function, binding)
+        return self.domain.function_value(function, binding)
 
     def forall_plan(self, forall: ForallEffect, outer_vars: set[str]) -> _ForallPlan:
         """The forall's own bindings, computed once from the constraints on its variables;

@@ -195,6 +195,17 @@ class Domain:
     pddl: object | None = None
     case_insensitive: bool = False
 
+    def function_value(self, function: AtomTemplate, binding: Mapping[str, str]) -> float | None:
+        """The value of a function term for a parameter binding (``travel-slow(?f1,?f2)`` →
+        ``functions["travel-slow(n0,n1)"]``), None when ``:init`` gives none; integral
+        values as ints."""
+        lowered = {key.lower(): value for key, value in binding.items()}
+        args = [lowered.get(a.lower(), a) for a in function.args]
+        value = self.functions.get(f"{function.predicate}({','.join(args)})" if args else function.predicate)
+        if value is None:
+            return None
+        return int(value) if float(value).is_integer() else value
+
     def is_subtype(self, child: str, ancestor: str) -> bool:
         """True when ``child`` is ``ancestor`` or one of its descendants (``ancestor`` may be
         a union ``a|b``)."""

@@ -96,10 +96,7 @@ def read_lexicon(path: str | Path, domain: Domain) -> Domain:
     """Add the words of a lexicon file (TOML with ``[synonyms]``, ``[lexicon.<Predicate>]``,
     ``[related]``, as in a native domain) to ``domain``; the file's entries win."""
     source = str(path)
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except OSError as err:
-        raise DomainError(f"{source}: cannot read the lexicon: {err.strerror or err}") from None
+    text = read_text_file(path, "the lexicon", DomainError)
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:
@@ -133,6 +130,8 @@ class _Reader:
             return []
         if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
             self.fail(f"{what} must be a list of strings", *needles, after_line=after_line)
+        if any(not v.strip() for v in value):
+            self.fail(f"{what} holds an empty phrase; every phrase needs a word", *needles, after_line=after_line)
         return value
 
     def check_keys(self, data: dict, allowed: tuple[str, ...], what: str, after_line: int | None = None) -> None:

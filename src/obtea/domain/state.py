@@ -13,10 +13,9 @@ of this world, and planning from it would prune conditions that hold.
 
 from __future__ import annotations
 
-import dataclasses
 import logging
 import re
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 from ..errors import DomainError, StateError
@@ -128,6 +127,12 @@ def state_from_domain(domain: Domain, task: Task, atoms: Sequence[StateAtom]) ->
     return ground(domain, init=[item.text for item in fluent] + static_facts, goal=task.goal)
 
 
+def check_invariants(task: Task, state: Iterable[int], source: str) -> None:
+    """Refuse a state (atom ids, written in ``source``) that holds two atoms of one of the
+    task's mutex groups: no reachable state does, and the planner prunes by them."""
+    _check_mutexes(task, dict.fromkeys(state, source))
+
+
 def _check_mutexes(task: Task, where: dict[int, str]) -> None:
     """Refuse a state holding two atoms of one of the task's mutex groups (``where``: the
     state's atoms, with where each was written)."""
@@ -166,7 +171,7 @@ def state_from_task(task: Task, atoms: Sequence[StateAtom]) -> Task:
         where[ident] = item.where
     _check_mutexes(task, where)
     state |= {atom for atom in task.init if atom not in changing}
-    new_task = dataclasses.replace(task, init=frozenset(state))
+    new_task = task.with_init(state)
     log.info("initial state replaced: %d atoms hold", len(state))
     return new_task
 

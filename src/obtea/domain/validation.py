@@ -10,7 +10,7 @@ import math
 import re
 from collections.abc import Iterable
 
-from ..errors import DomainError
+from ..errors import DomainError, abbreviate
 from ..logic import Atom
 from ..suggest import closest_names
 from .locate import SourceLocator
@@ -162,8 +162,9 @@ class _Checker:
                 self.check_template(atom, inner, f"{where}: forall effect {atom}", line)
             for left, right in forall.distinct:
                 self.check_terms((left, right), inner, f"{where}: forall constraint {left} != {right}", line)
-        if not isinstance(schema.cost, (int, float)) or not math.isfinite(schema.cost) or schema.cost < 0:
-            self.fail(f"{where}: cost must be a number ≥ 0, not {schema.cost!r}", "cost", after_line=line)
+        if not isinstance(schema.cost, (int, float)) or not _finite(schema.cost) or schema.cost < 0:
+            self.fail(f"{where}: cost must be a number ≥ 0, not {abbreviate(repr(schema.cost))}", "cost",
+                      after_line=line)
 
     def check_param(self, param: Parameter, scope: dict[str, str], where: str, line: int | None) -> None:
         if not is_variable(param.name):
@@ -224,3 +225,11 @@ def check_ground_atoms(domain: Domain, texts: Iterable[str], where: str, source:
     checker = _Checker(domain, SourceLocator(source or where, None))
     for text in texts:
         checker.check_ground_atom(Atom.from_text(text), where, text)
+
+
+def _finite(number: float) -> bool:
+    """Whether ``number`` is a finite float (an integer of many digits is not)."""
+    try:
+        return math.isfinite(number)
+    except OverflowError:  # an int too large for a float
+        return False

@@ -134,7 +134,7 @@ def _read_action(raw: Any, index: int, table: AtomTable, source: str) -> Action:
             ids.append(table.intern(_atom_name(text, where, key)))
         effects[key] = ids
     cost = raw.get("cost", 1)
-    if isinstance(cost, bool) or not isinstance(cost, (int, float)) or not math.isfinite(cost):
+    if isinstance(cost, bool) or not isinstance(cost, (int, float)) or not _finite(cost):
         raise ProblemFileError(f"{where}: field 'cost' must be a number, not {abbreviate(repr(cost))}")
     if cost < 0:
         raise ProblemFileError(f"{where}: field 'cost' is negative ({cost}); costs must be ≥ 0")
@@ -192,3 +192,11 @@ def task_to_json(task: Task) -> dict[str, Any]:
 def write_problem(task: Task, path: str | Path) -> None:
     """Write a task as a problem file, atomically."""
     atomic_write_text(path, json.dumps(task_to_json(task), indent=1) + "\n")
+
+
+def _finite(number: float) -> bool:
+    """Whether ``number`` is a finite float (a JSON integer of many digits is not)."""
+    try:
+        return math.isfinite(number)
+    except OverflowError:  # an int too large for a float
+        return False

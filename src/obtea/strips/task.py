@@ -179,6 +179,15 @@ class Task:
         return Task(AtomTable(self.atoms.names()), actions, self.init, self.goal, self.mutex_groups,
                     name=name or self.name, negations=dict(self.negations))
 
+    def with_init(self, init: Iterable[int]) -> Task:
+        """The same task starting in another state. The atom table and actions are shared
+        (and the achiever indexes, which depend on the actions only); ``derived`` starts empty,
+        since what is kept there may depend on the initial state (``dataclasses.replace``
+        would share the original's dict, and every later entry with it)."""
+        return Task(self.atoms, self.actions, frozenset(init), self.goal, self.mutex_groups, name=self.name,
+                    negations=self.negations, _achievers=self._achievers,
+                    _achievers_by_cost=self._achievers_by_cost)
+
     def literal(self, literal: Literal) -> int:
         """The signed literal of a logic literal, interning its atom when new."""
         negation = None if literal.positive else self.negations.get(literal.atom.predicate)

@@ -27,7 +27,7 @@ import logging
 from collections.abc import Iterable, Sequence
 from typing import Any
 
-from ...errors import DomainError
+from ...errors import DomainError, UnreachableGoalError
 from ...logic import And, Atom, Formula, Not, atoms
 from ...strips import Action, AtomTable, Task, consistent
 from ..model import Domain
@@ -61,8 +61,8 @@ def translator_ground(domain: Domain, init: Iterable[str] | None = None,
                 ground.append(action)
     formula = None if goal is None else converter.goal(goal)
     if formula is False:
-        raise DomainError(f"{domain.source}: the goal is false in every state once its derived predicates are "
-                          "replaced by their rules")
+        raise UnreachableGoalError(f"{domain.source}: the goal is false in every state once its derived "
+                                   "predicates are replaced by their rules")
     if formula is True:
         raise DomainError(f"{domain.source}: the goal holds in every state (its derived predicates are always "
                           "true); give another goal")
@@ -260,10 +260,8 @@ class _Converter:
         if schema.cost_function is None:
             value = schema.cost
         else:
-            from ..grounding import function_value
-
-            value = function_value(self.domain, schema.cost_function,
-                                   {p.name: arg for p, arg in zip(schema.parameters, args)})
+            value = self.domain.function_value(schema.cost_function,
+                                               {p.name: arg for p, arg in zip(schema.parameters, args)})
             if value is None:
                 return None
         if float(value).is_integer() and int(value) != translator_cost:

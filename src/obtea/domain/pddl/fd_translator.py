@@ -58,7 +58,7 @@ def translator_inputs(domain: Domain, init: Iterable[str] | None = None) -> tupl
             sections.append(SList(node.line, [Symbol(":constants", node.line), *_typed(constants)]))
             added = True
         sections.append(node)
-    domain_text = to_text(SList(source.domain.line, sections))
+    domain_text = to_text(_plain_numbers(SList(source.domain.line, sections)))
     declared = {str(name).lower() for name in _declared_constants(source.domain)} | set(late)
     objects = {name: kind for name, kind in domain.objects.items() if name.lower() not in declared}
     facts = [_pddl_atom(text) for text in (domain.init if init is None else init)]
@@ -155,6 +155,22 @@ def _declared_constants(tree: SList) -> list[Symbol]:
                 elif isinstance(item, Symbol):
                     found.append(item)
     return found
+
+
+def _plain_numbers(node: Any) -> Any:
+    """The tree with numbers written with an exponent (``1e2``, ``0.5e1``) in plain digits when
+    they are whole: the translator reads digits only, and takes ``1e2`` for the name of a
+    function without a value (the actions costing it silently vanish)."""
+    if isinstance(node, SList):
+        return SList(node.line, [_plain_numbers(item) for item in node])
+    if isinstance(node, Symbol) and "e" in node.lower() and node[:1].isdigit():
+        try:
+            value = float(node)
+        except ValueError:
+            return node
+        if value.is_integer():
+            return Symbol(str(int(value)), node.line)
+    return node
 
 
 def _typed(objects: dict[str, str]) -> list[str]:
