@@ -1,7 +1,7 @@
 """The embedded llama.cpp backend: errors without the model, and real answers with it.
 
-The ``slow`` tests run the real Gemma 3 270M model (shipped on PyPI); they run in CI and fail,
-rather than skip, when llama-cpp-python or the model is missing.
+The ``slow`` tests run the real Gemma 3 270M model (shipped on PyPI); they run in CI and skip,
+with the reason, where llama-cpp-python or the model package is missing.
 """
 
 from __future__ import annotations
@@ -16,6 +16,7 @@ from obtea.intent.backends import EmbeddedBackend, completion_prompt, make_backe
 from obtea.intent.grammar import goal_grammar, type_domains
 from obtea.intent.grounding import candidate_objects
 from obtea.logic import Atom, atoms, parse_goal
+from optional import needs_embedded_model, needs_llama_cpp
 
 SYSTEM = (
     "You turn a cafe customer's instruction into a goal formula.\n"
@@ -58,6 +59,7 @@ def embedded():
 
 
 @pytest.mark.slow
+@needs_embedded_model
 @pytest.mark.parametrize(
     "instruction",
     ["Please bring a coffee to table two.", "Turn on the tube light but keep the curtain open."],
@@ -77,6 +79,7 @@ def test_grammar_constrained_answers_are_goals_over_the_mentioned_objects(embedd
 
 
 @pytest.mark.slow
+@needs_embedded_model
 def test_answers_are_deterministic_single_lines(embedded):
     first = embedded.complete(ask("Bring the yogurt to the bar."))
     again = embedded.complete(ask("Bring the yogurt to the bar."))
@@ -85,12 +88,14 @@ def test_answers_are_deterministic_single_lines(embedded):
 
 
 @pytest.mark.slow
+@needs_embedded_model
 def test_the_backend_is_named_after_its_model_and_the_model_is_loaded_once(embedded):
     assert embedded.name == "embedded:gemma-3-270m-q4_k_m"
     assert EmbeddedBackend()._llama is embedded._llama
 
 
 @pytest.mark.slow
+@needs_embedded_model
 def test_fast_grammar_decoding_gives_llama_cpp_s_own_constrained_greedy_answer(embedded):
     """The decoder consults the grammar about the top candidates only; the answer must be
     the one llama-cpp-python's full-vocabulary grammar sampling gives."""
@@ -109,6 +114,7 @@ def test_fast_grammar_decoding_gives_llama_cpp_s_own_constrained_greedy_answer(e
 
 
 @pytest.mark.slow
+@needs_embedded_model
 def test_the_shared_prompt_prefix_is_not_evaluated_again(embedded, monkeypatch):
     embedded.complete(ask("Bring the chips to the bar."))
     evaluated: list[int] = []
@@ -120,6 +126,7 @@ def test_the_shared_prompt_prefix_is_not_evaluated_again(embedded, monkeypatch):
 
 
 @pytest.mark.slow
+@needs_embedded_model
 def test_sampling_with_a_temperature_stays_inside_the_grammar():
     d = cafe()
     backend = EmbeddedBackend(temperature=1.0, seed=3)
@@ -129,12 +136,14 @@ def test_sampling_with_a_temperature_stays_inside_the_grammar():
 
 
 @pytest.mark.slow
+@needs_embedded_model
 def test_a_prompt_longer_than_the_context_is_a_clear_error(embedded):
     small = EmbeddedBackend(embedded.model_path, n_ctx=256)
     with pytest.raises(BackendError, match=r"the prompt has \d+ tokens, more than the context of 256"):
         small.complete(ask("Bring coffee. " * 40))
 
 
+@needs_llama_cpp
 def test_a_missing_model_file_is_a_clear_error(tmp_path):
     with pytest.raises(BackendError, match=r"model file .*nope\.gguf does not exist; .*--model PATH"):
         make_backend("embedded", model=str(tmp_path / "nope.gguf"))

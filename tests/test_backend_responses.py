@@ -105,9 +105,19 @@ def test_the_completions_api_needs_a_string_text(server) -> None:
         backend(server, api="completions").complete(MESSAGES)
 
 
-def test_a_null_content_is_an_empty_answer(server) -> None:
+def test_a_null_content_is_a_malformed_response(server) -> None:
     server.reply(chat(None))
-    assert backend(server).complete(MESSAGES) == ""
+    with pytest.raises(BackendError, match=r"malformed response .*'choices\[0\]\.message\.content' is null"):
+        backend(server).complete(MESSAGES)
+    assert server.requests == 1  # not retried
+
+
+def test_a_null_content_ends_the_cli_without_feedback_rounds(server, capsys) -> None:
+    server.default = (200, "application/json", chat(None), 0.0)
+    code = main(["interpret", "Bring me a coffee at table one", "--backend", "openai", "--base-url", server.url,
+                 "--model", "m", "--pipeline", "llm"])
+    err = capsys.readouterr().err
+    assert code == 1 and err.count("error: ") == 1 and "malformed response" in err and server.requests == 1
 
 
 def test_a_10_mb_answer_is_refused_before_it_is_read_whole(server) -> None:

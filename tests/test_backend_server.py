@@ -23,6 +23,7 @@ from obtea.intent.backends import make_backend
 from obtea.intent.backends.embedded import default_model_path
 from obtea.intent.grammar import goal_grammar
 from obtea.logic import atoms, parse_goal
+from optional import needs_llama_server
 
 STARTUP_SECONDS = 180
 
@@ -70,6 +71,7 @@ def server_url(tmp_path_factory):
 
 
 @pytest.mark.slow
+@needs_llama_server
 def test_grammar_constrained_completion_through_a_llama_cpp_server(server_url):
     d = Domain(
         name="mini",

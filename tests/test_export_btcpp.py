@@ -21,6 +21,7 @@ from obtea.bt import ActionNode, Condition, Fallback, Inverter, Sequence, execut
 from obtea.bt.export.btcpp import guarded_tree, to_btcpp_xml
 from obtea.domain.model import ActionSchema, Domain, Parameter, Predicate
 from obtea.strips import Action, AtomTable, Task
+from optional import needs_behaviortreepy
 
 
 def leaves(xml_text: str) -> list[ET.Element]:
@@ -168,9 +169,9 @@ def test_empty_composites_and_conditions_become_builtin_leaves():
 
 # --- execution in BehaviorTree.CPP -----------------------------------------------------------
 
-pytest.importorskip("behaviortreepy")
 
 
+@needs_behaviortreepy
 @pytest.mark.parametrize("plain_form", [False, True])
 def test_btcpp_runs_the_coffee_tree_like_obtea(plain_form):
     task = coffee_task()
@@ -186,6 +187,7 @@ def test_btcpp_runs_the_coffee_tree_like_obtea(plain_form):
         assert run.condition_leaf_ticks == expected.metrics.literal_checks
 
 
+@needs_behaviortreepy
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(data=st.data(), plain_form=st.booleans())
 def test_btcpp_agrees_with_obtea_on_random_trees(data, plain_form):
@@ -200,6 +202,7 @@ def test_btcpp_agrees_with_obtea_on_random_trees(data, plain_form):
     assert run.status == expected.status.name
 
 
+@needs_behaviortreepy
 @pytest.mark.parametrize("plain_form", [False, True])
 def test_btcpp_runs_planned_trees_like_obtea(plain_form):
     cases = 0
@@ -218,6 +221,7 @@ def test_btcpp_runs_planned_trees_like_obtea(plain_form):
     assert cases >= 40
 
 
+@needs_behaviortreepy
 def test_the_structural_check_catches_undeclared_ids_and_port_mismatches():
     task = coffee_task()
     good = plain(coffee_tree(task), task)

@@ -13,6 +13,7 @@ import pytest
 
 from export_helpers import coffee_task
 from obtea.bt import ActionNode, Condition, Fallback, Status
+from obtea.bt.btcpp_binding import Action, NodeRegistry
 from obtea.bt.export import export_tree
 from obtea.bt.export.btcpp_nodes import to_btcpp_nodes_header
 from obtea.domain.cafe import cafe_task, load_cafe_domain
@@ -20,6 +21,7 @@ from obtea.errors import ObteaError
 from obtea.planning import plan
 from obtea.strips import Action as GroundAction
 from obtea.strips import AtomTable, Task
+from optional import needs_behaviortreepy
 
 STUB = Path(__file__).resolve().parent / "data" / "btcpp_stub"
 
@@ -90,8 +92,6 @@ def test_the_header_is_a_format_of_export():
 
 # --- the ports form ticked from Python ---------------------------------------------------
 
-pytest.importorskip("behaviortreepy")
-from obtea.bt.btcpp_binding import Action, NodeRegistry  # noqa: E402
 
 
 def python_nodes(task: Task, xml_text: str, world: dict) -> NodeRegistry:
@@ -129,6 +129,7 @@ def python_nodes(task: Task, xml_text: str, world: dict) -> NodeRegistry:
     return nodes
 
 
+@needs_behaviortreepy
 def test_the_ports_form_ticks_from_python_in_btcpp():
     import behaviortreepy as bt
 
@@ -141,6 +142,7 @@ def test_the_ports_form_ticks_from_python_in_btcpp():
     assert world["done"] == result.plan
 
 
+@needs_behaviortreepy
 def test_an_unregistered_node_type_is_named():
     task = coffee_task()
     xml_text = export_tree(plan(task).tree, task, "btcpp")

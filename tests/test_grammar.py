@@ -13,6 +13,7 @@ from obtea.domain.model import Domain, Parameter, Predicate
 from obtea.errors import BackendError, DomainError, UnknownNameError
 from obtea.intent.grammar import Ref, goal_grammar, goal_rules, type_domains
 from obtea.logic import And, Atom, Not, Or, parse_goal
+from optional import needs_embedded_model
 
 
 def domain() -> Domain:
@@ -128,6 +129,8 @@ def test_every_generated_goal_parses_and_is_well_typed(seed, style, objects, ter
         assert well_shaped(goal, allowed, terms, literals), text
 
 
+@needs_embedded_model
+@needs_embedded_model
 @pytest.mark.parametrize("style", ["dataset", "paper"])
 @pytest.mark.parametrize("objects", [None, ["Coffee", "Table2"]])
 def test_llama_cpp_accepts_the_grammar(llama_vocab, style, objects):
@@ -140,6 +143,7 @@ def test_llama_cpp_accepts_the_grammar(llama_vocab, style, objects):
     assert LlamaGrammar.from_string(text, verbose=False)._grammar == text
 
 
+@needs_embedded_model
 def test_a_grammar_llama_cpp_rejects_is_a_backend_error(llama_vocab):
     from obtea.intent.backends.decoding import check_grammar
 

@@ -10,6 +10,7 @@ from conftest import cafe_goal_texts
 from obtea.domain.cafe import load_cafe_domain
 from obtea.intent.grammar import goal_grammar, goal_predicates, goal_rules
 from obtea.logic import parse_goal
+from optional import needs_embedded_model
 from test_grammar import recognizer, sample
 
 CAFE = load_cafe_domain()
@@ -43,6 +44,7 @@ def test_narrowed_cafe_grammar_is_much_smaller():
     assert '"Coffee"' in narrowed and '"Chips"' not in narrowed
 
 
+@needs_embedded_model
 def test_llama_cpp_accepts_the_cafe_grammar():
     import llama_cpp
 

@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 
 from obtea.cli.main import main
-from obtea.errors import LimitExceededError, ProblemFileError
+from obtea.errors import LimitExceededError, ObteaError, ProblemFileError
 from obtea.fileio import atomic_write_text
 from obtea.logic import absorb, dnf, parse_goal
 from obtea.logic.formula import Atom, Literal
@@ -337,11 +337,12 @@ def test_sigterm_during_a_write_leaves_no_temporary_file(tmp_path) -> None:
     assert list(tmp_path.iterdir()) == []
 
 
-def test_atomic_write_through_a_dangling_link_creates_the_target(tmp_path) -> None:
+def test_atomic_write_through_a_dangling_link_is_refused(tmp_path) -> None:
     link = tmp_path / "link.txt"
     link.symlink_to(tmp_path / "new.txt")
-    atomic_write_text(link, "hello")
-    assert link.is_symlink() and (tmp_path / "new.txt").read_text() == "hello"
+    with pytest.raises(ObteaError, match="symbolic link"):
+        atomic_write_text(link, "hello")
+    assert link.is_symlink() and not (tmp_path / "new.txt").exists()
 
 
 # 11. Execution limits and tree files ----------------------------------------------------------
@@ -420,7 +421,9 @@ def _blocksworld(tmp_path: Path, blocks: int) -> list[str]:
 
 
 def test_the_time_limit_stops_planning_with_exit_4(capsys, tmp_path) -> None:
-    code, out, err = run_cli(capsys, "plan", *_blocksworld(tmp_path, 8), "--time-limit", "0.2")
+    ground = tmp_path / "tower.json"  # ground first: the limit below is for planning alone
+    assert run_cli(capsys, "ground", *_blocksworld(tmp_path, 8), "--out", str(ground))[0] == 0
+    code, out, err = run_cli(capsys, "plan", "--problem", str(ground), "--time-limit", "0.2")
     assert code == 4 and out == ""
     assert "time limit of 0.2 s was reached" in error_line(err) and "conditions stored" in err
 

@@ -9,7 +9,10 @@ from pathlib import Path
 import pytest
 
 from obtea.cli.main import main
+from obtea.domain import validate_goal
+from obtea.domain.cafe import load_cafe_domain
 from obtea.logic import equivalent, parse_goal
+from optional import needs_embedded_model
 
 DATA = Path(__file__).parent / "data" / "intent"
 COFFEE = "Could you please bring me a coffee at table one?"
@@ -138,6 +141,7 @@ def test_bench_intent_bad_options(capsys, argv, message):
 
 
 @pytest.mark.slow
+@needs_embedded_model
 def test_the_embedded_model_gives_a_valid_goal(capsys):
     """The real model writing the goal (model-only pipeline): a valid goal over the café domain.
 
@@ -146,7 +150,7 @@ def test_the_embedded_model_gives_a_valid_goal(capsys):
     assert code == 0
     data = json.loads(out)
     assert data["valid"] and data["attempts"] and data["dnf"]
-    assert parse_goal(data["goal"]) is not None
+    assert validate_goal(load_cafe_domain(), parse_goal(data["goal"])) == []  # every name the café's
 
 
 @pytest.mark.slow

@@ -2,6 +2,10 @@
 
 import sys
 
-from .cli.main import main
+try:
+    from .cli.main import main
+except KeyboardInterrupt:  # Ctrl-C while the command's modules are still being imported
+    sys.stderr.write("interrupted\n")
+    sys.exit(130)
 
 sys.exit(main())

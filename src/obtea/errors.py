@@ -20,15 +20,19 @@ EXCERPT = 60
 
 
 def abbreviate(text: str, limit: int = EXCERPT) -> str:
-    """``text`` itself when short, else its head and tail around ``…`` and its length.
+    """``text`` itself when short, else its head and tail around ``…`` followed by its length,
+    all in at most ``limit`` characters (or the length alone when ``limit`` is too small).
 
     Error messages quote inputs through this, so a megabyte of goal never reaches stderr.
     """
     if len(text) <= limit:
         return text
-    head = max(1, limit * 2 // 3)
-    tail = max(1, limit - head - 1)
-    return f"{text[:head]}…{text[-tail:]} ({len(text):,} characters)"
+    suffix = f" ({len(text):,} characters)"
+    room = limit - len(suffix) - 1  # the characters of text that fit beside "…" and the suffix
+    if room < 2:
+        return suffix.strip()
+    head = room * 2 // 3
+    return f"{text[:head]}…{text[head - room:]}{suffix}"
 
 
 class ObteaError(Exception):

@@ -9,7 +9,10 @@ into place, so an interrupted run never leaves a half-written output. It keeps t
 existing file, writes through symbolic links (the link stays, its target is replaced), writes
 in place to a file with several hard links (so the links stay one file), writes directly to
 special files such as ``/dev/stdout``, and turns every failure into an :class:`ObteaError`
-naming the path, leaving no temporary file behind.
+naming the path, leaving no temporary file behind. Missing parent folders are created, except
+on the way of a symbolic link: a link to a missing file is refused (writing there would put a
+file, and folders, wherever the link points), and so is an empty path.
+:func:`prepare_append` does the same checks for files that grow line by line.
 """
 
 from __future__ import annotations
@@ -60,12 +63,37 @@ def parse_json(text: str, source: str, error: type[ObteaError] = ObteaError) -> 
 _SPECIAL_DIRS = ("/dev/", "/proc/")
 
 
+def check_output_path(path: str | Path) -> Path:
+    """The file that writing ``path`` would create or replace (symbolic links followed);
+    creates its missing parent folders unless a link leads there. Raises :class:`ObteaError`
+    for an empty path and a link to a missing file."""
+    if str(path) == "":
+        raise ObteaError("cannot write a file with an empty name")
+    target = Path(os.path.realpath(path))
+    if os.path.lexists(path) and not target.exists():
+        raise ObteaError(f"{abbreviate(str(path), 120)}: cannot write the file: it is a symbolic link "
+                         f"to {abbreviate(str(target), 120)}, which does not exist")
+    if not target.parent.exists() and Path(os.path.abspath(path)).parent == target.parent:
+        try:
+            target.parent.mkdir(parents=True, exist_ok=True)
+        except OSError as err:
+            raise _write_error(path, err) from None
+    return target
+
+
+def prepare_append(path: str | Path) -> Path:
+    """``path`` checked and its folder created as :func:`atomic_write_bytes` would, before
+    appending to it."""
+    check_output_path(path)
+    return Path(path)
+
+
 def atomic_write_bytes(path: str | Path, data: bytes) -> None:
     """Write ``data`` to ``path`` (see the module text for what happens around it)."""
     if str(path).startswith(_SPECIAL_DIRS):  # /dev/stdout: its link target is no path to write to
         target = Path(path)
     else:
-        target = Path(os.path.realpath(path))  # through symbolic links: the link stays a link
+        target = check_output_path(path)  # through symbolic links: the link stays a link
     try:
         info = os.stat(target)
     except FileNotFoundError:
@@ -97,7 +125,6 @@ def _write_directly(target: Path, data: bytes, flags: int) -> None:
 
 def _write_replacing(target: Path, data: bytes, mode: int | None) -> None:
     """Temporary file beside ``target`` (a short name, whatever the target's), then rename."""
-    target.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=".obtea-", suffix=".tmp")
     try:
         with os.fdopen(fd, "wb") as handle:

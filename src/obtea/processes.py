@@ -5,7 +5,11 @@ The time limit is on CPU time (``RLIMIT_CPU``, inherited by every process the co
 so a busy machine does not count against the command; a wall-clock deadline of
 ``wall_factor`` times the limit plus ``grace`` seconds catches a command that sleeps or waits.
 The memory limit is on the address space (``RLIMIT_AS``). The command runs in its own process
-group, which is killed as a whole at the deadline. Linux and other POSIX systems only.
+group, which is killed as a whole at the deadline, and when this process is stopped (an
+exception, or :func:`kill_running` from a signal handler). Linux and other POSIX systems only.
+
+The CPU limit of the kernel counts whole seconds; a run that used more CPU time than a
+sub-second ``time_limit`` counts as out of time all the same.
 """
 
 from __future__ import annotations
@@ -16,13 +20,17 @@ import resource
 import signal
 import subprocess
 import tempfile
+import threading
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 log = logging.getLogger(__name__)
 
 _POLL_SECONDS = 0.02
+#: Process groups of the limited commands running now (killed by :func:`kill_running`).
+_RUNNING: set[int] = set()
 
 
 @dataclass
@@ -67,7 +75,7 @@ def run_limited(command: Sequence[str], *, time_limit: float | None, memory_mb: 
     cpu = usage.ru_utime + usage.ru_stime
     # SIGXCPU comes only from the CPU limit (rusage may read a little under it); SIGKILL from
     # the hard CPU limit, the deadline, or the kernel's out-of-memory killer.
-    timed_out = killed or code == -signal.SIGXCPU or (
+    timed_out = killed or code == -signal.SIGXCPU or (time_limit is not None and cpu > time_limit) or (
         code == -signal.SIGKILL and time_limit is not None and cpu >= time_limit - 1)
     return LimitedRun(code, stdout, stderr, cpu, wall, timed_out)
 
@@ -75,6 +83,7 @@ def run_limited(command: Sequence[str], *, time_limit: float | None, memory_mb: 
 def _wait(process: subprocess.Popen, deadline: float | None):
     """Wait for the process, killing its group at the deadline; (status, rusage, killed)."""
     killed = False
+    _RUNNING.add(process.pid)
     try:
         while True:
             pid, status, usage = os.wait4(process.pid, os.WNOHANG)
@@ -90,6 +99,40 @@ def _wait(process: subprocess.Popen, deadline: float | None):
     except BaseException:
         _kill_group(process.pid)
         raise
+    finally:
+        _RUNNING.discard(process.pid)
+
+
+@contextmanager
+def deadline_alarm(seconds: float | None, error: Callable[[], BaseException]) -> Iterator[None]:
+    """Raise ``error()`` in the main thread once ``seconds`` of wall time have passed, whatever
+    it is doing then (a parser in a loop, a socket read); nothing when ``seconds`` is ``None``
+    or outside the main thread. An alarm already set is put back, less the time spent."""
+    if seconds is None or threading.current_thread() is not threading.main_thread() \
+            or not hasattr(signal, "setitimer"):
+        yield
+        return
+
+    def expired(signum: int, frame: object) -> None:
+        raise error()
+
+    started = time.monotonic()
+    outer, _ = signal.getitimer(signal.ITIMER_REAL)
+    previous = signal.signal(signal.SIGALRM, expired)
+    try:
+        signal.setitimer(signal.ITIMER_REAL, max(0.001, seconds if not outer else min(seconds, outer)))
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+        if outer:
+            signal.setitimer(signal.ITIMER_REAL, max(0.001, outer - (time.monotonic() - started)))
+
+
+def kill_running() -> None:
+    """Kill every limited command running now with its children (safe in a signal handler)."""
+    for pid in list(_RUNNING):
+        _kill_group(pid)
 
 
 def _kill_group(pid: int) -> None:

@@ -78,7 +78,7 @@ class PddlJob:
         if grounded:
             row.update(atoms=grounded["atoms"], actions=grounded["actions"],
                        ground_seconds=grounded["ground_seconds"])
-        if planned:
+        if planned and not done.timed_out:
             row.update(plan_seconds=planned["plan_seconds"], expanded=planned["expanded"],
                        explored=planned["explored"], tree_nodes=planned["tree_nodes"],
                        plan_length=len(planned["plan"]), cost=planned["cost"])
@@ -115,6 +115,8 @@ class PddlJob:
 
         result = solve_pddl_files(self.domain, self.problem, time_limit=self.time_limit, memory_mb=self.memory_mb)
         solved = result.status == "SOLVED_OPTIMALLY"
+        if solved and self.time_limit and result.seconds is not None and result.seconds > self.time_limit:
+            solved, result.status = False, "TIMEOUT"  # Fast Downward counts whole seconds
         row: Row = {"parsed": result.status != "ERROR", "solved": solved, "cost": result.cost, "status": result.status,
                     "search": result.search, "seconds": result.seconds}
         if solved:

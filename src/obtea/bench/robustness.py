@@ -19,7 +19,6 @@ Everything random comes from one ``random.Random(seed)``, so a measurement repea
 
 from __future__ import annotations
 
-import dataclasses
 import random
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -29,6 +28,7 @@ from ..bt import Condition, Metrics, Node, Status, tick, walk
 from ..check.sampling import random_walk
 from ..errors import LimitExceededError, UnreachableGoalError
 from ..strips import State, Task
+from ..strips.task import condition_holds
 
 #: Longest random walk that makes a random start state.
 RANDOM_WALK = 20
@@ -114,6 +114,7 @@ def measure_robustness(
             groups_of.setdefault(atom, []).append(group)
     label = start if isinstance(start, str) else "given state"
     summary = Robustness(runs, perturbation, seed, label, replan is not None)
+    goal = task.goal_terms()
     for _ in range(runs):
         if start == "random":
             state = random_reachable_state(task, rng)
@@ -122,7 +123,7 @@ def measure_robustness(
         else:
             state = frozenset(start)
         summary.outcomes.append(
-            _run(task, tree, state, rng, perturbation, flippable, groups_of, replan, step_limit)
+            _run(task, goal, tree, state, rng, perturbation, flippable, groups_of, replan, step_limit)
         )
     return summary
 
@@ -132,22 +133,22 @@ def random_reachable_state(task: Task, rng: random.Random, length: int = RANDOM_
     return random_walk(task, rng, rng.randint(0, length))
 
 
-def _run(task: Task, tree: Node, state: State, rng: random.Random, p: float, flippable: list[int],
+def _run(task: Task, goal: list[frozenset[int]], tree: Node, state: State, rng: random.Random, p: float, flippable: list[int],
          groups_of: dict[int, list[frozenset[int]]], replan: Planner | None, step_limit: int) -> RunOutcome:
     outcome = RunOutcome("step-limit", Metrics())
     metrics = outcome.metrics
     while metrics.steps < step_limit:
         metrics.steps += 1
         status, action = tick(tree, state, metrics)
-        if status is Status.SUCCESS:
-            outcome.status = "success"
+        if status is Status.SUCCESS:  # a success without the goal is a failure
+            outcome.status = "success" if any(condition_holds(term, state) for term in goal) else "failure"
             return outcome
         if status is Status.FAILURE:
             if replan is None or outcome.replans >= MAX_REPLANS:
                 outcome.status = "failure"
                 return outcome
             try:
-                tree = replan(dataclasses.replace(task, init=state))
+                tree = replan(task.with_init(state))
             except (UnreachableGoalError, LimitExceededError):
                 outcome.status = "failure"
                 return outcome

@@ -23,11 +23,13 @@ import os
 import signal
 from collections.abc import Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any, Protocol
 
-from ..errors import ObteaError
-from ..fileio import atomic_write_text
+from ..errors import EXIT_TERMINATED, ObteaError
+from ..fileio import atomic_write_text, prepare_append, read_text_file
+from ..processes import kill_running
 
 log = logging.getLogger(__name__)
 
@@ -43,7 +45,7 @@ class Job(Protocol):
 
 
 def default_jobs() -> int:
-    """All cores this process may use."""
+    """All cores this process may use (also the most workers :func:`run_jobs` starts)."""
     try:
         return len(os.sched_getaffinity(0))
     except AttributeError:  # not on Linux
@@ -61,10 +63,7 @@ class ResultsLog:
         (with ``repair=False`` the line is only skipped: the file may be one a run is writing)."""
         if not self.path.exists():
             return {}
-        try:
-            lines = self.path.read_text(encoding="utf-8").splitlines()
-        except OSError as err:
-            raise ObteaError(f"{self.path}: cannot read the results file ({err.strerror})") from None
+        lines = read_text_file(self.path, "the results file").splitlines()
         done: dict[tuple, list[Row]] = {}
         kept: list[str] = []
         for number, line in enumerate(lines, 1):
@@ -86,7 +85,7 @@ class ResultsLog:
 
     def append(self, rows: list[Row]) -> None:
         """Append one job's rows as whole lines, flushed to disk before returning."""
-        self.path.parent.mkdir(parents=True, exist_ok=True)
+        prepare_append(self.path)
         text = "".join(json.dumps(row, separators=(",", ":")) + "\n" for row in rows)
         with open(self.path, "a", encoding="utf-8") as handle:
             handle.write(text)
@@ -118,6 +117,11 @@ def run_jobs(
     """
     if workers < 1:
         raise ObteaError(f"--jobs must be at least 1 (got {workers})")
+    cores = default_jobs()
+    if workers > cores and executor == "local":
+        log.warning("--jobs %d is more than the %d core(s) this process may use; running %d workers",
+                    workers, cores, cores)
+        workers = cores
     if executor not in EXECUTORS:
         raise ObteaError(f"unknown executor {executor!r}; expected one of {', '.join(EXECUTORS)}")
     if executor == "dask" and not scheduler:
@@ -173,12 +177,14 @@ def _pool_context():
 
 
 def _run_pool(jobs: Iterator[Job], workers: int, finish) -> None:
-    """Keep ``2 * workers`` jobs in flight; finish them as they complete."""
+    """Keep ``2 * workers`` jobs in flight; finish them as they complete. When this process is
+    stopped (Ctrl-C, SIGTERM, an error), every worker is stopped too."""
     with ProcessPoolExecutor(max_workers=workers, mp_context=_pool_context(), initializer=_worker_started) as pool:
         in_flight: dict[Future, Job] = {}
         try:
             for job in jobs:
-                in_flight[pool.submit(_run_job, job)] = job
+                with _sigterm_blocked():  # workers are forked here: see _worker_started
+                    in_flight[pool.submit(_run_job, job)] = job
                 if len(in_flight) >= 2 * workers:
                     _collect(in_flight, finish, FIRST_COMPLETED)
             while in_flight:
@@ -186,14 +192,60 @@ def _run_pool(jobs: Iterator[Job], workers: int, finish) -> None:
         except BaseException:
             for future in in_flight:
                 future.cancel()
+            _stop_workers(pool)
             pool.shutdown(wait=False, cancel_futures=True)
             raise
 
 
+@contextmanager
+def _sigterm_blocked() -> Iterator[None]:
+    """SIGTERM held back while workers are forked: a signal handled in the middle of a fork
+    (inside the interpreter's at-fork hooks) is lost, in this process or in the new worker.
+    A SIGTERM that arrives meanwhile is delivered when the block ends."""
+    signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGTERM})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGTERM})
+
+
+def _stop_workers(pool: ProcessPoolExecutor) -> None:
+    """SIGTERM to every worker process of the pool, so none outlives the command."""
+    processes = getattr(pool, "_processes", None) or {}
+    for process in list(processes.values()):
+        try:
+            process.terminate()
+        except (OSError, ValueError):  # already gone
+            continue
+
+
 def _worker_started() -> None:
-    """Workers die at once on SIGTERM (a forked worker inherits the command's own handler,
-    which is for cleaning up the files the command writes)."""
-    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    """A worker ends at once on SIGTERM, with the limited commands it runs, and when the
+    command that started it dies (even by SIGKILL). It is forked with SIGTERM blocked and the
+    command's own handler (for the command's output files), so this replaces the handler,
+    then lets SIGTERM through."""
+    signal.signal(signal.SIGTERM, _worker_terminated)
+    _die_with_parent()
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGTERM})
+
+
+def _worker_terminated(signum: int, frame: object) -> None:
+    kill_running()
+    os._exit(EXIT_TERMINATED)
+
+
+def _die_with_parent() -> None:
+    """Ask Linux to send this process SIGTERM when its parent dies (elsewhere: nothing)."""
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(_PR_SET_PDEATHSIG, signal.SIGTERM)
+    except (OSError, AttributeError):
+        return
+
+
+_PR_SET_PDEATHSIG = 1
 
 def _run_dask(jobs: Iterator[Job], scheduler: str, finish) -> None:
     """Keep twice the cluster's threads busy with jobs; finish them here as they complete."""

@@ -11,21 +11,23 @@ from a results file, and prints a markdown table, or with ``--json`` one object 
 from __future__ import annotations
 
 import argparse
-import logging
 import importlib.util
+import logging
 import sys
-from typing import Any, Callable
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
+from typing import Any
 
 from ..bench import cafe_bench, compaction_bench, pddl_bench, plots, random_bench, scaling_bench
 from ..bench.pddl_pairs import find_pairs
 from ..bench.random_problems import CASES
-from ..bench.runner import EXECUTORS, ResultsLog, default_jobs, run_jobs
+from ..bench.runner import EXECUTORS, Job, ResultsLog, Row, default_jobs, run_jobs
 from ..domain.cafe import CAFE_DOMAINS
-from ..planning import ASSEMBLIES, SEARCHES
 from ..errors import ObteaError
 from ..intent.dataset import DIFFICULTIES
+from ..planning import ASSEMBLIES, SEARCHES
 from ..planning.limits import limits_as_default
-from .common import add_command, add_limit_arguments, apply_limits, print_json
+from .common import add_command, add_limit_arguments, apply_limits, check_memory_limit, output_path, print_json
 
 log = logging.getLogger(__name__)
 
@@ -65,7 +67,7 @@ def _handle_help(args: argparse.Namespace) -> int:
 def _add_run_options(parser: argparse.ArgumentParser, *, plot: bool, time_limit: float | None = None) -> None:
     parser.add_argument("--jobs", type=int, default=default_jobs(), metavar="N",
                         help="worker processes (default: all cores, here %(default)s)")
-    parser.add_argument("--results", metavar="FILE",
+    parser.add_argument("--results", metavar="FILE", type=output_path,
                         help="JSON-lines file of per-problem rows, written as they finish; "
                              "a rerun skips the problems already in it")
     parser.add_argument("--json", action="store_true", help='print one JSON object {"rows": [...]}')
@@ -80,7 +82,7 @@ def _add_run_options(parser: argparse.ArgumentParser, *, plot: bool, time_limit:
                              "dask.distributed cluster (with --scheduler), same results file and resume")
     parser.add_argument("--scheduler", metavar="ADDRESS", help="the dask scheduler, e.g. tcp://10.0.0.5:8786")
     if plot:
-        parser.add_argument("--plot", metavar="PATH", help="also write the figure as PNG")
+        parser.add_argument("--plot", metavar="PATH", type=output_path, help="also write the figure as PNG")
 
 
 def _add_cafe_options(parser: argparse.ArgumentParser) -> None:
@@ -109,7 +111,7 @@ def _add_cafe_options(parser: argparse.ArgumentParser) -> None:
 
 def _register_cafe(benches: argparse._SubParsersAction) -> None:
     parser = add_command(
-        benches, "cafe", _handle_cafe,
+        benches, "cafe", bench_handler(_cafe),
         help="OBTEA vs BT Expansion on the 100 café goals (the paper's Table 3)",
         description=(
             "Plan each café goal from the café initial state with OBTEA and with BT Expansion,\n"
@@ -138,18 +140,16 @@ def _cafe_examples(args: argparse.Namespace):
     return cafe_bench.cafe_goals(tuple(args.difficulty or DIFFICULTIES), args.goals)
 
 
-def _handle_cafe(args: argparse.Namespace) -> int:
+def _cafe(args: argparse.Namespace) -> Bench:
     setting = _cafe_setting(args)
     examples = _cafe_examples(args)
-    rows = _run(args, cafe_bench.cafe_jobs(setting, examples, args.search), len(examples) * setting.list_count, "café")
-    summary = cafe_bench.summarize(rows)
-    _emit(args, summary, cafe_bench.table, f"café, {setting.describe()}")
-    return 0
+    return Bench(cafe_bench.cafe_jobs(setting, examples, args.search), len(examples) * setting.list_count,
+                 "café", cafe_bench.summarize, cafe_bench.table, f"café, {setting.describe()}")
 
 
 def _register_random(benches: argparse._SubParsersAction) -> None:
     parser = add_command(
-        benches, "random", _handle_random,
+        benches, "random", bench_handler(_random),
         help="OBTEA vs BT Expansion on the paper's random test sets (cases 0-9)",
         description=(
             "Generate the paper's random problems (the first --runs of a case from --seed) and plan\n"
@@ -169,7 +169,7 @@ def _register_random(benches: argparse._SubParsersAction) -> None:
     _add_run_options(parser, plot=False)
 
 
-def _handle_random(args: argparse.Namespace) -> int:
+def _random(args: argparse.Namespace) -> Bench:
     _check_runs(args.runs)
     cases = list(dict.fromkeys(args.case))
 
@@ -177,15 +177,13 @@ def _handle_random(args: argparse.Namespace) -> int:
         for case in cases:
             yield from random_bench.random_jobs(case, args.runs, args.seed, search=args.search)
 
-    rows = _run(args, jobs(), args.runs * len(cases), "random")
-    summary = random_bench.summarize(rows)
-    _emit(args, summary, random_bench.table, f"random sets, {args.runs} problems per case, seed {args.seed}")
-    return 0
+    return Bench(jobs(), args.runs * len(cases), "random", random_bench.summarize, random_bench.table,
+                 f"random sets, {args.runs} problems per case, seed {args.seed}")
 
 
 def _register_compaction(benches: argparse._SubParsersAction) -> None:
     parser = add_command(
-        benches, "compaction", _handle_compaction,
+        benches, "compaction", bench_handler(_compaction),
         help="condition ticks against the maximum compaction depth on the café goals",
         description=(
             "Plan every café goal with OBTEA once, compact its sub-trees with each maximum depth\n"
@@ -201,25 +199,21 @@ def _register_compaction(benches: argparse._SubParsersAction) -> None:
     _add_run_options(parser, plot=True)
 
 
-def _handle_compaction(args: argparse.Namespace) -> int:
+def _compaction(args: argparse.Namespace) -> Bench:
     if args.max_depth < 0:
         raise ObteaError("--max-depth must be 0 or more")
-    _check_plot(args)
     setting = _cafe_setting(args)
     examples = _cafe_examples(args)
     jobs = compaction_bench.compaction_jobs(setting, examples, args.max_depth, args.search)
-    rows = _run(args, jobs, len(examples) * setting.list_count, "compaction")
-    summary = compaction_bench.summarize(rows)
     title = f"café, {setting.describe()}"
-    if args.plot:
-        plots.compaction_plot(summary, args.plot, f"Compaction depth: {title}")
-    _emit(args, summary, compaction_bench.table, title)
-    return 0
+    return Bench(jobs, len(examples) * setting.list_count, "compaction", compaction_bench.summarize,
+                 compaction_bench.table, title,
+                 plot=lambda summary, path: plots.compaction_plot(summary, path, f"Compaction depth: {title}"))
 
 
 def _register_scaling(benches: argparse._SubParsersAction) -> None:
     parser = add_command(
-        benches, "scaling", _handle_scaling,
+        benches, "scaling", bench_handler(_scaling),
         help="planning time and explored conditions against the number of ground actions",
         description=(
             "Random problems of growing size, planned by OBTEA and BT Expansion. Series:\n"
@@ -240,25 +234,20 @@ def _register_scaling(benches: argparse._SubParsersAction) -> None:
     _add_run_options(parser, plot=True)
 
 
-def _handle_scaling(args: argparse.Namespace) -> int:
+def _scaling(args: argparse.Namespace) -> Bench:
     _check_runs(args.runs)
-    _check_plot(args)
     sizes = list(dict.fromkeys(args.sizes))
     for size in sizes:
         scaling_bench.case_for(args.series, size)  # reject bad sizes before any work
     jobs = scaling_bench.scaling_jobs(args.series, sizes, args.runs, args.seed, args.search)
-    rows = _run(args, jobs, args.runs * len(sizes), "scaling")
-    summary = scaling_bench.summarize(rows)
     title = f"scaling ({args.series}), {args.runs} problems per size"
-    if args.plot:
-        plots.scaling_plot(summary, args.plot, title)
-    _emit(args, summary, scaling_bench.table, title)
-    return 0
+    return Bench(jobs, args.runs * len(sizes), "scaling", scaling_bench.summarize, scaling_bench.table, title,
+                 plot=lambda summary, path: plots.scaling_plot(summary, path, title))
 
 
 def _register_pddl(benches: argparse._SubParsersAction) -> None:
     parser = add_command(
-        benches, "pddl", _handle_pddl,
+        benches, "pddl", bench_handler(_pddl),
         help="obtea on PDDL benchmark folders, optionally against Fast Downward's optimum",
         description=(
             "Plan every domain/problem pair of the given folders (searched recursively) and files.\n"
@@ -287,11 +276,11 @@ def _register_pddl(benches: argparse._SubParsersAction) -> None:
     _add_run_options(parser, plot=False, time_limit=pddl_bench.DEFAULT_TIME_LIMIT)
 
 
-def _handle_pddl(args: argparse.Namespace) -> int:
+def _pddl(args: argparse.Namespace) -> Bench:
     if args.time_limit is not None and args.time_limit < 0:
         raise ObteaError(f"--time-limit must be 0 or more seconds, not {args.time_limit:g}")
-    if args.memory_limit is not None and args.memory_limit < 64:
-        raise ObteaError("--memory-limit must be at least 64 MB per problem")
+    if args.memory_limit is not None:
+        check_memory_limit(args.memory_limit, least=64)  # per problem: a Python process needs 64 MB
     if args.max_conditions < 0:
         raise ObteaError(f"--max-conditions must be 0 or more, not {args.max_conditions}")
     if args.check_only and not args.check:
@@ -308,28 +297,25 @@ def _handle_pddl(args: argparse.Namespace) -> int:
     seconds = args.time_limit or None
     memory = None if args.memory_limit is None else int(args.memory_limit)
     jobs = pddl_bench.pddl_jobs(pairs, solvers, seconds, memory, args.max_conditions or None, args.search)
-    if args.report:
-        held = ResultsLog(args.results).load(repair=False)
-        rows = [row for job in jobs for row in held.get(job.key, [])]
-    else:  # the limits apply to each problem's own process, not to this one
-        rows = run_jobs(jobs, workers=args.jobs, results=args.results, progress=not args.no_progress,
-                        description="pddl", total=len(pairs) * len(solvers), executor=args.executor,
-                        scheduler=args.scheduler)
-    merged = pddl_bench.merge(rows)
-    if args.json:
-        print_json({"rows": merged, "totals": pddl_bench.totals(merged)})
-        return 0
     root = _common_folder(args.paths)
-    limits = {(r.get("time_limit"), r.get("memory_mb")) for r in rows} if args.report else {(seconds, memory)}
-    if len(limits) == 1:
+    table = pddl_bench.domain_table if args.by_domain else pddl_bench.table
+
+    def title(rows: list[Row]) -> str:
+        limits = {(r.get("time_limit"), r.get("memory_mb")) for r in rows} if args.report else {(seconds, memory)}
+        if len(limits) != 1:
+            return "PDDL problems (rows run under different limits)"
         time_limit, memory_mb = limits.pop()
         shown = [f"{time_limit:g} s CPU time" if time_limit else "no time limit",
                  f"{memory_mb} MB" if memory_mb else "no memory limit"]
-        sys.stdout.write(f"PDDL problems, {' and '.join(shown)} per problem and solver\n\n")
-    else:
-        sys.stdout.write("PDDL problems (rows run under different limits)\n\n")
-    sys.stdout.write((pddl_bench.domain_table if args.by_domain else pddl_bench.table)(merged, root))
-    return 0
+        return f"PDDL problems, {' and '.join(shown)} per problem and solver"
+
+    def report(_args: argparse.Namespace, bench: Bench) -> list[Row]:
+        held = ResultsLog(args.results).load(repair=False)
+        return [row for job in bench.jobs for row in held.get(job.key, [])]
+
+    return Bench(jobs, len(pairs) * len(solvers), "pddl", pddl_bench.merge, lambda merged: table(merged, root),
+                 title, json_extra=lambda merged: {"totals": pddl_bench.totals(merged)},
+                 run=report if args.report else _run_in_workers)
 
 
 def _common_folder(paths: list[str]) -> str | None:
@@ -343,8 +329,9 @@ def _common_folder(paths: list[str]) -> str | None:
 
 def _check_plot(args: argparse.Namespace) -> None:
     """Refuse a figure name that cannot be written, before any work is done."""
-    if args.plot and not args.plot.lower().endswith(".png"):
-        raise ObteaError(f"--plot {args.plot}: the figure is written as PNG; use a .png file name")
+    plot = getattr(args, "plot", None)
+    if plot and not plot.lower().endswith(".png"):
+        raise ObteaError(f"--plot {plot}: the figure is written as PNG; use a .png file name")
 
 
 def _check_runs(runs: int) -> None:
@@ -352,12 +339,50 @@ def _check_runs(runs: int) -> None:
         raise ObteaError(f"--runs must be at least 1 (got {runs})")
 
 
-def _run(args: argparse.Namespace, jobs, total: int, description: str) -> list[dict[str, Any]]:
-    """Run the jobs with the limits of the options applying to each problem."""
-    with limits_as_default(apply_limits(args)):
-        rows = run_jobs(jobs, workers=args.jobs, results=args.results, progress=not args.no_progress,
-                        description=description, total=total, executor=args.executor,
-                        scheduler=args.scheduler)
+@dataclass
+class Bench:
+    """What one benchmark runs and how its rows are shown: a ``prepare(args) -> Bench``
+    function checks the options and describes the run, :func:`bench_handler` does the rest
+    (run the jobs, summarise the rows, write the figure, print the table or JSON)."""
+
+    jobs: Iterable[Job]
+    total: int  # jobs, for the progress bar
+    description: str  # the progress bar's label
+    summarize: Callable[[list[Row]], list[Row]]
+    table: Callable[[list[Row]], str]  # the markdown table of the summary
+    title: str | Callable[[list[Row]], str]  # the line above the table (or made from the rows)
+    plot: Callable[[list[Row], str], None] | None = None  # writes the --plot figure
+    json_extra: Callable[[list[Row]], dict[str, Any]] | None = None  # more keys beside "rows"
+    run: Callable[[argparse.Namespace, Bench], list[Row]] | None = None  # default: _run_with_limits
+
+
+def bench_handler(prepare: Callable[[argparse.Namespace], Bench]) -> Callable[[argparse.Namespace], int]:
+    """The ``handler(args)`` of a benchmark subcommand: run → summarise → emit."""
+
+    def handle(args: argparse.Namespace) -> int:
+        _check_plot(args)
+        bench = prepare(args)
+        rows = (bench.run or _run_with_limits)(args, bench)
+        summary = bench.summarize(rows)
+        if bench.plot is not None and getattr(args, "plot", None):
+            bench.plot(summary, args.plot)
+        if args.json:
+            print_json({"rows": summary, **(bench.json_extra(summary) if bench.json_extra else {})})
+            return 0
+        title = bench.title(rows) if callable(bench.title) else bench.title
+        sys.stdout.write(f"{title}\n\n")
+        sys.stdout.write(bench.table(summary) if summary else "(no results)\n")
+        return 0
+
+    handle.__doc__ = prepare.__doc__
+    return handle
+
+
+def _run_in_workers(args: argparse.Namespace, bench: Bench) -> list[Row]:
+    """Run the jobs with the options' executor, workers, results file and progress bar."""
+    rows = run_jobs(bench.jobs, workers=args.jobs, results=args.results, progress=not args.no_progress,
+                    description=bench.description, total=bench.total, executor=args.executor,
+                    scheduler=args.scheduler)
     stopped = [row for row in rows if row.get("stopped")]
     if stopped:
         log.warning("%d problem(s) stopped by a limit, counted as not reached; the first: %s",
@@ -365,11 +390,7 @@ def _run(args: argparse.Namespace, jobs, total: int, description: str) -> list[d
     return rows
 
 
-def _emit(args: argparse.Namespace, summary: list[dict[str, Any]],
-          table: Callable[[list[dict[str, Any]]], str], title: str) -> None:
-    if args.json:
-        print_json({"rows": summary})
-        return
-    out = sys.stdout
-    out.write(f"{title}\n\n")
-    out.write(table(summary) if summary else "(no results)\n")
+def _run_with_limits(args: argparse.Namespace, bench: Bench) -> list[Row]:
+    """Run the jobs with the limits of the options as each problem's default."""
+    with limits_as_default(apply_limits(args)):
+        return _run_in_workers(args, bench)

@@ -38,7 +38,7 @@ from ..intent.evaluation import (
     summarize,
 )
 from ..intent.interpreter import DEFAULT_SHOTS, Pipeline
-from .common import add_command, print_json
+from .common import add_command, output_path, print_json
 from .interpret import add_backend_arguments, add_domain_arguments, add_prompt_arguments, backend_from_args
 
 SETS = ("test", "dev", "pddl-dev")
@@ -93,10 +93,10 @@ def register(benches: argparse._SubParsersAction) -> None:
                         help="comma-separated difficulties (default easy,medium,hard)")
     parser.add_argument("--limit", type=int, metavar="N",
                         help="only the first N items of each difficulty (default all)")
-    parser.add_argument("--jsonl", metavar="FILE",
+    parser.add_argument("--jsonl", metavar="FILE", type=output_path,
                         help="per-item results, one JSON object a line, written as they finish; "
                              "a rerun skips the items already in it")
-    parser.add_argument("--markdown", metavar="FILE", help="also write the table to FILE")
+    parser.add_argument("--markdown", metavar="FILE", type=output_path, help="also write the table to FILE")
     parser.add_argument("--json", action="store_true", help='print one JSON object {"rows": [...]}')
     parser.add_argument("--failures", action="store_true",
                         help="after the table, list the items whose goal is not equivalent to the "

@@ -48,8 +48,8 @@ def handle(args: argparse.Namespace) -> int:
     if args.tick_limit < 1 or args.samples < 0:
         raise ObteaError("--tick-limit must be at least 1 and --samples at least 0")
     document = read_btcpp_file(args.tree, args.dialect)
-    task = load_task(args)
-    report = check_tree(document, task, getattr(args, "domain_model", None),
+    task, domain = load_task(args)
+    report = check_tree(document, task, domain,
                         samples=args.samples, seed=args.sample_seed, tick_limit=args.tick_limit)
     report.source = args.tree
     if args.json:

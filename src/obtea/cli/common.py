@@ -5,17 +5,22 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any, NamedTuple
 
 from ..domain.model import Domain
 from ..domain.state import StateAtom, parse_state, state_from_domain, state_from_task
-from ..errors import ObteaError
+from ..errors import LimitExceededError, ObteaError, StateError, abbreviate
+from ..fileio import read_text_file
 from ..planning.limits import SearchLimits
+from ..processes import deadline_alarm
 from ..strips import Task, read_problem
 
 #: Interactive defaults of the search limits (docs/ERRORS.md).
 DEFAULT_TIME_LIMIT = 60.0
 DEFAULT_MAX_CONDITIONS = 1_000_000
+#: The largest ``--memory-limit`` taken (1 PiB: far above any machine, far below the kernel's limit).
+MAX_MEMORY_MB = 2**30
 
 _COMMON = argparse.ArgumentParser(add_help=False)
 _COMMON.add_argument("-v", "--verbose", action="count", default=argparse.SUPPRESS,
@@ -43,6 +48,14 @@ def add_command(
     return parser
 
 
+def output_path(text: str) -> str:
+    """The ``type`` of an option naming a file to write: an empty name is a usage error (it
+    would silently write nothing)."""
+    if not text.strip():
+        raise argparse.ArgumentTypeError("expected a file name, got an empty string")
+    return text
+
+
 def print_json(data: Any) -> None:
     """One JSON object on stdout, for tools."""
     json.dump(data, sys.stdout, indent=None, separators=(",", ":"), ensure_ascii=False)
@@ -53,11 +66,7 @@ def add_problem_arguments(parser: argparse.ArgumentParser) -> None:
     """Where the task comes from: ``--problem FILE`` (a ground problem file), or ``--domain
     NAME|FILE`` (grounded; a PDDL domain takes its problem with ``--problem P.pddl``), with
     ``--goal FORMULA`` and the domain cost options ``--costs``, ``--seed``, ``--copies``."""
-    parser.add_argument("--problem", metavar="FILE",
-                        help="ground problem file (JSON, DESIGN §4); with --domain FILE.pddl, the PDDL problem")
-    parser.add_argument("--domain", metavar="NAME|FILE",
-                        help="a domain to ground: cafe (built in), FILE.pddl (with --problem P.pddl) "
-                             "or a native FILE.toml / FILE.json")
+    declare_domain_and_problem(parser, ground_problem=True)
     parser.add_argument("--goal", metavar="FORMULA", help="goal formula; overrides the file's goal")
     add_init_argument(parser)
     costs = parser.add_argument_group("domain costs (with --domain)")
@@ -69,6 +78,22 @@ def add_problem_arguments(parser: argparse.ArgumentParser) -> None:
     costs.add_argument("--copies", type=int, default=0, metavar="N",
                        help="paper costs: up to N extra copies of each action family (the paper's "
                             "multiple_num; 5 in its Table 3; default 0)")
+
+
+def declare_domain_and_problem(parser: argparse.ArgumentParser, *, ground_problem: bool = False,
+                         default: str | None = None) -> None:
+    """``--domain NAME|FILE`` and ``--problem FILE``, declared here for every command.
+
+    ``ground_problem``: ``--problem`` alone may be a ground problem file (``plan``, ``run``,
+    ...); else ``--domain`` has the ``default`` (``interpret`` and ``solve``: ``cafe``).
+    """
+    shown = f" (default {default})" if default else ""
+    parser.add_argument("--domain", metavar="NAME|FILE", default=default,
+                        help=f"a domain to ground: cafe (built in), FILE.pddl (with --problem P.pddl) "
+                             f"or a native FILE.toml / FILE.json{shown}")
+    parser.add_argument("--problem", metavar="FILE",
+                        help=("ground problem file (JSON, DESIGN §4); " if ground_problem else "")
+                        + "with --domain FILE.pddl, the PDDL problem (objects, initial state)")
 
 
 def add_init_argument(parser: argparse.ArgumentParser) -> None:
@@ -86,11 +111,7 @@ def read_init_argument(spec: str) -> list[StateAtom]:
         return parse_state(sys.stdin.read(), "<stdin>")
     if spec.startswith("@"):
         path = spec[1:]
-        try:
-            with open(path, encoding="utf-8") as handle:
-                return parse_state(handle.read(), path)
-        except OSError as err:
-            raise ObteaError(f"{path}: cannot read the state ({err.strerror})") from None
+        return parse_state(read_text_file(path, "the state", StateError), path)
     return parse_state(spec, "--init")
 
 
@@ -108,9 +129,16 @@ def apply_init(task: Task, atoms: list[StateAtom] | None, domain: Domain | None 
     return state_from_domain(domain, task, atoms) if domain is not None else state_from_task(task, atoms)
 
 
-def load_task(args: argparse.Namespace) -> Task:
-    """The task the arguments describe; with ``--domain`` the domain is kept in
-    ``args.domain_model`` for commands that export per predicate."""
+class LoadedTask(NamedTuple):
+    """What ``--problem``/``--domain`` describe: the ground task, and the domain it was ground
+    from (``None`` for a ground problem file; exports and logs name predicates with it)."""
+
+    task: Task
+    domain: Domain | None
+
+
+def load_task(args: argparse.Namespace) -> LoadedTask:
+    """The task the arguments describe, with its domain when ``--domain`` gives one."""
     domain_spec = getattr(args, "domain", None)
     atoms = init_atoms(args)
     if domain_spec is None:
@@ -122,21 +150,28 @@ def load_task(args: argparse.Namespace) -> Task:
         task = read_problem(args.problem, goal=args.goal)
         if task.goal is None:
             raise ObteaError(f"{args.problem}: the problem has no 'goal'; give --goal FORMULA")
-        return apply_init(task, atoms)
+        return LoadedTask(apply_init(task, atoms), None)
     from ..domain import ground, load_domain
     from ..domain.costs import paper_cost_action_lists
 
-    domain = load_domain(domain_spec, args.problem)
-    if domain.goal is None and args.goal is None:
-        raise ObteaError(f"{domain.source}: the domain has no goal; give --goal FORMULA")
-    task = apply_init(ground(domain, goal=args.goal), atoms, domain)
+    seconds = getattr(args, "time_limit", None)
+    seconds = seconds if seconds is not None and 0 < seconds < float("inf") else None  # else checked later
+
+    def too_slow() -> LimitExceededError:
+        return LimitExceededError(f"reading and grounding {abbreviate(domain_spec)} took more than "
+                                  f"--time-limit {seconds:g} s")
+
+    with deadline_alarm(seconds, too_slow):  # the planning time limit bounds grounding too
+        domain = load_domain(domain_spec, args.problem)
+        if domain.goal is None and args.goal is None:
+            raise ObteaError(f"{domain.source}: the domain has no goal; give --goal FORMULA")
+        task = apply_init(ground(domain, goal=args.goal), atoms, domain)
     if args.costs == "paper":
         if args.copies < 0:
             raise ObteaError("--copies must be 0 or more")
         actions = paper_cost_action_lists(task, args.seed, 1, args.copies)[0]
         task = task.with_actions(actions)
-    args.domain_model = domain
-    return task
+    return LoadedTask(task, domain)
 
 
 def add_limit_arguments(parser: argparse.ArgumentParser, *, time_limit: float | None = DEFAULT_TIME_LIMIT) -> None:
@@ -165,15 +200,26 @@ def apply_limits(args: argparse.Namespace) -> SearchLimits:
     return SearchLimits(seconds or None, conditions or None)
 
 
-def _limit_memory(megabytes: float) -> None:
+def check_memory_limit(megabytes: float, least: float = 0) -> int:
+    """The bytes of a ``--memory-limit`` in MB, refused unless above ``least`` MB (or equal when
+    ``least`` > 0), at most :data:`MAX_MEMORY_MB` and within this system's hard limit."""
     import resource
 
-    if not megabytes > 0:
-        raise ObteaError(f"--memory-limit must be more than 0 MB, not {megabytes:g}")
+    if not (least < megabytes if least == 0 else least <= megabytes) or not megabytes <= MAX_MEMORY_MB:
+        floor = f"at least {least:g}" if least else "more than 0"
+        raise ObteaError(f"--memory-limit must be {floor} and at most {MAX_MEMORY_MB:,} MB, not {megabytes:g}")
     limit = int(megabytes * 2**20)
     _, hard = resource.getrlimit(resource.RLIMIT_AS)
     if hard != resource.RLIM_INFINITY and limit > hard:
         raise ObteaError(f"--memory-limit {megabytes:g} MB is above this system's limit of {hard // 2**20} MB")
+    return limit
+
+
+def _limit_memory(megabytes: float) -> None:
+    import resource
+
+    limit = check_memory_limit(megabytes)
+    _, hard = resource.getrlimit(resource.RLIMIT_AS)
     try:
         resource.setrlimit(resource.RLIMIT_AS, (limit, hard))
     except (ValueError, OSError) as err:

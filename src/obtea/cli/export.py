@@ -8,7 +8,7 @@ import sys
 from ..bt import tree_size
 from ..bt.export import FORMATS, export_tree, format_for_path, get_format, read_tree, write_tree
 from ..errors import ObteaError
-from .common import add_command, add_problem_arguments, load_task
+from .common import add_command, add_problem_arguments, load_task, output_path
 from .plan import add_planner_arguments, run_planner
 
 
@@ -35,7 +35,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--tree", metavar="FILE",
                         help="export this saved tree (.json or .txt, over the same task) instead of planning")
     parser.add_argument("--format", choices=list(FORMATS), help="output format (default: from the extension of --out)")
-    parser.add_argument("--out", metavar="PATH", required=True, help="output file, or - for standard output")
+    parser.add_argument("--out", metavar="PATH", type=output_path, required=True, help="output file, or - for standard output")
     parser.add_argument("--plain", action="store_true",
                         help="BehaviorTree.CPP: obtea's one-action-per-tick form (plain Fallback/Sequence, "
                              "no goal guard) for a driver that halts the tree after every RUNNING tick")
@@ -49,9 +49,8 @@ def handle(args: argparse.Namespace) -> int:
     name = args.format or format_for_path(args.out)
     if args.out == "-" and get_format(name).binary:
         raise ObteaError(f"{name} is a binary format; write it to a file (--out tree.{name})")
-    task = load_task(args)
+    task, domain = load_task(args)
     tree = read_tree(args.tree, task) if args.tree else run_planner(task, args).tree
-    domain = getattr(args, "domain_model", None)
     if args.out == "-":
         data = export_tree(tree, task, name, domain, plain=args.plain, subtrees=not args.flat)
         sys.stdout.write(data if isinstance(data, str) else data.decode("utf-8"))

@@ -9,7 +9,7 @@ from pathlib import Path
 
 from ..errors import ObteaError
 from ..strips import task_to_json, write_problem
-from .common import add_command, add_problem_arguments, load_task
+from .common import add_command, add_problem_arguments, load_task, output_path
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -28,13 +28,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         ),
     )
     add_problem_arguments(parser)
-    parser.add_argument("--out", metavar="FILE", help="write the problem file here (default: stdout)")
-    parser.add_argument("--pddl", metavar="DIR",
+    parser.add_argument("--out", metavar="FILE", type=output_path, help="write the problem file here (default: stdout)")
+    parser.add_argument("--pddl", metavar="DIR", type=output_path,
                         help="write DIR/domain.pddl and DIR/problem.pddl instead (integer costs)")
 
 
 def handle(args: argparse.Namespace) -> int:
-    task = load_task(args)
+    task = load_task(args).task
     if args.pddl:
         if args.out:
             raise ObteaError("give --out (a JSON problem file) or --pddl DIR, not both")

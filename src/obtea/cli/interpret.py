@@ -11,7 +11,7 @@ import sys
 
 from ..domain import Domain, load_domain
 from ..domain.native import read_lexicon
-from ..errors import ObteaError
+from ..errors import LimitExceededError, ObteaError
 from ..intent.backends import Backend, LazyBackend, make_backend
 from ..intent.backends.openai_compat import DEFAULT_TIMEOUT
 from ..intent.dataset import read_examples
@@ -25,9 +25,12 @@ from ..intent.interpreter import (
     interpret,
 )
 from ..logic import to_text
-from .common import add_command, print_json
+from .common import add_command, declare_domain_and_problem, output_path, print_json
 
 BACKENDS = ("embedded", "openai", "replay")
+#: The longest instruction read (docs/ERRORS.md): a request to a robot is a few sentences;
+#: the clause analysis grows faster than the text, so a page of it would take minutes.
+MAX_INSTRUCTION = 2_000
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -55,10 +58,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def add_domain_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--domain", default="cafe", metavar="SPEC",
-                        help="cafe (default), a .pddl domain file or a native .toml/.json domain")
-    parser.add_argument("--problem", metavar="FILE",
-                        help="the PDDL problem file (objects, initial state) of a .pddl domain")
+    """``--domain`` (default ``cafe``), ``--problem`` and ``--lexicon``: the domain an
+    instruction is read against, with its words."""
+    declare_domain_and_problem(parser, default="cafe")
     parser.add_argument("--lexicon", metavar="FILE",
                         help="TOML file of words for the domain ([synonyms], [lexicon.<Predicate>], "
                              "[related]; see docs/DOMAINS.md); its entries win")
@@ -80,7 +82,7 @@ def add_backend_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--model", metavar="PATH",
                         help="GGUF file of the embedded backend, or the model name of a server")
     parser.add_argument("--base-url", metavar="URL", help="server URL of the openai backend")
-    parser.add_argument("--transcript", metavar="FILE",
+    parser.add_argument("--transcript", metavar="FILE", type=output_path,
                         help="JSONL transcript: answers are read from it with --backend replay, "
                              "and appended to it otherwise")
     parser.add_argument("--timeout", type=float, metavar="SECONDS",
@@ -140,6 +142,9 @@ def check_counts(args: argparse.Namespace) -> None:
 
 def interpret_from_args(instruction: str, domain: Domain, args: argparse.Namespace) -> Interpretation:
     """Run the interpreter as the shared options say."""
+    if len(instruction) > MAX_INSTRUCTION:
+        raise LimitExceededError(f"the instruction has {len(instruction):,} characters; at most "
+                                 f"{MAX_INSTRUCTION:,} are read (say one request at a time)")
     check_counts(args)
     pool = read_examples(args.demonstrations, "custom") if args.demonstrations else None
     return interpret(

@@ -45,13 +45,41 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+#: Options of ``obtea`` itself, before any command (they take no value).
+GLOBAL_OPTIONS = ("-v", "-vv", "--verbose", "--debug", "--version", "-h", "--help")
+
+
 def main(argv: list[str] | None = None) -> int:
-    argv = list(sys.argv[1:] if argv is None else argv)
+    """Run one command; returns its exit code (docs/ERRORS.md)."""
+    _tolerant_output()
+    try:
+        return _main(list(sys.argv[1:] if argv is None else argv))
+    except KeyboardInterrupt:  # also while the modules are still being imported
+        print("interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
+
+
+def with_command(argv: list[str]) -> list[str]:
+    """``argv`` with ``solve`` put where no command is given: ``obtea "instruction"`` and
+    ``obtea --domain cafe "instruction"`` run the whole pipeline."""
+    for index, token in enumerate(argv):
+        if token in GLOBAL_OPTIONS:
+            continue
+        if token in COMMANDS:
+            return argv
+        return [*argv[:index], "solve", *argv[index:]]
+    return argv
+
+
+def _main(argv: list[str]) -> int:
+    for position, token in enumerate(argv, 1):
+        try:
+            token.encode("utf-8")
+        except UnicodeEncodeError:  # bytes that are not UTF-8, kept by Python as surrogates
+            return _fail(f"argument {position} is not valid UTF-8 text: "
+                         f"{abbreviate(token.encode('utf-8', 'backslashreplace').decode('ascii', 'replace'))}", 1)
     parser = build_parser()
-    first = next((i for i, a in enumerate(argv) if not a.startswith("-")), None)
-    if first is not None and argv[first] not in COMMANDS:
-        argv.insert(first, "solve")  # `obtea "instruction"` runs the whole pipeline
-    args = parser.parse_args(argv)
+    args = parser.parse_args(with_command(argv))
     if args.command is None:
         parser.print_help()
         return 0
@@ -89,15 +117,28 @@ def main(argv: list[str] | None = None) -> int:
 
 #: Longest line, and most lines, of an error message on stderr.
 MAX_ERROR_LINE, MAX_ERROR_LINES = 300, 12
+_PREFIX = "error: "
 
 
 def _fail(message: str, code: int) -> int:
-    """Print ``error: message`` (each line shortened, a long list of lines cut) and return ``code``."""
-    lines = [abbreviate(line, MAX_ERROR_LINE) for line in message.splitlines() or [""]]
+    """Print ``error: message`` (each line shortened to :data:`MAX_ERROR_LINE` characters, the
+    prefix included; a long list of lines cut) and return ``code``."""
+    lines = message.splitlines() or [""]
     if len(lines) > MAX_ERROR_LINES:
         lines = lines[:MAX_ERROR_LINES - 1] + [f"  ... ({len(lines) - MAX_ERROR_LINES + 1} more lines)"]
-    print("error: " + "\n".join(lines), file=sys.stderr)
+    lines = [abbreviate(line, MAX_ERROR_LINE - (len(_PREFIX) if i == 0 else 0)) for i, line in enumerate(lines)]
+    print(_PREFIX + "\n".join(lines), file=sys.stderr)
     return code
+
+
+def _tolerant_output() -> None:
+    """Characters the terminal's encoding lacks (``PYTHONIOENCODING=ascii``) are written as
+    escapes instead of failing the command."""
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.reconfigure(errors="backslashreplace")
+        except (AttributeError, ValueError, OSError):  # not a text stream of the interpreter's
+            continue
 
 
 class _Terminated(BaseException):
@@ -105,8 +146,15 @@ class _Terminated(BaseException):
 
 
 def _terminate_on_sigterm():
-    """Turn SIGTERM into :class:`_Terminated` (main thread only); returns the old handler."""
+    """Turn SIGTERM into :class:`_Terminated` (main thread only); returns the old handler.
+
+    A process forked from this one (a benchmark worker) that gets SIGTERM before it installs
+    its own handler just ends."""
+    owner = os.getpid()
+
     def handler(signum: int, frame: FrameType | None) -> None:
+        if os.getpid() != owner:
+            os._exit(EXIT_TERMINATED)
         raise _Terminated()
 
     try:

@@ -11,7 +11,15 @@ from ..bt.export import write_tree
 from ..domain.pddl.plan_file import write_ipc_plan
 from ..errors import LimitExceededError, ObteaError, UnreachableGoalError
 from ..planning import ALGORITHMS, ASSEMBLIES, SEARCHES, PlanResult, plan
-from .common import add_command, add_limit_arguments, add_problem_arguments, apply_limits, load_task, print_json
+from .common import (
+    add_command,
+    add_limit_arguments,
+    add_problem_arguments,
+    apply_limits,
+    load_task,
+    output_path,
+    print_json,
+)
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -34,9 +42,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     add_problem_arguments(parser)
     add_planner_arguments(parser)
     parser.add_argument("--json", action="store_true", help="print one JSON object (DESIGN §5)")
-    parser.add_argument("--out", metavar="PATH",
+    parser.add_argument("--out", metavar="PATH", type=output_path,
                         help="also write the tree; the format follows the extension (.xml .dot .svg .png .txt .json)")
-    parser.add_argument("--plan-out", metavar="FILE",
+    parser.add_argument("--plan-out", metavar="FILE", type=output_path,
                         help="also write the executed plan in the IPC format ('(pick ball1 rooma left)' "
                              "lines and '; cost = N (unit cost|general cost)'), as VAL reads it")
 
@@ -78,7 +86,7 @@ def run_planner(task, args: argparse.Namespace) -> PlanResult:
 
 
 def handle(args: argparse.Namespace) -> int:
-    task = load_task(args)
+    task, domain = load_task(args)
     try:
         result = run_planner(task, args)
     except (UnreachableGoalError, LimitExceededError):
@@ -86,7 +94,7 @@ def handle(args: argparse.Namespace) -> int:
             print_json({"goal_dnf": None, "cost": None, "plan": None, "bt": None, "stats": None})
         raise
     if args.out:
-        write_tree(result.tree, task, args.out, domain=getattr(args, "domain_model", None))
+        write_tree(result.tree, task, args.out, domain=domain)
     if args.plan_out:
         write_ipc_plan(task, result.plan, result.cost, args.plan_out)
     if args.json:

@@ -3,16 +3,21 @@
 from __future__ import annotations
 
 import argparse
-import dataclasses
+import logging
 import sys
 
 from ..bt import Execution, Node, execute, from_json
+from ..domain.model import Domain
+from ..domain.state import check_invariants
 from ..errors import ObteaError, UnknownNameError
 from ..fileio import parse_json, read_text_file
 from ..strips import State, Task
+from ..strips.task import condition_holds
 from ..suggest import closest_names
-from .common import add_command, add_problem_arguments, load_task, print_json
+from .common import add_command, add_problem_arguments, load_task, output_path, print_json
 from .plan import add_planner_arguments, run_planner
+
+log = logging.getLogger(__name__)
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -42,7 +47,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--tree", metavar="FILE", help="run this behavior tree (JSON, DESIGN §5) instead of planning")
     parser.add_argument("--step-limit", type=int, default=500, metavar="N", help="stop after N ticks (default 500)")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
-    parser.add_argument("--log", metavar="FILE", action="append", default=[],
+    parser.add_argument("--log", metavar="FILE", type=output_path, action="append", default=[],
                         help="write the execution log: FILE.btlog (BehaviorTree.CPP, Groot2) or FILE.jsonl "
                              "(JSON lines); may be given twice")
     robust = parser.add_argument_group("robustness (a summary over --runs runs)")
@@ -65,25 +70,34 @@ def handle(args: argparse.Namespace) -> int:
     robustness = args.runs != 1 or args.perturb or args.replan or args.from_state == "random"
     if robustness and args.log:
         raise ObteaError("--log records one run; leave out --runs, --perturb, --replan and --from-state random")
-    task = load_task(args)
+    task, domain = load_task(args)
     tree = tree_to_run(args, task)
     start = _start_state(args.from_state, task)
     if robustness:
         return _measure(task, tree, start, args)
     if start is not None:
-        task = dataclasses.replace(task, init=start)
+        task = task.with_init(start)
     if args.log:
-        run = _run_logged(tree, task, args)
+        run = _run_logged(tree, task, domain, args)
     else:
         run = execute(tree, task.init, args.step_limit)
-    report = {"status": run.status.value, "reached": run.reached, **run.metrics.as_dict()}
+    reached = run.reached and goal_holds(task, run.state)
+    if run.reached and not reached:
+        log.warning("the tree returned SUCCESS but the goal does not hold in the state it ends in")
+    report = {"status": run.status.value, "reached": reached, **run.metrics.as_dict()}
     if args.json:
         print_json(report)
     else:
         for key, value in report.items():
             shown = ", ".join(value) if isinstance(value, list) else value
             sys.stdout.write(f"{key}: {shown}\n")
-    return 0 if run.reached else 3
+    return 0 if reached else 3
+
+
+def goal_holds(task: Task, state: State) -> bool:
+    """Whether ``task``'s goal holds in ``state`` (a root's SUCCESS alone does not say so: a
+    saved tree can succeed without reaching anything)."""
+    return any(condition_holds(term, state) for term in task.goal_terms())
 
 
 def tree_to_run(args: argparse.Namespace, task: Task) -> Node:
@@ -101,6 +115,7 @@ def _start_state(text: str | None, task: Task) -> State | str | None:
         if atom is None:
             raise UnknownNameError("atom", name, closest_names(name, task.atoms.names()))
         state.add(atom)
+    check_invariants(task, state, "--from-state")
     return frozenset(state)
 
 
@@ -126,7 +141,7 @@ def _measure(task: Task, tree: Node, start: State | str | None, args: argparse.N
     return 0 if summary.reached == summary.runs else 3
 
 
-def _run_logged(tree, task, args: argparse.Namespace) -> Execution:
+def _run_logged(tree: Node, task: Task, domain: Domain | None, args: argparse.Namespace) -> Execution:
     """Execute while recording every tick, and write each ``--log`` file."""
     from ..bt.runlog import LOG_EXTENSIONS, record_run, write_log
 
@@ -135,7 +150,7 @@ def _run_logged(tree, task, args: argparse.Namespace) -> Execution:
             raise ObteaError(f"{path}: a log file ends in .btlog (BehaviorTree.CPP, Groot2) or .jsonl (JSON lines)")
     trace = record_run(tree, task, step_limit=args.step_limit)
     for path in args.log:
-        write_log(path, trace, domain=getattr(args, "domain_model", None), step_limit=args.step_limit)
+        write_log(path, trace, domain=domain, step_limit=args.step_limit)
     return trace.execution
 
 

@@ -19,7 +19,7 @@ from ..intent.interpreter import Interpretation
 from ..intent.wording import goal_words
 from ..logic import Formula, to_text
 from ..strips import Task
-from .common import add_command, add_init_argument, apply_init, init_atoms, print_json
+from .common import add_command, add_init_argument, apply_init, init_atoms, output_path, print_json
 from .interpret import (
     InvalidInterpretation,
     add_backend_arguments,
@@ -53,9 +53,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     add_backend_arguments(parser)
     add_prompt_arguments(parser)
     add_planner_arguments(parser)
-    parser.add_argument("--out", metavar="PATH",
+    parser.add_argument("--out", metavar="PATH", type=output_path,
                         help="also write the tree; the format follows the extension (.xml .dot .svg .png .txt .json)")
-    parser.add_argument("--view", metavar="PAGE.html",
+    parser.add_argument("--view", metavar="PAGE.html", type=output_path,
                         help="also write the viewer page: instruction, goal, tree and the replay of its run")
     parser.add_argument("--json", action="store_true",
                         help="print one JSON object: the interpretation (goal, dnf, valid, attempts, "

@@ -10,7 +10,7 @@ from ..bt import Node
 from ..errors import ObteaError
 from ..fileio import atomic_write_text
 from ..strips import Task
-from .common import add_command, add_problem_arguments, load_task
+from .common import add_command, add_problem_arguments, load_task, output_path
 from .plan import add_planner_arguments
 
 
@@ -38,7 +38,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--log", metavar="FILE", help="view a recorded run (.jsonl or .btlog) instead of running")
     parser.add_argument("--instruction", metavar="TEXT", help="the instruction the goal came from, shown on the page")
     parser.add_argument("--step-limit", type=int, default=500, metavar="N", help="stop the run after N ticks (default 500)")
-    parser.add_argument("--out", metavar="FILE.html", help="the page to write (default view.html unless --serve)")
+    parser.add_argument("--out", metavar="FILE.html", type=output_path, help="the page to write (default view.html unless --serve)")
     parser.add_argument("--serve", action="store_true", help="serve the page on http://127.0.0.1:PORT until Ctrl-C")
     parser.add_argument("--port", type=int, default=8765, help="port for --serve (default 8765; 0: any free port)")
 
@@ -87,7 +87,7 @@ def _view(args: argparse.Namespace) -> dict:
         raise ObteaError(f"{args.log}: a log file ends in .btlog or .jsonl")
     from .run import tree_to_run
 
-    task = load_task(args)
+    task = load_task(args).task
     return run_view(tree_to_run(args, task), task, args.instruction, args.step_limit)
 
 

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import html
 import json
+import re
 from importlib.resources import files
 from typing import Any
 
@@ -20,9 +21,11 @@ def render_page(view: dict[str, Any]) -> str:
     """The HTML page showing ``view`` (see :mod:`obtea.viewer.model`)."""
     # "<" escaped keeps "</script>" inside a label from ending the data block
     data = json.dumps(view, ensure_ascii=False, separators=(",", ":")).replace("<", "\\u003c")
-    page = _template("viewer.html")
-    for key, value in (("__TITLE__", html.escape(str(view.get("title", "obtea")))),
-                       ("__CSS__", _template("viewer.css")), ("__JS__", _template("viewer.js")),
-                       ("__DATA__", data)):
-        page = page.replace(key, value, 1)
-    return page
+    values = {"TITLE": html.escape(str(view.get("title", "obtea"))), "CSS": _template("viewer.css"),
+              "JS": _template("viewer.js"), "DATA": data}
+    # one pass over the template: a value is never searched for the other placeholders (a
+    # problem named "__DATA__" stays a name)
+    return _PLACEHOLDER.sub(lambda match: values[match.group(1)], _template("viewer.html"))
+
+
+_PLACEHOLDER = re.compile(r"__(TITLE|CSS|JS|DATA)__")

@@ -18,10 +18,13 @@ variable named by ``api_key_env`` (``OPENAI_API_KEY``), and local servers get a 
 
 Requests use temperature 0 (unless told otherwise) and a fixed seed, and are retried with
 exponential back-off on connection errors, rate limits and server errors; ``timeout`` bounds the
-whole of one answer, retries and back-off included. Responses are not trusted: the body is read
-up to :data:`MAX_BODY_BYTES`, must be the JSON of the API (``choices[0].message.content`` or
-``choices[0].text`` a string; anything else is a "malformed response" error), and the answer
-is cut at :data:`~.base.MAX_ANSWER_CHARS`.
+whole of one answer, retries and back-off included, also against a server that sends its
+answer a byte at a time or stops after the headers (in the main thread an interval timer
+interrupts the wait at the deadline; elsewhere each read is bounded). Responses are not
+trusted: the body is read up to :data:`MAX_BODY_BYTES`, must be the JSON of the API
+(``choices[0].message.content`` or ``choices[0].text`` a string; anything else, ``null``
+included, is a "malformed response" error), and the answer is cut at
+:data:`~.base.MAX_ANSWER_CHARS`.
 """
 
 from __future__ import annotations
@@ -30,8 +33,10 @@ import json
 import logging
 import os
 import time
+from urllib.parse import urlsplit
 
 from ...errors import BackendError, abbreviate
+from ...processes import deadline_alarm
 from .base import Message, cap_answer, check_messages, first_line
 from .rendering import DEFAULT_CUE, completion_prompt
 
@@ -42,8 +47,9 @@ APIS = ("chat", "completions")
 DEFAULT_MODEL = "gpt-4o-mini"
 DEFAULT_KEY_ENV = "OPENAI_API_KEY"
 LOCAL_DUMMY_KEY = "sk-no-key-required"
-#: Seconds one answer may take, retries included.
+#: Seconds one answer may take, retries included (and the most ``timeout`` may be: a day).
 DEFAULT_TIMEOUT = 30.0
+MAX_TIMEOUT = 86_400.0
 #: Largest response body read; a longer one is refused (a goal answer is a few hundred bytes).
 MAX_BODY_BYTES = 1_000_000
 
@@ -95,8 +101,11 @@ class OpenAIBackend:
             raise BackendError(
                 f"unknown grammar_field {grammar_field!r}; expected one of {', '.join(GRAMMAR_FIELDS)}"
             )
-        if not timeout > 0:
-            raise BackendError(f"the timeout must be more than 0 seconds, not {timeout:g}")
+        if not 0 < timeout <= MAX_TIMEOUT:
+            raise BackendError(f"the timeout must be more than 0 seconds and at most {MAX_TIMEOUT:,.0f}, "
+                               f"not {timeout:g}")
+        if base_url is not None:
+            check_base_url(base_url)
         key = os.environ.get(api_key_env)
         if not key:
             if base_url is None:
@@ -119,7 +128,10 @@ class OpenAIBackend:
         self.max_tokens = max_tokens
         self.cue = cue
         self.name = f"openai:{self.model}"
-        self._client = openai.OpenAI(base_url=base_url, api_key=key, timeout=timeout, max_retries=0)
+        try:
+            self._client = openai.OpenAI(base_url=base_url, api_key=key, timeout=timeout, max_retries=0)
+        except ValueError as err:  # what the URL parser of the client refuses beyond check_base_url
+            raise BackendError(f"the server URL {abbreviate(str(base_url))!r} is not valid: {err}") from None
         self._warned_grammar = False
 
     def _request(self, messages: list[Message], grammar: str | None, deadline: float) -> str:
@@ -143,15 +155,25 @@ class OpenAIBackend:
         return answer_text(body, self.api, self.url)
 
     def _read_body(self, response, deadline: float) -> bytes:
+        """The body, read as it arrives (so the deadline is checked in a drip too); a read
+        that times out is the deadline passing (each read may take the time left)."""
         chunks, size = [], 0
-        for chunk in response.iter_bytes(65536):
-            size += len(chunk)
-            if size > MAX_BODY_BYTES:
-                raise BackendError(f"malformed response from the server at {self.url}: "
-                                   f"the body is larger than {MAX_BODY_BYTES:,} bytes")
-            if time.monotonic() > deadline:
-                raise self._openai.APITimeoutError(request=response.http_request)
-            chunks.append(chunk)
+        try:
+            for chunk in response.iter_bytes():
+                size += len(chunk)
+                if size > MAX_BODY_BYTES:
+                    raise BackendError(f"malformed response from the server at {self.url}: "
+                                       f"the body is larger than {MAX_BODY_BYTES:,} bytes")
+                if time.monotonic() > deadline:
+                    raise _DeadlinePassed()
+                chunks.append(chunk)
+        except BackendError:
+            raise
+        except Exception as err:  # the HTTP client's own (httpx or httpx2, by openai's version)
+            if "Timeout" in type(err).__name__:
+                raise _DeadlinePassed() from None
+            raise BackendError(f"the server at {self.url} broke off its answer: "
+                               f"{abbreviate(str(err) or type(err).__name__, 200)}") from None
         return b"".join(chunks)
 
     def complete(self, messages: list[Message], grammar: str | None = None) -> str:
@@ -166,9 +188,15 @@ class OpenAIBackend:
         while True:
             attempt += 1
             try:
-                text = self._request(messages, grammar, deadline)
+                with deadline_alarm(deadline - time.monotonic(), _DeadlinePassed):
+                    text = self._request(messages, grammar, deadline)
                 log.debug("%s: %r", self.name, text[:200])
                 return cap_answer(first_line(text), self.name)
+            except _DeadlinePassed:
+                raise BackendError(
+                    f"no answer from the server at {self.url} within {self.timeout:g} s "
+                    f"({attempt} attempt(s)): the answer had not arrived; see --timeout"
+                ) from None
             except retryable as err:
                 left = deadline - time.monotonic()
                 if isinstance(err, errors.APITimeoutError) or left <= 0:
@@ -214,16 +242,34 @@ def answer_text(body: bytes, api: str, url: str) -> str:
         if not isinstance(message, dict):
             raise malformed("'choices[0]' has no 'message' object")
         content = message.get("content")
-        if content is None:  # e.g. a refusal: no text at all
-            return ""
-        if not isinstance(content, str):
-            raise malformed(f"'choices[0].message.content' is a {type(content).__name__}, not a string")
+        if not isinstance(content, str):  # null too (a refusal, a tool call): no answer to read
+            shown = "missing" if "content" not in message else "null" if content is None \
+                else f"a {type(content).__name__}"
+            raise malformed(f"'choices[0].message.content' is {shown}, not a string")
         return content
     text = choice.get("text")
     if not isinstance(text, str):
         raise malformed(f"'choices[0].text' is {'missing' if text is None else 'a ' + type(text).__name__}, "
                         "not a string")
     return text
+
+
+def check_base_url(url: str) -> None:
+    """Refuse a server URL that is not ``http(s)://host[:port][/path]`` (one clear line instead
+    of the HTTP client's traceback at the first request)."""
+    try:
+        parts = urlsplit(url)
+        parts.port  # noqa: B018 (parsing the port is the check)
+    except ValueError as err:
+        raise BackendError(f"the server URL {abbreviate(url)!r} is not valid: {err}") from None
+    if parts.scheme not in ("http", "https") or not parts.hostname:
+        raise BackendError(f"the server URL {abbreviate(url)!r} is not valid: expected "
+                           "http://HOST[:PORT]/PATH or https://...")
+
+
+class _DeadlinePassed(BaseException):
+    """The deadline of one answer passed (a BaseException, so that the HTTP client's handlers
+    of its own errors let it through when the alarm interrupts it)."""
 
 
 def _reason(err: Exception) -> str:

@@ -24,7 +24,7 @@ import os
 from pathlib import Path
 
 from ...errors import BackendError
-from ...fileio import read_text_file
+from ...fileio import prepare_append, read_text_file
 from .base import Backend, Message, cap_answer, check_messages, prompt_preview
 
 log = logging.getLogger(__name__)
@@ -79,8 +79,7 @@ class RecordingBackend:
     def __init__(self, inner: Backend, transcript: str | Path):
         self.inner = inner
         self.name = inner.name
-        self.transcript = Path(transcript)
-        self.transcript.parent.mkdir(parents=True, exist_ok=True)
+        self.transcript = prepare_append(transcript)
 
     def complete(self, messages: list[Message], grammar: str | None = None) -> str:
         messages = check_messages(messages)
