@@ -6,6 +6,11 @@ against problem size), ``pddl`` (PDDL benchmark folders, optionally against Fast
 and ``intent`` (goal interpretation) when that module is installed.
 Every run uses a process pool (or a dask cluster), shows a progress bar on stderr, can resume
 from a results file, and prints a markdown table, or with ``--json`` one object ``{"rows": [...]}``.
+
+A benchmark is a parser (``add_command(benches, NAME, bench_handler(prepare), ...)`` with
+:func:`_add_run_options`) and a ``prepare(args) -> Bench`` that checks the options and names
+the jobs, the summary, the table and the title; :func:`bench_handler` runs the jobs under the
+options' limits, summarises the rows and prints them (and writes ``--plot``).
 """
 
 from __future__ import annotations
