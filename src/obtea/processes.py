@@ -107,14 +107,17 @@ def _wait(process: subprocess.Popen, deadline: float | None):
 def deadline_alarm(seconds: float | None, error: Callable[[], BaseException]) -> Iterator[None]:
     """Raise ``error()`` in the main thread once ``seconds`` of wall time have passed, whatever
     it is doing then (a parser in a loop, a socket read); nothing when ``seconds`` is ``None``
-    or outside the main thread. An alarm already set is put back, less the time spent."""
+    or outside the main thread. An alarm already set is put back, less the time spent.
+
+    The alarm interrupts with a ``BaseException`` of its own, turned into ``error()`` here, so
+    that code which catches every ``Exception`` on the way (a third-party parser) lets it pass."""
     if seconds is None or threading.current_thread() is not threading.main_thread() \
             or not hasattr(signal, "setitimer"):
         yield
         return
 
     def expired(signum: int, frame: object) -> None:
-        raise error()
+        raise _AlarmRang()
 
     started = time.monotonic()
     outer, _ = signal.getitimer(signal.ITIMER_REAL)
@@ -122,11 +125,17 @@ def deadline_alarm(seconds: float | None, error: Callable[[], BaseException]) ->
     try:
         signal.setitimer(signal.ITIMER_REAL, max(0.001, seconds if not outer else min(seconds, outer)))
         yield
+    except _AlarmRang:
+        raise error() from None
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, previous)
         if outer:
             signal.setitimer(signal.ITIMER_REAL, max(0.001, outer - (time.monotonic() - started)))
+
+
+class _AlarmRang(BaseException):
+    """The interval timer of :func:`deadline_alarm` went off."""
 
 
 def kill_running() -> None:

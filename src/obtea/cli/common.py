@@ -81,7 +81,7 @@ def add_problem_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def declare_domain_and_problem(parser: argparse.ArgumentParser, *, ground_problem: bool = False,
-                         default: str | None = None) -> None:
+                               default: str | None = None) -> None:
     """``--domain NAME|FILE`` and ``--problem FILE``, declared here for every command.
 
     ``ground_problem``: ``--problem`` alone may be a ground problem file (``plan``, ``run``,
