@@ -32,6 +32,7 @@ def test_paper_costs_without_copies_give_the_reference_plans():
     }
 
 
+@pytest.mark.slow
 def test_obtea_never_pays_more_than_the_baseline_and_both_reach_every_goal():
     setting = CafeSetting(costs="human")
     examples = cafe_goals(("medium", "hard"), limit=4)

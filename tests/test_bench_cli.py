@@ -54,6 +54,7 @@ def test_bench_cafe_paper_costs_table(capsys):
     assert "| easy " in out and "1×1" in out
 
 
+@pytest.mark.slow
 def test_bench_compaction_writes_a_png(capsys, tmp_path):
     figure = tmp_path / "img" / "compaction.png"
     out = run(capsys, "compaction", "--costs", "human", "--goals", "1", "--max-depth", "3",

@@ -73,6 +73,7 @@ def test_pairs_follow_the_ipc_layouts(tmp_path) -> None:
     assert find_pairs([tmp_path / "b" / "p02.pddl"])[0].domain == tmp_path / "b" / "p02-domain.pddl"
 
 
+@pytest.mark.slow
 def test_cpu_time_memory_and_wall_clock_limits() -> None:
     spin = run_limited([sys.executable, "-c", "while True: pass"], time_limit=1)
     assert spin.timed_out and spin.returncode == -signal.SIGXCPU
@@ -158,6 +159,7 @@ def test_dask_executor_gives_the_local_rows_and_resumes_with_the_same_file(capsy
     assert len(results.read_text().splitlines()) == 2
 
 
+@pytest.mark.slow
 def test_rows_of_the_three_searches_are_kept_apart(capsys, tmp_path) -> None:
     argv = ["bench", "pddl", str(GRIPPER / "prob01.pddl"), "--results", str(tmp_path / "r.jsonl"), "--no-progress",
             "--json"]

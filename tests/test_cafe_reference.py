@@ -80,6 +80,7 @@ def _summary(setting: CafeSetting) -> dict:
     return {(r["difficulty"], r["algorithm"]): r for r in summarize(rows)}
 
 
+@pytest.mark.slow
 def test_one_list_without_copies_gives_the_reference_costs_with_no_more_ticks():
     summary = _summary(CafeSetting(costs="paper", lists=1, copies=0, domain="cafe-reference", assembly="reference"))
     costs = {key: round(row["cost"], 1) for key, row in summary.items()}
@@ -91,6 +92,7 @@ def test_one_list_without_copies_gives_the_reference_costs_with_no_more_ticks():
         assert summary[(difficulty, "obtea")]["reference_condition_ticks"] <= ticks
 
 
+@pytest.mark.slow
 def test_ten_lists_with_copies_give_the_papers_cost_rows():
     summary = _summary(CafeSetting(costs="paper", lists=10, copies=5, domain="cafe-reference", assembly="reference"))
     costs = {key: round(row["cost"], 1) for key, row in summary.items()}

@@ -75,6 +75,7 @@ def test_the_text_report(capsys):
 @pytest.mark.parametrize("options", [
     {"format": "btcpp"}, {"format": "btcpp-flat"}, {"format": "btcpp", "subtrees": False},
 ])
+@pytest.mark.slow
 def test_round_trip_every_exported_form(options):
     """Exported, then checked: optimal from the initial state, and from every sampled state obtea's
     tree covers the export reaches the goal at obtea's cost."""

@@ -16,6 +16,7 @@ from obtea.planning.obtea import plan_subgoal
 EXAMPLES = Path(__file__).parent.parent / "examples" / "pddl"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(("domain", "problem"), [("gripper", "p01"), ("blocksworld", "p01"), ("blocksworld", "p02")])
 def test_mutex_compaction_fires_the_same_action_from_every_reachable_state(domain, problem):
     task = ground(load_domain(EXAMPLES / domain / "domain.pddl", EXAMPLES / domain / f"{problem}.pddl"))

@@ -8,6 +8,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 SRC = Path(__file__).resolve().parent.parent / "src"
 
 SCRIPT = """
@@ -37,6 +39,7 @@ def _run(seed: str) -> list:
     return json.loads(done.stdout)
 
 
+@pytest.mark.slow
 def test_two_processes_with_different_hash_seeds_build_the_same_trees():
     first, second = _run("1"), _run("2")
     assert len(first) == 8

@@ -78,6 +78,7 @@ def without(tree: Node, name: str) -> Node:
     return tree
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("runner", RUNNERS)
 def test_a_failed_action_makes_the_tree_take_the_next_branch(runner):
     """The first action fails for good on its second tick; the tree then does what obtea's tree

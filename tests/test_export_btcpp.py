@@ -187,6 +187,7 @@ def test_btcpp_runs_the_coffee_tree_like_obtea(plain_form):
         assert run.condition_leaf_ticks == expected.metrics.literal_checks
 
 
+@pytest.mark.slow
 @needs_behaviortreepy
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(data=st.data(), plain_form=st.booleans())

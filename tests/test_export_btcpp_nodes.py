@@ -54,6 +54,7 @@ def cases():
     yield "keywords", keywords, Fallback([Condition([0, 2]), ActionNode(keywords.actions[0])]), None
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(shutil.which("g++") is None, reason="needs g++")
 @pytest.mark.parametrize("name", ["cafe", "coffee", "keywords"])
 def test_the_node_header_compiles_and_registers_the_xml_node_types(name, tmp_path):

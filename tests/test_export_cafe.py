@@ -15,6 +15,7 @@ from obtea.domain.cafe import cafe_task, load_cafe_domain
 from obtea.domain.model import ActionSchema, Domain, Parameter
 from obtea.planning import plan
 from obtea.strips import Action, AtomTable, Task
+from optional import needs_behaviortreepy
 
 # Every fifth goal of the dataset: easy, medium and hard ones, with disjunctions and negations.
 GOALS = cafe_goal_texts()[::5]
@@ -25,6 +26,8 @@ def domain() -> Domain:
     return load_cafe_domain()
 
 
+@needs_behaviortreepy
+@pytest.mark.slow
 @pytest.mark.parametrize("goal", GOALS)
 def test_cafe_trees_run_the_same_in_btcpp_and_py_trees(goal, domain):
     task = cafe_task(goal=goal)
@@ -54,6 +57,7 @@ def test_cafe_ports_are_named_after_the_domain_parameters(domain):
     assert model["PutDown"] == ["o", "p"]  # PutDown(?o,?p); PutDown(Anything,Anywhere) has constants there
 
 
+@needs_behaviortreepy
 def test_paper_protocol_copy_indices(domain):
     """Ground actions named ``MoveTo(Bar)0`` keep the index in ``name``, not in the node type."""
     task = cafe_task(costs="paper", multiple_num=2, seed=3, goal="On(Coffee,Table1)")
@@ -89,6 +93,7 @@ def test_labels_give_port_names_only_where_the_family_agrees():
     ]
 
 
+@pytest.mark.slow
 def test_cafe_hard_goals_export_one_subtree_per_alternative(domain):
     """Every hard goal of the dataset: one SubTree per reachable DNF term, valid TreeNodesModel."""
     hard = [g for g in cafe_goal_texts()[-30:] if "|" in g]
@@ -107,6 +112,7 @@ def test_cafe_hard_goals_export_one_subtree_per_alternative(domain):
         assert [e.get("name") for e in references] == [" & ".join(task.condition_text(s.term)) for s in reachable]
 
 
+@needs_behaviortreepy
 def test_large_sub_goal_branches_get_their_own_subtrees(domain):
     """A 1000-node café tree: every large sub-goal branch is a sub-tree named after its condition,
     no level stays large, and BehaviorTree.CPP still runs it like obtea."""

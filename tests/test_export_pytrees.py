@@ -6,6 +6,7 @@ import subprocess
 import sys
 
 import py_trees
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -33,6 +34,7 @@ def test_coffee_tree_runs_like_obtea():
     assert got.metrics == expected.metrics  # actions, cost, condition ticks, literal checks, steps
 
 
+@pytest.mark.slow
 @settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(data=st.data())
 def test_py_trees_agrees_with_obtea_on_random_trees(data):

@@ -19,6 +19,7 @@ def test_coffee_tree_reads_back():
     assert to_json(read_text(to_text(tree, task), task), task) == to_json(tree, task)
 
 
+@pytest.mark.slow
 @settings(max_examples=100, deadline=None)
 @given(data=st.data(), indent=st.sampled_from(["  ", "    ", " "]))
 def test_any_tree_reads_back(data, indent):

@@ -62,6 +62,7 @@ def _branches(node, above=frozenset()):
     (("blocksworld", "p02"), None), (("gripper", "p02"), None),
     ("cafe", "On_Coffee_Table1 & Holding_Nothing | Holding_VacuumCup & RobotNear_Table2"),
 ])
+@pytest.mark.slow
 def test_no_tree_branch_needs_two_atoms_of_a_group(source, goal):
     task = _pddl(*source) if isinstance(source, tuple) else ground(load_domain(source), goal=goal)
     for search in ("dijkstra", "astar", "astar-h2"):

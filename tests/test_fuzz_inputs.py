@@ -9,6 +9,7 @@ import json
 import os
 import tempfile
 
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -37,6 +38,7 @@ GOAL_PIECES = st.sampled_from([
 ])
 
 
+@pytest.mark.slow
 @FUZZ
 @given(st.lists(GOAL_PIECES, max_size=40).map("".join) | st.text(max_size=60))
 def test_the_goal_parser_gives_a_formula_or_a_syntax_error(text: str) -> None:
@@ -70,6 +72,7 @@ def _formulas() -> st.SearchStrategy[str]:
     )
 
 
+@pytest.mark.slow
 @FUZZ
 @given(_formulas(), st.integers(0, 150))
 def test_nested_goals_parse_or_are_refused_for_their_depth(text: str, extra: int) -> None:
@@ -123,6 +126,7 @@ PROBLEMS = st.fixed_dictionaries(
 )
 
 
+@pytest.mark.slow
 @FUZZ
 @given(PROBLEMS | JSON_VALUES)
 def test_the_problem_reader_gives_a_task_or_a_problem_file_error(data) -> None:
@@ -143,6 +147,7 @@ def test_the_problem_reader_gives_a_task_or_a_problem_file_error(data) -> None:
     assert result.cost >= 0 and result.plan is not None
 
 
+@pytest.mark.slow
 @FUZZ
 @given(st.binary(max_size=200) | PROBLEMS.map(lambda d: json.dumps(d).encode("utf-8"))
        | st.builds(lambda d, cut: json.dumps(d).encode("utf-16")[:cut], PROBLEMS, st.integers(0, 300)))

@@ -118,6 +118,7 @@ def allowed_objects(d: Domain, objects=None) -> dict[str, list[list[str]]]:
     terms=st.integers(1, 3),
     literals=st.integers(1, 3),
 )
+@pytest.mark.slow
 def test_every_generated_goal_parses_and_is_well_typed(seed, style, objects, terms, literals):
     d = domain()
     rules = goal_rules(d, objects, max_literals_per_term=literals, max_terms=terms, style=style)

@@ -165,6 +165,7 @@ def test_dataset_names_with_an_empty_argument_are_syntax_errors(goal: str) -> No
 
 # 3. Short errors ------------------------------------------------------------------------------
 
+@pytest.mark.slow
 def test_a_megabyte_goal_with_a_syntax_error_is_abbreviated(capsys) -> None:
     goal = "HandEmpty & " * 90_000 + "& HandEmpty"
     code, _, err = run_cli(capsys, "plan", "--problem", COFFEE, "--goal", goal)
@@ -182,6 +183,7 @@ def test_unknown_goal_atoms_give_one_warning(capsys, caplog) -> None:
     assert "its only term cannot be reached" in error_line(err)
 
 
+@pytest.mark.slow
 def test_an_unreachable_goal_with_many_terms_does_not_print_the_dnf(capsys) -> None:
     code, _, err = run_cli(capsys, "plan", "--problem", COFFEE, "--goal", _factors(12))
     assert code == 2
@@ -300,6 +302,7 @@ def test_out_writes_through_a_symbolic_link(capsys, tmp_path) -> None:
     assert sorted(p.name for p in tmp_path.iterdir()) == ["link.txt", "real.txt"]
 
 
+@pytest.mark.slow
 def test_out_to_dev_stdout_writes_into_the_pipe() -> None:
     out = subprocess.run(
         [sys.executable, "-m", "obtea.cli.main", "export", "--problem", COFFEE, "--format", "text",
@@ -376,6 +379,7 @@ def _chain_problem(tmp_path: Path, length: int) -> str:
     return str(path)
 
 
+@pytest.mark.slow
 def test_a_600_step_plan_runs_with_a_large_step_limit(capsys, tmp_path) -> None:
     problem = _chain_problem(tmp_path, 600)
     code, out, err = run_cli(capsys, "run", "--problem", problem, "--step-limit", "5000", "--json")
@@ -447,6 +451,7 @@ def test_limit_options_are_checked(capsys) -> None:
         assert code == 1 and option in error_line(err)
 
 
+@pytest.mark.slow
 def test_the_memory_limit_ends_in_exit_4(tmp_path) -> None:
     """In a child process: its address space may grow 40 MB more than at the start."""
     args = _blocksworld(tmp_path, 8) + ["--max-conditions", "0", "--time-limit", "0"]
@@ -507,6 +512,7 @@ def test_without_perturbation_every_run_from_the_initial_state_is_the_planned_on
     assert code == 0 and report["reached"] == 5 and report["mean_cost"] == 29 and report["mean_steps"] == 6
 
 
+@pytest.mark.slow
 def test_replanning_recovers_the_runs_the_tree_does_not_cover(capsys) -> None:
     """From random reachable café states the coffee tree fails in some runs; replanning from
     the state where it failed reaches the goal in all of them."""

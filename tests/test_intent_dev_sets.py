@@ -60,6 +60,7 @@ def test_every_goal_parses_validates_and_matches_its_difficulty(name):
         assert item.tags and set(item.tags) <= TAGS, item
 
 
+@pytest.mark.slow
 def test_every_kitchen_goal_is_reachable():
     planning = pytest.importorskip("obtea.planning", reason="the planner (obtea.planning) is not available")
     domain = kitchen_domain()

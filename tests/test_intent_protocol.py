@@ -83,6 +83,7 @@ def test_fixed_demonstrations_are_filtered_too():
         oracle.same_goal(d.goal, twin.goal) for d in fixed)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", ["test", "dev", "pddl-dev"])
 def test_no_item_of_a_shipped_set_can_see_its_goal(name):
     domain, evaluated = evaluation_set(name)

@@ -164,6 +164,7 @@ def test_nnf_applies_de_morgan() -> None:
     assert nnf(Not(Or((a, Not(b))))) == And((Not(a), b))
 
 
+@pytest.mark.slow
 @settings(max_examples=300, deadline=None)
 @given(formulas())
 def test_dnf_is_equivalent_to_the_formula(formula) -> None:
@@ -176,6 +177,7 @@ def test_dnf_is_equivalent_to_the_formula(formula) -> None:
     assert all(not (t1 < t2) for t1 in terms for t2 in terms)  # absorbed
 
 
+@pytest.mark.slow
 @settings(max_examples=300, deadline=None)
 @given(formulas())
 def test_nnf_is_equivalent_and_negates_only_atoms(formula) -> None:
@@ -190,6 +192,7 @@ def test_nnf_is_equivalent_and_negates_only_atoms(formula) -> None:
             stack.extend(node.operands)
 
 
+@pytest.mark.slow
 @settings(max_examples=300, deadline=None)
 @given(formulas())
 def test_printing_and_parsing_round_trips_in_both_syntaxes(formula) -> None:
@@ -197,6 +200,7 @@ def test_printing_and_parsing_round_trips_in_both_syntaxes(formula) -> None:
     assert parse_goal(to_text(formula, "dataset"), PREDICATES) == formula
 
 
+@pytest.mark.slow
 @settings(max_examples=300, deadline=None)
 @given(formulas(), formulas())
 def test_equivalence_agrees_with_brute_force(f, g) -> None:
@@ -204,6 +208,7 @@ def test_equivalence_agrees_with_brute_force(f, g) -> None:
     assert equivalent(f, dnf_formula(dnf(f))) if dnf(f) else True
 
 
+@pytest.mark.slow
 def test_equivalence_beyond_the_truth_table_uses_the_sat_solver() -> None:
     names = [Atom(f"x{i}") for i in range(30)]
     chain = And(tuple(Or((names[i], names[i + 1])) for i in range(0, 30, 2)))

@@ -60,6 +60,7 @@ def test_the_pddl_examples_get_their_invariants():
     assert parts(["at-robby(*)", "at(ball1,*) | carry(ball1,*)", "free(left) | carry(*,left)"]) <= gripper
 
 
+@pytest.mark.slow
 @settings(max_examples=25, deadline=None)
 @given(seed=st.integers(0, 10**6))
 def test_no_state_on_a_random_walk_violates_a_cafe_group(cafe, seed):

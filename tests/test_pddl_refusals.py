@@ -122,6 +122,7 @@ WORDS = ["(", ")", "(", ")", "define", "domain", "problem", ":requirements", ":s
          "?a", "?b", "at", "link", "hall", "kitchen", "1", "-3", "2.5", "1e999", ";", "\n", "é", "\x00"]
 
 
+@pytest.mark.slow
 @settings(max_examples=1500, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.lists(st.sampled_from(WORDS), max_size=80), st.booleans())
 def test_token_soup_gives_a_clean_error_or_a_domain(tokens, as_problem):
@@ -129,6 +130,7 @@ def test_token_soup_gives_a_clean_error_or_a_domain(tokens, as_problem):
     check(DOMAIN if as_problem else text, text if as_problem else None)
 
 
+@pytest.mark.slow
 @settings(max_examples=1500, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.data())
 def test_edited_files_give_a_clean_error_or_a_valid_task(data):

@@ -51,6 +51,7 @@ def relaxed_reachable(task: Task) -> list:
     return actions
 
 
+@pytest.mark.slow
 @needs_translator
 @pytest.mark.parametrize("name", sorted(PAIRS))
 def test_both_grounders_agree_on_the_reachable_task(name):

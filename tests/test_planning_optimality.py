@@ -39,6 +39,7 @@ def test_executed_cost_equals_brute_force_optimum(seed: int) -> None:
     assert run.metrics.actions == result.plan
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("search", ["astar", "astar-h2"])
 @MANY
 @given(seed=SEEDS)
@@ -89,6 +90,7 @@ def test_compaction_ticks_like_the_uncompacted_tree_from_every_state(seed: int, 
             assert got == want and got_action is want_action
 
 
+@pytest.mark.slow
 @MANY
 @given(SEEDS)
 def test_bt_expansion_reaches_the_goal_and_is_never_cheaper(seed: int) -> None:
