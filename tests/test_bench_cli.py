@@ -63,6 +63,7 @@ def test_bench_compaction_writes_a_png(capsys, tmp_path):
     assert out.count("\n|") == 2 + 4  # header, rule, depths 0-3
 
 
+@pytest.mark.slow
 def test_bench_scaling_writes_a_png_and_json(capsys, tmp_path):
     figure = tmp_path / "scaling.png"
     out = run(capsys, "scaling", "--sizes", "100", "300", "--runs", "2", "--plot", str(figure), "--json",

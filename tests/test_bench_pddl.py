@@ -84,6 +84,7 @@ def test_cpu_time_memory_and_wall_clock_limits() -> None:
     assert not hog.timed_out and hog.returncode == 1 and "MemoryError" in hog.stderr
 
 
+@pytest.mark.slow
 def test_bench_solves_replays_and_reports_refusals(capsys, tmp_path) -> None:
     code, out, _ = run(capsys, "bench", "pddl", str(GRIPPER), str(tmp_path / "missing"))
     assert code == 1
@@ -103,6 +104,7 @@ def test_bench_solves_replays_and_reports_refusals(capsys, tmp_path) -> None:
                               "obtea_timeouts": 0, "obtea_invalid_plans": 0}
 
 
+@pytest.mark.slow
 @needs_fd
 def test_check_fd_compares_with_the_optimum_and_resumes(capsys, tmp_path) -> None:
     results = tmp_path / "gripper.jsonl"
@@ -138,6 +140,7 @@ def test_check_fd_compares_with_the_optimum_and_resumes(capsys, tmp_path) -> Non
     assert len(results.read_text().splitlines()) == 2
 
 
+@pytest.mark.slow
 def test_dask_executor_gives_the_local_rows_and_resumes_with_the_same_file(capsys, tmp_path) -> None:
     distributed = pytest.importorskip("distributed")
     argv = ["bench", "pddl", str(GRIPPER / "prob01.pddl"), str(GRIPPER / "prob02.pddl"), "--no-progress", "--json"]

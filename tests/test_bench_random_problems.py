@@ -77,6 +77,7 @@ def test_copies_are_parallel_actions_on_the_task_object_with_own_costs():
     assert duplicate.cost == copy.cost and 1 <= copy.cost <= 100
 
 
+@pytest.mark.slow
 def test_obtea_costs_are_the_reference_optimum_and_never_above_the_baseline():
     # REFERENCE §6.3: first 20 problems, OBTEA mean cost 49.2 (case 0) and 26.0 (case 3);
     # BT Expansion 55.7 and 72.3.

@@ -72,6 +72,7 @@ def test_rows_of_other_runs_in_the_file_are_kept_but_not_reported(tmp_path):
     assert len(results.read_text().splitlines()) == 2
 
 
+@pytest.mark.slow
 def test_results_do_not_depend_on_the_number_of_workers(tmp_path):
     def without_times(rows):
         return [{k: v for k, v in r.items() if k != "planning_seconds"} for r in rows]

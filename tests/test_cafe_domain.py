@@ -107,6 +107,7 @@ def test_synonyms_name_cafe_objects():
     assert all(phrase == phrase.lower() for phrase in domain.synonyms)
 
 
+@pytest.mark.slow
 def test_the_paper_protocol_draws_the_papers_action_lists():
     tasks = paper_cost_tasks(seed=1, lists=10, multiple_num=5)
     # the sizes of the paper's ten Table-3 action lists (seed 1, alphabetical families)

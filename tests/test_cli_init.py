@@ -88,6 +88,7 @@ def test_broken_mutex_invariant_is_an_error(capsys) -> None:
     assert "breaks an invariant" in err and "RobotNear(Bar) and RobotNear(Table1)" in err
 
 
+@pytest.mark.slow
 def test_domain_state_checks_names_types_and_static_facts(capsys) -> None:
     base = ["plan", "--domain", "cafe", "--goal", "On(Coffee,Table1)", "--init"]
     code, _, err = run(capsys, *base, "RobotNear(Bar) Holding(Nothing) RobtNear(Bar)")
@@ -99,6 +100,7 @@ def test_domain_state_checks_names_types_and_static_facts(capsys) -> None:
     assert code == 1 and "MadeAt(Coffee,Bar) is a static fact" in err
 
 
+@pytest.mark.slow
 def test_domain_state_names_are_case_insensitive(capsys) -> None:
     code, out, _ = run(capsys, "plan", "--domain", "cafe", "--goal", "On(Coffee,Table1)",
                        "--init", "robotnear(coffeestation) HOLDING(coffee)", "--json")

@@ -88,6 +88,7 @@ def test_help_lists_the_subcommands(capsys) -> None:
         assert command in out
 
 
+@pytest.mark.slow
 def test_a_closed_pipe_ends_quietly() -> None:
     import subprocess
     import sys

@@ -25,6 +25,7 @@ def planner():
     return pytest.importorskip("obtea.planning", reason="the planner (obtea.planning) is not available")
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("domain, problem", sorted(OPTIMAL))
 def test_fast_downward_agrees_on_the_examples(domain, problem):
     task = ground(load_domain(EXAMPLES / domain / "domain.pddl", EXAMPLES / domain / f"{problem}.pddl"))
@@ -34,6 +35,7 @@ def test_fast_downward_agrees_on_the_examples(domain, problem):
         assert planner().plan(task, search=search).cost == result.cost
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("domain, problem", [("blocksworld", "p01"), ("gripper", "p02")])
 def test_unified_planning_oneshot_planner_gives_the_same_costs(domain, problem):
     pytest.importorskip("unified_planning", reason="unified-planning is not installed")
@@ -41,6 +43,7 @@ def test_unified_planning_oneshot_planner_gives_the_same_costs(domain, problem):
     assert solve_with_fast_downward(task, via="unified-planning").cost == OPTIMAL[domain, problem]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("goal", CAFE_GOALS)
 def test_fast_downward_agrees_on_single_term_cafe_goals(goal):
     task = cafe_task(goal=goal)
@@ -51,12 +54,14 @@ def test_fast_downward_agrees_on_single_term_cafe_goals(goal):
     assert result.cost == expected.cost, f"{goal}: obtea {result.cost}, Fast Downward {expected.cost} {expected.plan}"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("goal", ["On_Water_Table1", "Active_AC & On_Yogurt_Bar"])
 def test_fast_downward_agrees_with_paper_costs_and_copies(goal):
     task = cafe_task("paper", goal=goal, multiple_num=5)
     assert planner().plan(task).cost == solve_with_fast_downward(task).cost
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("seed", range(4))
 def test_fast_downward_agrees_with_brute_force_on_random_tasks(seed):
     task = random_task(seed)

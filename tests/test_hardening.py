@@ -121,6 +121,7 @@ def test_a_huge_dnf_size_is_named_by_its_order_of_magnitude() -> None:
         dnf(parse_goal(_factors(200)))
 
 
+@pytest.mark.slow
 def test_twelve_factors_are_expanded_and_absorbed() -> None:
     terms = dnf(parse_goal(_factors(12)))
     assert len(terms) == 4096 and all(len(term) == 12 for term in terms)

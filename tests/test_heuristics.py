@@ -34,6 +34,7 @@ def _formula(task, condition):
     return And(tuple(parts)) if len(parts) > 1 else parts[0]
 
 
+@pytest.mark.slow
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(SEEDS)
 def test_h2_lies_between_h_max_and_the_true_cost_from_the_initial_state(seed: int) -> None:

@@ -89,6 +89,7 @@ def load_domain_text(domain_path: Path, problem_text: str):
     return parse_pddl(domain_path.read_text(), problem_text, str(domain_path), "problem.pddl")
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("problem, cost", [("p01", 11), ("p02", 9), ("p03", 10)])
 def test_sokoban_moves_are_free_and_pushes_cost_one(problem, cost):
     domain = load_domain(DATA / "sokoban-opt08" / "domain.pddl", DATA / "sokoban-opt08" / f"{problem}.pddl")

@@ -149,6 +149,7 @@ def text(browser, element_id: str) -> str:
     return browser.find_element("id", element_id).text
 
 
+@pytest.mark.slow
 def test_page_loads_cleanly_and_replays_to_the_end(browser, tmp_path: Path) -> None:
     path = tmp_path / "view.html"
     path.write_text(render_page(coffee_view()), encoding="utf-8")
@@ -190,6 +191,7 @@ def test_search_finds_and_reveals_folded_nodes(browser, tmp_path: Path) -> None:
     assert console_errors(browser) == []
 
 
+@pytest.mark.slow
 def test_a_ten_thousand_node_tree_renders_and_folds(browser, tmp_path: Path) -> None:
     task, tree = large_tree()
     trace = record_run(tree, task)
