@@ -90,10 +90,10 @@ def test_a_terminal_without_unicode_gets_escapes_not_a_traceback(argv) -> None:
     assert "Traceback" not in done.stderr and done.stdout
 
 
-#: A child that says when the interpreter is up, then runs ``python -m obtea`` as usual (a
-#: signal before the interpreter is up is Python's own affair, not obtea's).
-_STARTER = ("import runpy, sys; sys.stdout.write('ready\\n'); sys.stdout.flush(); "
-            "sys.argv = ['obtea', *sys.argv[1:]]; runpy.run_module('obtea', run_name='__main__', alter_sys=True)")
+#: A child that says when it is about to call the command's ``main`` (which imports the
+#: subcommands, reads the domain and plans), then calls it as the ``obtea`` script does.
+_STARTER = ("import sys; from obtea.cli.main import main; sys.stdout.write('ready\\n'); sys.stdout.flush(); "
+            "sys.exit(main(sys.argv[1:]))")
 
 
 def test_ctrl_c_while_the_command_starts_is_one_line() -> None:

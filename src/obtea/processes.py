@@ -110,28 +110,39 @@ def deadline_alarm(seconds: float | None, error: Callable[[], BaseException]) ->
     or outside the main thread. An alarm already set is put back, less the time spent.
 
     The alarm interrupts with a ``BaseException`` of its own, turned into ``error()`` here, so
-    that code which catches every ``Exception`` on the way (a third-party parser) lets it pass."""
+    that code which catches every ``Exception`` on the way (a third-party parser) lets it pass.
+    It rings again every :data:`_RING_AGAIN` seconds until the block is left: an exception
+    raised while the interpreter runs a finaliser or the garbage collector is only printed
+    ("Exception ignored in ..."), and the next ring then stops the work."""
     if seconds is None or threading.current_thread() is not threading.main_thread() \
             or not hasattr(signal, "setitimer"):
         yield
         return
+    armed = [True]
 
     def expired(signum: int, frame: object) -> None:
-        raise _AlarmRang()
+        if armed[0]:
+            raise _AlarmRang()
 
     started = time.monotonic()
     outer, _ = signal.getitimer(signal.ITIMER_REAL)
     previous = signal.signal(signal.SIGALRM, expired)
     try:
-        signal.setitimer(signal.ITIMER_REAL, max(0.001, seconds if not outer else min(seconds, outer)))
+        signal.setitimer(signal.ITIMER_REAL, max(0.001, seconds if not outer else min(seconds, outer)), _RING_AGAIN)
         yield
     except _AlarmRang:
+        armed[0] = False
         raise error() from None
     finally:
+        armed[0] = False
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, previous)
         if outer:
             signal.setitimer(signal.ITIMER_REAL, max(0.001, outer - (time.monotonic() - started)))
+
+
+#: Seconds between the rings of :func:`deadline_alarm` once its time is up.
+_RING_AGAIN = 0.05
 
 
 class _AlarmRang(BaseException):
