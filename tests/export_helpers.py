@@ -292,10 +292,9 @@ def planned_trees(seeds: range, starts: int = 3):
     """
     import random
 
-    from random_tasks import all_states, random_task
-
     from obtea.errors import UnreachableGoalError
     from obtea.planning import plan
+    from random_tasks import all_states, random_task
 
     for seed in seeds:
         task = random_task(seed)

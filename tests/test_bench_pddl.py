@@ -73,6 +73,7 @@ def test_pairs_follow_the_ipc_layouts(tmp_path) -> None:
     assert find_pairs([tmp_path / "b" / "p02.pddl"])[0].domain == tmp_path / "b" / "p02-domain.pddl"
 
 
+@pytest.mark.slow
 def test_cpu_time_memory_and_wall_clock_limits() -> None:
     spin = run_limited([sys.executable, "-c", "while True: pass"], time_limit=1)
     assert spin.timed_out and spin.returncode == -signal.SIGXCPU
@@ -106,6 +107,7 @@ def test_bench_plans_guided_at_fast_downwards_cost_under_the_limits(capsys, tmp_
     assert row["forward_planner"] == "fast-downward" and row["cost"] == row["fd_cost"] == 11
 
 
+@pytest.mark.slow
 def test_bench_solves_replays_and_reports_refusals(capsys, tmp_path) -> None:
     code, out, _ = run(capsys, "bench", "pddl", str(GRIPPER), str(tmp_path / "missing"))
     assert code == 1
@@ -125,6 +127,7 @@ def test_bench_solves_replays_and_reports_refusals(capsys, tmp_path) -> None:
                               "obtea_timeouts": 0, "obtea_invalid_plans": 0}
 
 
+@pytest.mark.slow
 @needs_fd
 def test_check_fd_compares_with_the_optimum_and_resumes(capsys, tmp_path) -> None:
     results = tmp_path / "gripper.jsonl"
@@ -160,6 +163,7 @@ def test_check_fd_compares_with_the_optimum_and_resumes(capsys, tmp_path) -> Non
     assert len(results.read_text().splitlines()) == 2
 
 
+@pytest.mark.slow
 def test_dask_executor_gives_the_local_rows_and_resumes_with_the_same_file(capsys, tmp_path) -> None:
     distributed = pytest.importorskip("distributed")
     argv = ["bench", "pddl", str(GRIPPER / "prob01.pddl"), str(GRIPPER / "prob02.pddl"), "--no-progress", "--json"]
@@ -181,6 +185,7 @@ def test_dask_executor_gives_the_local_rows_and_resumes_with_the_same_file(capsy
     assert len(results.read_text().splitlines()) == 2
 
 
+@pytest.mark.slow
 def test_rows_of_the_three_searches_are_kept_apart(capsys, tmp_path) -> None:
     argv = ["bench", "pddl", str(GRIPPER / "prob01.pddl"), "--results", str(tmp_path / "r.jsonl"), "--no-progress",
             "--json"]

@@ -7,8 +7,8 @@ import importlib.util
 import sys
 
 import pytest
-from conftest import ROOT
 
+from conftest import ROOT
 from obtea.bt import execute
 from obtea.logic import dnf
 from obtea.logic.sympy_order import sympy_term_order

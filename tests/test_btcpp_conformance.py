@@ -15,7 +15,6 @@ import pytest
 
 from btcpp_build import requires_btcpp
 from conftest import cafe_goal_texts
-from random_tasks import random_task
 from obtea.bt import execute
 from obtea.bt.btcpp_driver import DriverRun, Perturbation, PlannedFailure, run_task
 from obtea.bt.btcpp_xml import read_btcpp
@@ -27,6 +26,7 @@ from obtea.domain.cafe import cafe_task, load_cafe_domain
 from obtea.planning import plan
 from obtea.strips import Action, Task
 from obtea.viewer import view_from_btlog
+from random_tasks import random_task
 
 pytestmark = [pytest.mark.slow, requires_btcpp]
 pytest.importorskip("behaviortreepy")

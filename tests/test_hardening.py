@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 
 from obtea.cli.main import main
-from obtea.errors import LimitExceededError, ProblemFileError
+from obtea.errors import LimitExceededError, ObteaError, ProblemFileError
 from obtea.fileio import atomic_write_text
 from obtea.logic import absorb, dnf, parse_goal
 from obtea.logic.formula import Atom, Literal
@@ -121,6 +121,7 @@ def test_a_huge_dnf_size_is_named_by_its_order_of_magnitude() -> None:
         dnf(parse_goal(_factors(200)))
 
 
+@pytest.mark.slow
 def test_twelve_factors_are_expanded_and_absorbed() -> None:
     terms = dnf(parse_goal(_factors(12)))
     assert len(terms) == 4096 and all(len(term) == 12 for term in terms)
@@ -165,6 +166,7 @@ def test_dataset_names_with_an_empty_argument_are_syntax_errors(goal: str) -> No
 
 # 3. Short errors ------------------------------------------------------------------------------
 
+@pytest.mark.slow
 def test_a_megabyte_goal_with_a_syntax_error_is_abbreviated(capsys) -> None:
     goal = "HandEmpty & " * 90_000 + "& HandEmpty"
     code, _, err = run_cli(capsys, "plan", "--problem", COFFEE, "--goal", goal)
@@ -182,6 +184,7 @@ def test_unknown_goal_atoms_give_one_warning(capsys, caplog) -> None:
     assert "its only term cannot be reached" in error_line(err)
 
 
+@pytest.mark.slow
 def test_an_unreachable_goal_with_many_terms_does_not_print_the_dnf(capsys) -> None:
     code, _, err = run_cli(capsys, "plan", "--problem", COFFEE, "--goal", _factors(12))
     assert code == 2
@@ -300,6 +303,7 @@ def test_out_writes_through_a_symbolic_link(capsys, tmp_path) -> None:
     assert sorted(p.name for p in tmp_path.iterdir()) == ["link.txt", "real.txt"]
 
 
+@pytest.mark.slow
 def test_out_to_dev_stdout_writes_into_the_pipe() -> None:
     out = subprocess.run(
         [sys.executable, "-m", "obtea.cli.main", "export", "--problem", COFFEE, "--format", "text",
@@ -337,11 +341,12 @@ def test_sigterm_during_a_write_leaves_no_temporary_file(tmp_path) -> None:
     assert list(tmp_path.iterdir()) == []
 
 
-def test_atomic_write_through_a_dangling_link_creates_the_target(tmp_path) -> None:
+def test_atomic_write_through_a_dangling_link_is_refused(tmp_path) -> None:
     link = tmp_path / "link.txt"
     link.symlink_to(tmp_path / "new.txt")
-    atomic_write_text(link, "hello")
-    assert link.is_symlink() and (tmp_path / "new.txt").read_text() == "hello"
+    with pytest.raises(ObteaError, match="symbolic link"):
+        atomic_write_text(link, "hello")
+    assert link.is_symlink() and not (tmp_path / "new.txt").exists()
 
 
 # 11. Execution limits and tree files ----------------------------------------------------------
@@ -375,6 +380,7 @@ def _chain_problem(tmp_path: Path, length: int) -> str:
     return str(path)
 
 
+@pytest.mark.slow
 def test_a_600_step_plan_runs_with_a_large_step_limit(capsys, tmp_path) -> None:
     problem = _chain_problem(tmp_path, 600)
     code, out, err = run_cli(capsys, "run", "--problem", problem, "--step-limit", "5000", "--json")
@@ -420,7 +426,9 @@ def _blocksworld(tmp_path: Path, blocks: int) -> list[str]:
 
 
 def test_the_time_limit_stops_planning_with_exit_4(capsys, tmp_path) -> None:
-    code, out, err = run_cli(capsys, "plan", *_blocksworld(tmp_path, 8), "--time-limit", "0.2")
+    ground = tmp_path / "tower.json"  # ground first: the limit below is for planning alone
+    assert run_cli(capsys, "ground", *_blocksworld(tmp_path, 8), "--out", str(ground))[0] == 0
+    code, out, err = run_cli(capsys, "plan", "--problem", str(ground), "--time-limit", "0.2")
     assert code == 4 and out == ""
     assert "time limit of 0.2 s was reached" in error_line(err) and "conditions stored" in err
 
@@ -444,6 +452,7 @@ def test_limit_options_are_checked(capsys) -> None:
         assert code == 1 and option in error_line(err)
 
 
+@pytest.mark.slow
 def test_the_memory_limit_ends_in_exit_4(tmp_path) -> None:
     """In a child process: its address space may grow 40 MB more than at the start."""
     args = _blocksworld(tmp_path, 8) + ["--max-conditions", "0", "--time-limit", "0"]
@@ -504,6 +513,7 @@ def test_without_perturbation_every_run_from_the_initial_state_is_the_planned_on
     assert code == 0 and report["reached"] == 5 and report["mean_cost"] == 29 and report["mean_steps"] == 6
 
 
+@pytest.mark.slow
 def test_replanning_recovers_the_runs_the_tree_does_not_cover(capsys) -> None:
     """From random reachable café states the coffee tree fails in some runs; replanning from
     the state where it failed reaches the goal in all of them."""

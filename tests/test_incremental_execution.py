@@ -6,7 +6,6 @@ from __future__ import annotations
 import random
 
 import pytest
-from random_tasks import all_states, random_task
 
 from obtea.bt import ActionNode, Condition, Fallback, Inverter, Node, Sequence, execute
 from obtea.bt.incremental import CLOCK_EVERY, execute_to_end
@@ -14,6 +13,7 @@ from obtea.errors import LimitExceededError, UnreachableGoalError
 from obtea.logic import Atom
 from obtea.planning import plan
 from obtea.strips import Action, AtomTable, Task
+from random_tasks import all_states, random_task
 
 
 def chain_task(length: int) -> Task:

@@ -9,7 +9,6 @@ import tempfile
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from random_tasks import all_states, brute_force_cost, random_task
 
 from obtea.bt import execute
 from obtea.cli.main import main
@@ -19,6 +18,7 @@ from obtea.planning import forward, plan
 from obtea.planning.guided import spine
 from obtea.planning.sas import relevant, task_to_sas
 from obtea.strips import Action, AtomTable, Task
+from random_tasks import all_states, brute_force_cost, random_task
 
 SEEDS = st.integers(min_value=0, max_value=2**32 - 1)
 SOME = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])

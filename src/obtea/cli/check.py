@@ -63,8 +63,8 @@ def handle(args: argparse.Namespace) -> int:
     limits = apply_limits(args)
     check_file_size(args.tree)
     document = read_btcpp_file(args.tree, args.dialect)
-    task = load_task(args)
-    report = check_tree(document, task, getattr(args, "domain_model", None), samples=args.samples,
+    task, domain = load_task(args)
+    report = check_tree(document, task, domain, samples=args.samples,
                         seed=args.sample_seed, tick_limit=args.tick_limit, limits=limits)
     report.source = args.tree
     if args.json:
