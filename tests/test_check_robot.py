@@ -122,10 +122,16 @@ def test_a_file_past_the_size_limit_is_refused_unread(tmp_path, capsys):
                                        f"than the limit of {MAX_TREE_BYTES:,}\n")
 
 
-def test_the_time_limit_bounds_the_whole_check(capsys):
-    assert main(["check", str(FIXTURES / "detour.xml"), *CAFE, "--time-limit", "0.000001"]) == 4
+def test_the_time_limit_bounds_the_whole_check(capsys, tmp_path):
+    # a ground problem file, so that the limit meets the check itself and not the domain's grounding
+    problem = tmp_path / "cafe.json"
+    assert main(["ground", *CAFE, "--out", str(problem)]) == 0
+    capsys.readouterr()
+    assert main(["check", str(FIXTURES / "detour.xml"), "--problem", str(problem), "--time-limit", "0.000001"]) == 4
     assert capsys.readouterr().err == ("error: check stopped: the time limit of 1e-06 s was reached before "
                                        "planning an optimum (raise it with --time-limit)\n")
+    assert main(["check", str(FIXTURES / "detour.xml"), *CAFE, "--time-limit", "0.000001"]) == 4
+    assert "took more than --time-limit" in capsys.readouterr().err
     assert main(["check", str(FIXTURES / "detour.xml"), *CAFE, "--time-limit", "-1"]) == 1
 
 
