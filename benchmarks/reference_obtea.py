@@ -140,12 +140,22 @@ def compact(children: list[_Tree], depth: int) -> _Tree:
 
 
 def _node(tree: _Tree) -> Node:
-    kind, value = tree
-    if kind == "cond":
-        return Condition(value)
-    if kind == "act":
-        return ActionNode(value)
-    return (Sequence if kind == "seq" else Fallback)([_node(child) for child in value])
+    """The behavior tree of a compaction tree (iteratively: merges nest up to 500 levels)."""
+    built: dict[int, Node] = {}
+    stack: list[tuple[_Tree, bool]] = [(tree, False)]
+    while stack:
+        item, children_done = stack.pop()
+        kind, value = item
+        if kind == "cond":
+            built[id(item)] = Condition(value)
+        elif kind == "act":
+            built[id(item)] = ActionNode(value)
+        elif children_done:
+            built[id(item)] = (Sequence if kind == "seq" else Fallback)([built.pop(id(c)) for c in value])
+        else:
+            stack.append((item, True))
+            stack.extend((child, False) for child in value)
+    return built[id(tree)]
 
 
 def _regressed(action: Action, condition: frozenset[int]) -> frozenset[int] | None:
@@ -201,6 +211,7 @@ def main(argv: list[str] | None = None) -> int:
                                                             "with the paper's copies")
     parser.add_argument("--goal", action="append", metavar="ID", help="only this goal (e.g. easy-3; repeatable)")
     args = parser.parse_args(argv)
+    sys.setrecursionlimit(max(sys.getrecursionlimit(), 20_000))  # ticking trees merged 500 levels deep
     setting = CafeSetting(costs="paper", lists=args.lists, copies=0 if args.lists == 1 else PAPER_COPIES,
                           domain="cafe-reference", assembly="reference")
     examples = [e for e in cafe_goals() if not args.goal or e.id in args.goal]
