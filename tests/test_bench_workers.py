@@ -64,6 +64,13 @@ def _descendants(pid: int) -> set[int]:
     return found
 
 
+def _command(pid: int) -> str:
+    try:
+        return Path(f"/proc/{pid}/cmdline").read_bytes().replace(b"\0", b" ").decode()
+    except OSError:
+        return "?"
+
+
 def _alive(pid: int) -> bool:
     try:
         state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
@@ -99,4 +106,5 @@ def test_sigterm_ends_every_worker_and_the_commands_they_run(tmp_path) -> None:
         if not any(_alive(pid) for pid in below):
             break
         time.sleep(0.1)
-    assert not [pid for pid in below if _alive(pid)]
+    survivors = {pid: _command(pid) for pid in below if _alive(pid)}
+    assert not survivors

@@ -31,6 +31,8 @@ log = logging.getLogger(__name__)
 _POLL_SECONDS = 0.02
 #: Process groups of the limited commands running now (killed by :func:`kill_running`).
 _RUNNING: set[int] = set()
+#: The signals that stop obtea (and so the commands it runs).
+_STOPPING = {signal.SIGINT, signal.SIGTERM}
 
 
 @dataclass
@@ -53,6 +55,7 @@ def run_limited(command: Sequence[str], *, time_limit: float | None, memory_mb: 
     """Run ``command`` to its end or its limit; never raises for the command's own failure."""
 
     def limit_resources() -> None:  # runs in the child before exec
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, _STOPPING)  # the command takes them as usual
         if time_limit is not None:
             seconds = max(1, int(time_limit + 0.999))
             resource.setrlimit(resource.RLIMIT_CPU, (seconds, seconds + 5))
@@ -63,9 +66,17 @@ def run_limited(command: Sequence[str], *, time_limit: float | None, memory_mb: 
     deadline = None if time_limit is None else time.monotonic() + wall_factor * time_limit + grace
     with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
         started = time.monotonic()
-        process = subprocess.Popen(list(command), stdout=out, stderr=err, stdin=subprocess.DEVNULL,
-                                   cwd=cwd, env=env, preexec_fn=limit_resources, start_new_session=True)
-        status, usage, killed = _wait(process, deadline)
+        # Ctrl-C and SIGTERM wait until the command is on record (kill_running, _wait's
+        # clean-up): one that came between its start and the record would leave it running.
+        mask = signal.pthread_sigmask(signal.SIG_BLOCK, _STOPPING)
+        try:
+            process = subprocess.Popen(list(command), stdout=out, stderr=err, stdin=subprocess.DEVNULL,
+                                       cwd=cwd, env=env, preexec_fn=limit_resources, start_new_session=True)
+        except BaseException:
+            signal.pthread_sigmask(signal.SIG_SETMASK, mask)
+            raise
+        _RUNNING.add(process.pid)
+        status, usage, killed = _wait(process, deadline, mask)
         wall = time.monotonic() - started
         out.seek(0)
         err.seek(0)
@@ -80,11 +91,13 @@ def run_limited(command: Sequence[str], *, time_limit: float | None, memory_mb: 
     return LimitedRun(code, stdout, stderr, cpu, wall, timed_out)
 
 
-def _wait(process: subprocess.Popen, deadline: float | None):
-    """Wait for the process, killing its group at the deadline; (status, rusage, killed)."""
+def _wait(process: subprocess.Popen, deadline: float | None, mask: set[int]):
+    """Wait for the process, killing its group at the deadline; (status, rusage, killed).
+    The signal ``mask`` of before the start is put back first (a signal held back meanwhile
+    is handled then, inside the clean-up)."""
     killed = False
-    _RUNNING.add(process.pid)
     try:
+        signal.pthread_sigmask(signal.SIG_SETMASK, mask)
         while True:
             pid, status, usage = os.wait4(process.pid, os.WNOHANG)
             if pid:
