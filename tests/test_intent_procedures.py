@@ -160,3 +160,9 @@ def test_a_posture_taken_before_acting_on_other_things_is_a_means(domain):
     assert to_text(procedure.goal) == "lit(lamp)"
     assert goal_of("I switch on the lamp and then sit down on the bench.", domain) == (
         "lit(lamp) & plugged(lamp) & seated(gardener) & seated_on(gardener,bench)")
+
+
+def test_a_step_whose_objects_the_domain_lacks_is_reported(domain):
+    procedure = read_procedure("Grab the telescope, then switch on the lamp.", domain)
+    assert to_text(procedure.goal) == "lit(lamp) & plugged(lamp)"
+    assert "step 'Grab the telescope' names nothing its action can act on; skipped" in procedure.warnings

@@ -216,6 +216,8 @@ class StepReader:
             last = (starts[number + 1] - 1) if number + 1 < len(starts) else len(tokens) - 1
             stop = next((k for k in range(first + 1, last + 1) if tokens[k].text in SENTENCE_END), None)
             last = stop - 1 if stop is not None else last
+            while last > first and tokens[last].text in _SEGMENT_ENDS:  # "..., then" joins, says nothing
+                last -= 1
             words = [t.text for t in tokens[first : last + 1]]
             named = [(m.first, obj) for m in mentions if first <= m.first and m.last <= last for obj in _objects(m)]
             for k in range(first + 1, last + 1):  # a pronoun stands for the last thing named before it

@@ -114,9 +114,12 @@ def read_procedure(instruction: str, domain: Domain) -> ProcedureReading | None:
         if applied.how == "relaxed":
             result.warnings.append(f"step '{applied.step.text}' ({_call(applied)}) cannot apply; "
                                    "its effects were assumed")
+        elif applied.how == "skipped" and not applied.call[1]:
+            result.warnings.append(f"step '{applied.step.text}' names nothing its action can act on; skipped")
         elif applied.how == "skipped":
             result.warnings.append(f"step '{applied.step.text}' ({_call(applied)}) is impossible "
                                    "for these objects; skipped")
+    result.warnings += [f"step '{text}' names nothing its action can act on; skipped" for text in reading.unread]
     facts = simulation.goal_facts(result.steps)
     if facts:
         names = {name.lower(): name for name in (*domain.objects, *domain.predicates)}
