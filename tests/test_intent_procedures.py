@@ -131,6 +131,7 @@ def test_the_interpreter_reads_a_procedure_as_its_end_state(domain):
                        None, pipeline="structure")
     assert to_text(result.goal) == "lit(lamp) & plugged(lamp) & seated(gardener) & seated_on(gardener,bench)"
     assert result.warnings[0].startswith("read as a procedure of 4 steps")
+    assert result.confidence < 0.9  # an end state inferred from the steps, not asked for literally
     assert set(result.anchors) == {"lit(lamp)", "plugged(lamp)", "seated(gardener)", "seated_on(gardener,bench)"}
 
 
@@ -159,3 +160,9 @@ def test_a_posture_taken_before_acting_on_other_things_is_a_means(domain):
     assert to_text(procedure.goal) == "lit(lamp)"
     assert goal_of("I switch on the lamp and then sit down on the bench.", domain) == (
         "lit(lamp) & plugged(lamp) & seated(gardener) & seated_on(gardener,bench)")
+
+
+def test_a_step_whose_objects_the_domain_lacks_is_reported(domain):
+    procedure = read_procedure("Grab the telescope, then switch on the lamp.", domain)
+    assert to_text(procedure.goal) == "lit(lamp) & plugged(lamp)"
+    assert "step 'Grab the telescope' names nothing its action can act on; skipped" in procedure.warnings

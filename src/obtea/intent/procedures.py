@@ -114,9 +114,12 @@ def read_procedure(instruction: str, domain: Domain) -> ProcedureReading | None:
         if applied.how == "relaxed":
             result.warnings.append(f"step '{applied.step.text}' ({_call(applied)}) cannot apply; "
                                    "its effects were assumed")
+        elif applied.how == "skipped" and not applied.call[1]:
+            result.warnings.append(f"step '{applied.step.text}' names nothing its action can act on; skipped")
         elif applied.how == "skipped":
             result.warnings.append(f"step '{applied.step.text}' ({_call(applied)}) is impossible "
                                    "for these objects; skipped")
+    result.warnings += [f"step '{text}' names nothing its action can act on; skipped" for text in reading.unread]
     facts = simulation.goal_facts(result.steps)
     if facts:
         names = {name.lower(): name for name in (*domain.objects, *domain.predicates)}
@@ -144,6 +147,7 @@ def adopt_procedure(reading: Reading, domain: Domain) -> bool:
         # requests, kept as read
         return False
     reading.candidates = [procedure.goal]
+    reading.induced = True  # inferred through the domain's actions, not asked for in so many words
     names = {name.lower(): name for name in (*domain.objects, *domain.predicates)}
     for fact, step in procedure.sources.items():
         atom = Atom(names.get(fact[0], fact[0]), tuple(names.get(a, a) for a in fact[1:]))
