@@ -78,7 +78,11 @@ class PddlJob:
         if grounded:
             row.update(atoms=grounded["atoms"], actions=grounded["actions"],
                        ground_seconds=grounded["ground_seconds"])
-        if planned:
+        if planned and self.time_limit is not None and done.cpu_seconds > self.time_limit:
+            # the worker's limit is its own CPU time; what it ran (Fast Downward, for the guided
+            # search) counts against the problem's time too
+            row["error"] = f"time limit ({self.time_limit:g} s, with Fast Downward's search)"
+        elif planned:
             row.update(plan_seconds=planned["plan_seconds"], expanded=planned["expanded"],
                        explored=planned["explored"], tree_nodes=planned["tree_nodes"],
                        plan_length=len(planned["plan"]), cost=planned["cost"],

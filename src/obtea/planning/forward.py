@@ -160,8 +160,9 @@ def _limits_left(budget: Budget | None) -> tuple[float | None, int | None]:
         candidates.append(budget.deadline - time.monotonic())
     soft_cpu, _ = resource.getrlimit(resource.RLIMIT_CPU)
     if soft_cpu != resource.RLIM_INFINITY:
-        used = resource.getrusage(resource.RUSAGE_SELF)
-        candidates.append(soft_cpu - used.ru_utime - used.ru_stime)
+        # the limit is this process's; the children it ran count against the same budget
+        used = [resource.getrusage(who) for who in (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN)]
+        candidates.append(soft_cpu - sum(u.ru_utime + u.ru_stime for u in used))
     time_limit = None
     if candidates:
         time_limit = min(candidates)
