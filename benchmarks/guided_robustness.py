@@ -31,12 +31,17 @@ from obtea.planning import plan
 from obtea.strips import Task
 
 SUITE_INSTANCES = ("blocks/probBLOCKS-4-0.pddl", "blocks/probBLOCKS-5-0.pddl", "gripper/prob01.pddl",
-                   "miconic/s2-0.pddl", "logistics00/probLOGISTICS-4-0.pddl")
+                   "miconic/s2-0.pddl", "logistics00/problogistics-4-0.pddl")
 STEP_LIMIT = 500
 
 
 def _cafe(goals: int) -> Iterator[tuple[str, Task, Formula]]:
-    from obtea.bench.cafe_bench import CafeSetting, cafe_goals, cafe_task_for, goal_formula
+    from obtea.bench.cafe_bench import (
+        CafeSetting,
+        cafe_goals,
+        cafe_task_for,
+        goal_formula,
+    )
 
     task = cafe_task_for(CafeSetting(lists=1), 0)
     for example in cafe_goals(limit=goals):
