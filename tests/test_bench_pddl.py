@@ -181,17 +181,17 @@ def test_dask_executor_gives_the_local_rows_and_resumes_with_the_same_file(capsy
     assert len(results.read_text().splitlines()) == 2
 
 
-def test_rows_of_the_three_searches_are_kept_apart(capsys, tmp_path) -> None:
+def test_rows_of_the_four_searches_are_kept_apart(capsys, tmp_path) -> None:
     argv = ["bench", "pddl", str(GRIPPER / "prob01.pddl"), "--results", str(tmp_path / "r.jsonl"), "--no-progress",
             "--json"]
     costs = {}
-    for search in ("dijkstra", "astar", "astar-h2"):
+    for search in ("dijkstra", "astar", "astar-h2", "guided"):
         code, out, _ = run(capsys, *argv, "--search", search)
         row = json.loads(out)["rows"][0]
         assert code == 0 and row["search"] == search and row["valid"]
         costs[search] = row["cost"]
-    assert costs == {"dijkstra": 11, "astar": 11, "astar-h2": 11}
-    assert len((tmp_path / "r.jsonl").read_text().splitlines()) == 3
+    assert costs == {"dijkstra": 11, "astar": 11, "astar-h2": 11, "guided": 11}
+    assert len((tmp_path / "r.jsonl").read_text().splitlines()) == 4
 
 
 def test_search_limit_inside_the_worker_stops_a_problem(capsys) -> None:
