@@ -143,7 +143,7 @@ def test_the_memory_limit_is_the_one_plan_takes():
     assert run.returncode == 5, run.stderr
     run = subprocess.run([sys.executable, "-m", "obtea", "check", str(FIXTURES / "detour.xml"), *CAFE,
                           "--memory-limit", "0"], capture_output=True, text=True, check=False)
-    assert run.returncode == 1 and run.stderr == "error: --memory-limit must be more than 0 MB, not 0\n"
+    assert run.returncode == 1 and run.stderr == "error: --memory-limit must be more than 0 and at most 1,073,741,824 MB, not 0\n"
 
 
 def test_sub_tree_instances_with_one_path_are_invalid_as_in_behaviortree_cpp_4_10(capsys):
