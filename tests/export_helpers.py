@@ -178,7 +178,7 @@ RESERVED = {"name", "ID", "_autoremap", "_skipIf", "_failureIf", "_successIf", "
             "_onSuccess", "_onFailure", "_onHalted", "_post"}
 CONTROLS = {"Fallback", "Sequence", "ReactiveFallback", "ReactiveSequence"}
 BUILTIN_LEAVES = {"AlwaysSuccess", "AlwaysFailure"}
-DECORATORS = {"Inverter", "ForceFailure", "KeepRunningUntilFailure"}
+DECORATORS = {"Inverter", "ForceFailure", "KeepRunningUntilFailure", "RetryUntilSuccessful"}
 
 
 def btcpp_problems(xml_text: str) -> list[str]:

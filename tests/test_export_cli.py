@@ -17,7 +17,7 @@ from obtea.cli import export
 from obtea.errors import ObteaError
 from obtea.logic import parse_goal
 from obtea.planning import plan
-from obtea.strips.problem_file import problem_from_json
+from obtea.strips.problem_file import problem_from_json, read_problem
 
 COFFEE = str(EXAMPLES / "coffee.json")
 
@@ -120,3 +120,62 @@ def test_cli_plain_and_flat_flags(tmp_path):
     assert len(root.findall("BehaviorTree")) == 1
     tags = {e.tag for e in root.find("BehaviorTree").iter()}
     assert "Fallback" in tags and not {"ReactiveFallback", "KeepRunningUntilFailure", "SubTree"} & tags
+
+
+def _retried_actions(root: ET.Element) -> list[tuple[str | None, str | None]]:
+    """``(num_attempts, action name)`` of every action leaf, ``None`` where no retry wraps it."""
+    action_ids = {e.get("ID") for e in root.find("TreeNodesModel").iter("Action")}
+    parents = {child: parent for t in root.findall("BehaviorTree") for parent in t.iter() for child in parent}
+    found = []
+    for tree in root.findall("BehaviorTree"):
+        for leaf in tree.iter():
+            if leaf.tag in action_ids:
+                retry = parents.get(parents.get(leaf))  # RetryUntilSuccessful > KeepRunningUntilFailure > action
+                attempts = retry.get("num_attempts") if retry is not None and retry.tag == "RetryUntilSuccessful" else None
+                found.append((attempts, leaf.get("name")))
+    return found
+
+
+def test_cli_writes_the_failure_policy_by_default_and_retries_sets_or_drops_it(tmp_path):
+    out = tmp_path / "tree.xml"
+    for argv, attempts in (((), "5"), (("--retries", "3"), "3"), (("--retries", "0"), None)):
+        for fmt in ("btcpp", "btcpp-flat"):
+            assert obtea_export("--problem", COFFEE, "--goal", "On(Coffee,Table1)", "--format", fmt,
+                                *argv, "--out", str(out)) == 0
+            xml_text = out.read_text(encoding="utf-8")
+            assert btcpp_problems(xml_text) == []
+            root = ET.fromstring(xml_text)
+            retried = _retried_actions(root)
+            assert retried and all(count == attempts for count, _name in retried), (argv, fmt, retried)
+            guard = root.find("BehaviorTree").find("ReactiveFallback")
+            assert ("_onFailure" in guard.attrib) == (attempts is not None)
+    task = read_problem(COFFEE, goal="On(Coffee,Table1)")  # the bare form is exactly the library's retries=0
+    assert out.read_text(encoding="utf-8") == export_tree(plan(task).tree, task, "btcpp-flat", retries=0)
+
+
+@pytest.mark.parametrize("argv, message", [
+    (("--format", "text", "--retries", "2"), "--retries is for the BehaviorTree.CPP XML formats"),
+    (("--format", "btcpp", "--plain", "--retries", "2"), "--plain has no failure policy"),
+])
+def test_cli_retries_where_it_means_nothing_is_an_error(tmp_path, argv, message):
+    out = tmp_path / "tree.out"
+    with pytest.raises(ObteaError, match=message):
+        obtea_export("--problem", COFFEE, *argv, "--out", str(out))
+    assert not out.exists()
+
+
+def test_cli_retries_must_be_a_whole_number_at_least_zero(capsys):
+    for value in ("-1", "two"):
+        with pytest.raises(SystemExit):
+            obtea_export("--problem", COFFEE, "--retries", value, "--out", "-", "--format", "btcpp")
+        assert "--retries" in capsys.readouterr().err
+
+
+def test_plan_and_solve_write_the_policy_into_out_and_want_out_for_retries(tmp_path):
+    from obtea.cli.main import main
+
+    out = tmp_path / "tree.xml"
+    assert main(["plan", "--problem", COFFEE, "--out", str(out), "--retries", "2"]) == 0
+    assert {count for count, _name in _retried_actions(ET.parse(out).getroot())} == {"2"}
+    assert main(["plan", "--problem", COFFEE, "--retries", "2"]) == 1
+    assert main(["solve", "Put the coffee on table 2", "--domain", "cafe", "--yes", "--retries", "2"]) == 1

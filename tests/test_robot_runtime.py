@@ -128,9 +128,10 @@ def test_an_action_whose_effect_holds_is_recognised():
     assert not changes_nothing(Action("Wait", [], [], [], 1), frozenset())
 
 
-def test_the_exported_tree_today_starts_a_spurious_put_down_and_fails_on_a_sticking_door(cafe, hospital):
+def test_the_bare_contract_export_starts_a_spurious_put_down_and_fails_on_a_sticking_door(cafe, hospital):
     """The same failures ticked in BehaviorTree.CPP (4.8, behaviortreepy) through the contract
-    export: what the policy above is measured against (docs/EXPORTS.md, "Failures")."""
+    export without the policy (``--retries 0``): what the policy is measured against
+    (docs/EXPORTS.md, "Failures")."""
     pytest.importorskip("behaviortreepy")
     from obtea.bt.btcpp_sim import simulate
     from obtea.bt.btcpp_xml import read_btcpp
@@ -139,13 +140,36 @@ def test_the_exported_tree_today_starts_a_spurious_put_down_and_fails_on_a_stick
     domain, task = cafe
     result = plan(task)
     world = SimulatedWorld(task, duration=lambda _a: 2, flaky=fails_once("PickUp(Coffee)"))
-    run = simulate(read_btcpp(export_tree(result.tree, task, "btcpp", domain)), world, domain=domain)
+    run = simulate(read_btcpp(export_tree(result.tree, task, "btcpp", domain, retries=0)), world, domain=domain)
     assert run.status is Status.SUCCESS and spurious_starts(world) == 1
     assert ("halt", "PutDown(Anything,Anywhere)") in world.events
     domain, task = hospital
     world = SimulatedWorld(task, duration=lambda _a: 2, flaky=fails_once(OPEN_PHARMACY))
-    run = simulate(read_btcpp(export_tree(plan(task).tree, task, "btcpp", domain)), world, domain=domain)
+    run = simulate(read_btcpp(export_tree(plan(task).tree, task, "btcpp", domain, retries=0)), world, domain=domain)
     assert run.status is Status.FAILURE and run.ticks == 2
+
+
+@pytest.mark.parametrize("fmt", ["btcpp", "btcpp-flat"])
+def test_obtea_export_writes_the_policy_by_default_and_it_survives_those_failures(cafe, hospital, tmp_path, fmt):
+    """``obtea export`` (no ``--retries``) writes the XML that retries the failed PickUp without
+    the spurious PutDown and gets through the sticking door, in BehaviorTree.CPP 4.8."""
+    pytest.importorskip("behaviortreepy")
+    from obtea.bt.btcpp_sim import simulate
+    from obtea.bt.btcpp_xml import read_btcpp
+    from obtea.cli.main import main
+
+    for (domain, task), spec, failing in ((cafe, ["--domain", "cafe", "--goal", "On(Coffee,Table2)"], "PickUp(Coffee)"),
+                                          (hospital, ["--domain", str(HOSPITAL / "domain.pddl"),
+                                                      "--problem", str(HOSPITAL / "p01.pddl")], OPEN_PHARMACY)):
+        out = tmp_path / f"{fmt}.xml"
+        assert main(["export", *spec, "--format", fmt, "--out", str(out)]) == 0
+        xml_text = out.read_text(encoding="utf-8")
+        assert f'num_attempts="{RETRY_ATTEMPTS}"' in xml_text and "obtea_failure :=" in xml_text
+        world = SimulatedWorld(task, duration=lambda _a: 2, flaky=fails_once(failing))
+        run = simulate(read_btcpp(xml_text), world, domain=domain)
+        assert run.status is Status.SUCCESS and world.goal_holds()
+        assert spurious_starts(world) == 0 and not any(kind == "halt" for kind, _ in world.events)
+        assert world.metrics.cost == plan(task).cost
 
 
 def policy_tree(domain, task, world):

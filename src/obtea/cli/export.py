@@ -11,6 +11,7 @@ from ..bt.export.btcpp_nodes import to_btcpp_domain_header
 from ..errors import ObteaError
 from ..fileio import atomic_write_bytes
 from .common import add_command, add_problem_arguments, load_task, output_path
+from .export_options import add_retries_argument, check_retries, retries_of
 from .plan import add_planner_arguments, run_planner
 
 
@@ -30,6 +31,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
             "  obtea export --problem examples/coffee.json --out tree.xml\n"
             '  obtea export --domain cafe --goal "On(Coffee,Table1)" --format svg --out coffee.svg\n'
             "  obtea export --problem examples/coffee.json --format text --out -\n"
+            "  obtea export --problem examples/coffee.json --retries 0 --out tree.xml   # no failure policy\n"
             "  obtea export --domain cafe --format btcpp-nodes --out cafe_nodes.hpp   # no goal: the domain's node library"
         ),
     )
@@ -44,6 +46,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                              "no goal guard) for a driver that halts the tree after every RUNNING tick")
     parser.add_argument("--flat", action="store_true",
                         help="BehaviorTree.CPP: one inlined MainTree, without a SubTree per DNF alternative")
+    add_retries_argument(parser)
     parser.add_argument("--nodes", choices=("domain", "tree"),
                         help="btcpp-nodes: register every node type of the domain (the default with --domain; "
                              "no goal needed; one compiled program runs every tree of the domain) or only "
@@ -60,15 +63,18 @@ def handle(args: argparse.Namespace) -> int:
         raise ObteaError(f"--nodes is for --format btcpp-nodes, not {name}")
     if name == "btcpp-nodes" and args.nodes != "tree" and args.domain is not None:
         return _write_domain_header(args)
+    check_retries(args, name)
     if args.nodes == "domain":
         raise ObteaError("--nodes domain needs --domain NAME|FILE (a problem file has no domain)")
     task, domain = load_task(args)
     tree = read_tree(args.tree, task) if args.tree else run_planner(task, args).tree
     if args.out == "-":
-        data = export_tree(tree, task, name, domain, plain=args.plain, subtrees=not args.flat)
+        data = export_tree(tree, task, name, domain, plain=args.plain, subtrees=not args.flat,
+                           retries=retries_of(args))
         sys.stdout.write(data if isinstance(data, str) else data.decode("utf-8"))
         return 0
-    write_tree(tree, task, args.out, name, domain, plain=args.plain, subtrees=not args.flat)
+    write_tree(tree, task, args.out, name, domain, plain=args.plain, subtrees=not args.flat,
+               retries=retries_of(args))
     print(f"wrote {args.out} ({name}, {tree_size(tree).nodes} nodes)")
     return 0
 

@@ -21,6 +21,7 @@ from .common import (
     output_path,
     print_json,
 )
+from .export_options import add_retries_argument, check_out_retries, retries_of
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -45,6 +46,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--json", action="store_true", help="print one JSON object (DESIGN §5)")
     parser.add_argument("--out", metavar="PATH", type=output_path,
                         help="also write the tree; the format follows the extension (.xml .dot .svg .png .txt .json)")
+    add_retries_argument(parser)
     parser.add_argument("--plan-out", metavar="FILE", type=output_path,
                         help="also write the executed plan in the IPC format ('(pick ball1 rooma left)' "
                              "lines and '; cost = N (unit cost|general cost)'), as VAL reads it")
@@ -95,6 +97,7 @@ def run_planner(task, args: argparse.Namespace) -> PlanResult:
 
 
 def handle(args: argparse.Namespace) -> int:
+    check_out_retries(args)
     task, domain = load_task(args)
     try:
         result = run_planner(task, args)
@@ -103,7 +106,7 @@ def handle(args: argparse.Namespace) -> int:
             print_json({"goal_dnf": None, "cost": None, "plan": None, "bt": None, "stats": None})
         raise
     if args.out:
-        write_tree(result.tree, task, args.out, domain=domain)
+        write_tree(result.tree, task, args.out, domain=domain, retries=retries_of(args))
     if args.plan_out:
         write_ipc_plan(task, result.plan, result.cost, args.plan_out)
     if args.json:

@@ -20,6 +20,7 @@ from ..intent.wording import goal_words
 from ..logic import Formula, to_text
 from ..strips import Task
 from .common import add_command, add_init_argument, apply_init, init_atoms, output_path, print_json
+from .export_options import add_retries_argument, check_out_retries, retries_of
 from .interpret import (
     InvalidInterpretation,
     add_backend_arguments,
@@ -55,6 +56,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     add_planner_arguments(parser)
     parser.add_argument("--out", metavar="PATH", type=output_path,
                         help="also write the tree; the format follows the extension (.xml .dot .svg .png .txt .json)")
+    add_retries_argument(parser)
     parser.add_argument("--view", metavar="PAGE.html", type=output_path,
                         help="also write the viewer page: instruction, goal, tree and the replay of its run")
     parser.add_argument("--json", action="store_true",
@@ -94,6 +96,7 @@ def confirm(result: Interpretation, args: argparse.Namespace) -> None:
 
 
 def handle(args: argparse.Namespace) -> int:
+    check_out_retries(args)
     atoms = init_atoms(args)
     domain = domain_from_args(args)
     result = interpret_from_args(args.instruction, domain, args)
@@ -120,7 +123,7 @@ def handle(args: argparse.Namespace) -> int:
                         "stats": None})
         raise
     if args.out:
-        write_tree(planned.tree, task, args.out, domain=domain)
+        write_tree(planned.tree, task, args.out, domain=domain, retries=retries_of(args))
     if args.view:
         from ..viewer import render_page
         from .view import run_view

@@ -25,6 +25,7 @@ from ...fileio import atomic_write_bytes, parse_json, read_text_file
 from ...strips import Task
 from ...suggest import closest_names
 from ..nodes import Node
+from ..robot_runtime import RETRY_ATTEMPTS
 from ..serialize import from_json, to_json, to_text
 from .btcpp import to_btcpp_xml
 from .dot import render, to_dot
@@ -36,11 +37,17 @@ if TYPE_CHECKING:
 
 @dataclass(frozen=True)
 class ExportOptions:
-    """What some formats need besides the tree and the task."""
+    """What some formats need besides the tree and the task.
+
+    ``retries`` is the failure policy of the BehaviorTree.CPP contract form (each action
+    retried that many times, never started when its effect holds, the reason of a root
+    FAILURE on the blackboard; docs/EXPORTS.md "Failures"); 0 writes the bare contract form.
+    """
 
     domain: Domain | None = None
     plain: bool = False
     subtrees: bool = True
+    retries: int = RETRY_ATTEMPTS
 
 
 @dataclass(frozen=True)
@@ -74,10 +81,11 @@ FORMATS: dict[str, Format] = {
     f.name: f
     for f in (
         Format("btcpp", (".xml",), False, "BehaviorTree.CPP v4 XML with ports (Groot2)",
-               lambda tree, task, o: to_btcpp_xml(tree, task, o.domain, plain=o.plain, subtrees=o.subtrees)),
+               lambda tree, task, o: to_btcpp_xml(tree, task, o.domain, plain=o.plain, subtrees=o.subtrees,
+                                                  retries=o.retries)),
         Format("btcpp-flat", (), False, "BehaviorTree.CPP v4 XML, one node type per ground name",
                lambda tree, task, o: to_btcpp_xml(tree, task, o.domain, flat=True, plain=o.plain,
-                                                  subtrees=o.subtrees)),
+                                                  subtrees=o.subtrees, retries=o.retries)),
         Format("btcpp-nodes", (".hpp", ".h"), False, "C++ header registering the btcpp node types",
                _btcpp_nodes),
         Format("pytrees", (".py",), False, "runnable Python script with a live py_trees tree", _pytrees),
@@ -125,12 +133,15 @@ def export_tree(
     *,
     plain: bool = False,
     subtrees: bool = True,
+    retries: int = RETRY_ATTEMPTS,
 ) -> str | bytes:
     """The tree in ``format``: text for text formats, bytes for ``png``.
 
-    ``plain`` and ``subtrees`` shape the BehaviorTree.CPP forms (see :func:`to_btcpp_xml`).
+    ``plain``, ``subtrees`` and ``retries`` shape the BehaviorTree.CPP forms (see
+    :func:`to_btcpp_xml`); the contract form carries the failure policy with
+    :data:`~obtea.bt.robot_runtime.RETRY_ATTEMPTS` retries unless ``retries=0``.
     """
-    return get_format(format).write(tree, task, ExportOptions(domain, plain, subtrees))
+    return get_format(format).write(tree, task, ExportOptions(domain, plain, subtrees, retries))
 
 
 def write_tree(
@@ -142,15 +153,17 @@ def write_tree(
     *,
     plain: bool = False,
     subtrees: bool = True,
+    retries: int = RETRY_ATTEMPTS,
 ) -> str:
     """Write the tree to ``path`` atomically; the format follows the extension unless given.
 
     ``domain`` names the ports of the BehaviorTree.CPP forms; ``plain`` writes them with
     obtea's one-action-per-tick semantics instead of the execution contract, and
-    ``subtrees=False`` without one sub-tree per DNF alternative. Returns the format's name.
+    ``subtrees=False`` without one sub-tree per DNF alternative; ``retries`` is the contract
+    form's failure policy (0: none). Returns the format's name.
     """
     name = format or format_for_path(path)
-    data = export_tree(tree, task, name, domain, plain=plain, subtrees=subtrees)
+    data = export_tree(tree, task, name, domain, plain=plain, subtrees=subtrees, retries=retries)
     atomic_write_bytes(path, data if isinstance(data, bytes) else data.encode("utf-8"))
     return name
 
