@@ -12,6 +12,7 @@ from obtea.bt import Status
 from obtea.bt.robot_runtime import (
     RETRY_ATTEMPTS,
     changes_nothing,
+    effect_literals,
     run_on_robot,
     spurious_starts,
 )
@@ -117,12 +118,18 @@ def test_a_state_the_tree_does_not_cover_is_planned_from_not_failed(cafe):
 
 
 def test_an_action_whose_effect_holds_is_recognised():
-    """The effect is what an action adds (what it deletes when it adds nothing)."""
+    """The effect is what an action adds and deletes; a deletion a mutex group implies from
+    an add is not checked separately."""
     from obtea.strips import Action
 
     put_down_anything = Action("PutDown(Anything,Anywhere)", [], [0], [1, 2], 0)
     assert changes_nothing(put_down_anything, frozenset({0}))
     assert not changes_nothing(put_down_anything, frozenset({1}))
+    assert not changes_nothing(put_down_anything, frozenset({0, 1}))  # it would still delete atom 1
+    assert effect_literals(put_down_anything) == (0, 3, 5)
+    assert effect_literals(put_down_anything, [frozenset({0, 1, 2})]) == (0,)
+    useful_delete = Action("Release(Brake)", [], [4], [5], 1)  # its add may hold; the deletion matters
+    assert not changes_nothing(useful_delete, frozenset({4, 5})) and changes_nothing(useful_delete, frozenset({4}))
     switch_off = Action("SwitchOff(Light)", [], [], [3], 1)
     assert changes_nothing(switch_off, frozenset({0})) and not changes_nothing(switch_off, frozenset({3}))
     assert not changes_nothing(Action("Wait", [], [], [], 1), frozenset())

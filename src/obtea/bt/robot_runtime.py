@@ -29,7 +29,7 @@ started whose effect already held: zero under this policy), failed attempts, rep
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 
 from ..errors import LimitExceededError, UnreachableGoalError
@@ -47,17 +47,28 @@ MAX_REPLANS = 5
 Planner = Callable[[Task], Node]
 
 
-def effect_literals(action: Action) -> tuple[int, ...]:
-    """The signed literals of an action's effect: the atoms it adds, or, when it adds none, the
-    negations of the atoms it deletes."""
-    if action.add:
-        return tuple(sorted(atom << 1 for atom in action.add))
-    return tuple(sorted((atom << 1) | 1 for atom in action.delete))
+def effect_literals(action: Action, mutex_groups: Iterable[frozenset[int]] = ()) -> tuple[int, ...]:
+    """The signed literals of an action's effect: the atoms it adds and the negations of the
+    atoms it deletes (and does not add).
+
+    A deleted atom that shares a mutex group with an added one is left out: wherever the
+    added atom holds, the deleted one is false (``MoveTo(Table2)`` deletes the robot's other
+    places), so the short form checks the same in every state the invariants allow. Leaving
+    out a deletion that is not implied would call an action that only deletes something
+    useful "done" while its adds hold.
+    """
+    groups = list(mutex_groups)
+    added = set(action.add)
+    implied = {atom for atom in action.delete
+               if any(atom in group and not group.isdisjoint(added) for group in groups)}
+    deleted = set(action.delete) - added - implied
+    return tuple(sorted([atom << 1 for atom in added] + [(atom << 1) | 1 for atom in deleted]))
 
 
 def changes_nothing(action: Action, state: State) -> bool:
-    """Whether ``action``'s effect already holds in ``state`` (:func:`effect_literals`; an
-    action with no effect at all is never one)."""
+    """Whether ``action``'s effect already holds in ``state``: every atom it adds is true and
+    every atom it deletes (and does not add) is false (:func:`effect_literals`; an action with
+    no effect at all is never one)."""
     literals = effect_literals(action)
     return bool(literals) and all(((lit >> 1) in state) != bool(lit & 1) for lit in literals)
 

@@ -11,8 +11,10 @@
           <PutDown o="Coffee" p="Table2" .../>
 
 and puts on the goal guard an ``_onFailure`` script that writes why the root failed to the
-blackboard entry :data:`FAILURE_KEY`. The effect tested is what the action adds (what it
-deletes when it adds nothing), as :func:`~obtea.bt.robot_runtime.changes_nothing` does.
+blackboard entry :data:`FAILURE_KEY`. The effect tested is what the action adds and the
+negation of what it deletes, as :func:`~obtea.bt.robot_runtime.changes_nothing` does, less
+the deletions the task's mutex groups imply from the adds
+(:func:`~obtea.bt.robot_runtime.effect_literals`).
 ``RetryUntilSuccessful`` tries a failed start again on the next tick and a failure after
 running at once; after N failures the branch fails and the fallback goes on. What the XML
 cannot do is plan again when no branch applies: the root fails with the reason, and the
@@ -41,7 +43,7 @@ def retried_action_parent(writer: _Writer, action: Action, parent: ET.Element, r
     """Write the guard and the retry of ``action`` under ``parent``; return the element the
     action's ``KeepRunningUntilFailure`` goes into."""
     sequence = ET.SubElement(parent, "ReactiveSequence", {"name": f"{action.name} unless done"})
-    writer.write_condition(effect_literals(action), ET.SubElement(sequence, "Inverter"))
+    writer.write_condition(effect_literals(action, writer.task.mutex_groups), ET.SubElement(sequence, "Inverter"))
     return ET.SubElement(sequence, "RetryUntilSuccessful", {"num_attempts": str(retries)})
 
 
