@@ -5,6 +5,7 @@ and the actions the tree halted (pre-empted) or started with nothing to do.
 
     .venv/bin/python benchmarks/btcpp_runs.py
     .venv/bin/python benchmarks/btcpp_runs.py --format btcpp-flat --seed 3
+    .venv/bin/python benchmarks/btcpp_runs.py --retries 0      # the contract form without the failure policy
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ from pathlib import Path
 
 from obtea.bt.btcpp_driver import Perturbation, PlannedFailure, driver_path, run_task
 from obtea.bt.export import export_tree
+from obtea.bt.robot_runtime import RETRY_ATTEMPTS
 from obtea.domain import ground, load_domain
 from obtea.domain.cafe import cafe_task, load_cafe_domain
 from obtea.planning import plan
@@ -40,7 +42,11 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--format", default="btcpp", choices=("btcpp", "btcpp-flat"), help="export form (default btcpp)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the action durations, 1-3 ticks (default 0)")
+    parser.add_argument("--retries", type=int, default=RETRY_ATTEMPTS,
+                        help=f"the export's failure policy, as obtea export --retries (default {RETRY_ATTEMPTS}; 0: none)")
     args = parser.parse_args(argv)
+    if args.retries < 0:
+        parser.error("--retries cannot be negative")
     if driver_path() is None:
         print("BehaviorTree.CPP 4.10 is not built: run scripts/build-btcpp.sh", file=sys.stderr)
         return 1
@@ -48,7 +54,7 @@ def main(argv: list[str] | None = None) -> int:
     print(f"{'case':<42} {'run':<8} {'root':<8} {'ticks':>5} {'halted':>6} {'spurious':>8}")
     for name, task, domain in cases():
         result = plan(task)
-        xml_text = export_tree(result.tree, task, args.format, domain)
+        xml_text = export_tree(result.tree, task, args.format, domain, retries=args.retries)
         rng = random.Random(args.seed)
         ticks = {action.name: rng.randint(1, 3) for action in task.actions}
         actions = {action.name: action for action in task.actions}

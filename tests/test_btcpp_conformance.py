@@ -19,6 +19,8 @@ from obtea.bt import execute
 from obtea.bt.btcpp_driver import DriverRun, Perturbation, PlannedFailure, run_task
 from obtea.bt.btcpp_xml import read_btcpp
 from obtea.bt.export import export_tree
+from obtea.bt.export.btcpp_failures import FAILURE_REASON
+from obtea.bt.robot_runtime import RETRY_ATTEMPTS
 from obtea.bt.runlog import read_btlog, runtime_xml
 from obtea.bt.simulation import SimulatedWorld, TickRun
 from obtea.domain import ground, load_domain
@@ -42,13 +44,15 @@ class Form:
     format: str  # btcpp (ports) or btcpp-flat (one node type per ground name)
     plain: bool  # obtea's one-action-per-tick semantics instead of the execution contract
     subtrees: bool  # one sub-tree per DNF alternative (not --flat)
+    retries: int = 0  # the contract form's failure policy (--retries; the export's default is 5)
 
     def __str__(self) -> str:
-        return f"{self.format}{'-plain' if self.plain else ''}{'' if self.subtrees else '-inlined'}"
+        return (f"{self.format}{'-plain' if self.plain else ''}{'' if self.subtrees else '-inlined'}"
+                f"{f'-retries{self.retries}' if self.retries else ''}")
 
 
-FORMS = [Form(fmt, plain, subtrees) for fmt in ("btcpp", "btcpp-flat") for plain in (False, True)
-         for subtrees in (True, False)]
+FORMS = [Form(fmt, plain, subtrees, retries) for fmt in ("btcpp", "btcpp-flat") for plain in (False, True)
+         for subtrees in (True, False) for retries in ((0,) if plain else (0, RETRY_ATTEMPTS))]
 
 
 def cafe_case(goal: str):
@@ -156,7 +160,8 @@ def undo(action: Action, task: Task, tick: int) -> Perturbation:
 def test_every_form_runs_in_btcpp_4_10(kind, arg, form, tmp_path):
     _name, task, domain = load_case(kind, arg)
     result = plan(task)
-    xml_text = export_tree(result.tree, task, form.format, domain, plain=form.plain, subtrees=form.subtrees)
+    xml_text = export_tree(result.tree, task, form.format, domain, plain=form.plain, subtrees=form.subtrees,
+                           retries=form.retries)
     actions = {action.name: action for action in task.actions}
     btlog = tmp_path / "run.btlog"
 
@@ -192,7 +197,11 @@ def test_every_form_runs_in_btcpp_4_10(kind, arg, form, tmp_path):
     run = run_task(xml_text, task, domain=domain, ticks=duration, failures=[PlannedFailure(second)])
     assert_contract(run)
     assert run.failed == [second]
-    assert_same_run(run, simulate(read_btcpp(xml_text), Robot(task, duration, second), domain=domain))
+    if form.retries:  # the policy retries it (4.10 starts it again on the next tick; 4.8.2 may differ in timing)
+        assert run.status == "SUCCESS" and run.completed == result.plan and run.halted == run.spurious == []
+        assert run.cost == result.cost
+    else:
+        assert_same_run(run, simulate(read_btcpp(xml_text), Robot(task, duration, second), domain=domain))
 
     # the first action undone while the second runs
     first = actions[result.plan[0]]
@@ -218,3 +227,90 @@ def test_a_load_error_is_reported_not_raised(goal):
     run = run_task(broken, task, domain=load_cafe_domain())
     assert run.status == "LOAD_ERROR" and "Duplicate SubTree path" in (run.error or "")
     assert run.ticks == 0 and run.started == []
+
+
+#: Goals for the failure policy: café (one term, a disjunction), blocksworld, the door domain.
+POLICY_CASES = [("cafe", "On(Coffee,Table2)"), ("cafe", "On(Coffee,Table1) | On(Water,Table2)"),
+                ("blocksworld", "p01"), ("hospital", "p01")]
+
+
+def policy_run(xml_text: str, task: Task, domain, ticks: dict[str, int], **world) -> DriverRun:
+    """A 4.10 run of the policy export that keeps the contract and never starts a spurious action."""
+    run = run_task(xml_text, task, domain=domain, ticks=lambda action: ticks[action.name], **world)
+    assert run.error is None
+    assert_contract(run)
+    assert run.spurious == []
+    assert run.status != "FAILURE" or run.failure_reason == FAILURE_REASON
+    assert run.status == "FAILURE" or run.failure_reason is None
+    return run
+
+
+def longest_failure_streak(run: DriverRun) -> int:
+    """The most failed attempts in a row of one action (starts in order, failures in order)."""
+    failed, streak, longest, last = list(run.failed), 0, 0, None
+    for name in run.started:
+        if failed and failed[0] == name:
+            failed.pop(0)
+            streak = streak + 1 if name == last else 1
+        else:
+            streak = 0
+        last = name
+        longest = max(longest, streak)
+    return longest
+
+
+@pytest.mark.parametrize("fmt", ["btcpp", "btcpp-flat"])
+@pytest.mark.parametrize(("kind", "arg"), POLICY_CASES, ids=lambda value: str(value))
+def test_the_failure_policy_in_btcpp_4_10(kind, arg, fmt):
+    """``obtea export`` (the policy, 5 retries) in 4.10: transient failures are retried to the
+    goal at the optimal cost with no spurious start and no halt; an action that fails for good
+    ends in root FAILURE with the reason on the blackboard when no other way is left."""
+    _name, task, domain = load_case(kind, arg)
+    result = plan(task)
+    xml_text = export_tree(result.tree, task, fmt, domain)
+    ticks = durations(task, len(arg))
+
+    # every action's first attempt fails, on its last tick: each is started twice, in plan order
+    failures = [PlannedFailure(name, at_tick=ticks[name]) for name in result.plan]
+    run = policy_run(xml_text, task, domain, ticks, failures=failures)
+    assert run.status == "SUCCESS" and run.goal_reached and run.cost == result.cost
+    assert run.started == [name for name in result.plan for _ in (1, 2)]
+    assert run.failed == result.plan == run.completed and run.halted == []
+
+    # random transient failures: the goal at the optimal cost unless an action failed 5 times in a row
+    failed_attempts = 0
+    for seed in range(1, 11):
+        run = policy_run(xml_text, task, domain, ticks, random_failures=(0.3, seed))
+        failed_attempts += len(run.failed)
+        if longest_failure_streak(run) < RETRY_ATTEMPTS:
+            assert run.status == "SUCCESS" and run.goal_reached and run.cost == result.cost, seed
+            assert run.completed == result.plan and run.halted == [], seed
+    assert failed_attempts > 0
+
+
+
+@pytest.mark.parametrize(("kind", "arg"), [("blocksworld", "p01"), ("hospital", "p01")], ids=lambda value: str(value))
+def test_an_action_that_fails_for_good_ends_in_failure_with_the_reason_in_btcpp_4_10(kind, arg):
+    """Each action of the plan in turn fails for good: the policy export tries it 5 times,
+    halts nothing, and the root fails with ``obtea_failure`` on the blackboard (the goal is
+    unreachable without that action: these domains have one way to it)."""
+    _name, task, domain = load_case(kind, arg)
+    result = plan(task)
+    xml_text = export_tree(result.tree, task, "btcpp", domain)
+    ticks = durations(task, len(arg))
+    for name in result.plan:
+        run = policy_run(xml_text, task, domain, ticks, failures=[PlannedFailure(name, permanent=True)])
+        assert run.status == "FAILURE" and not run.goal_reached, name
+        assert run.failure_reason == FAILURE_REASON and run.halted == []
+        assert (run.failed + run.refused).count(name) == RETRY_ATTEMPTS and name not in run.completed
+
+
+@pytest.mark.xfail(strict=True, reason="known limit (docs/EXPORTS.md, Failures): RetryUntilSuccessful's count "
+                   "restarts when the tree leaves the branch, and the café tree's MoveTo(Coffee) branch "
+                   "leaves it, so a PutDown that fails for good cycles RUNNING instead of FAILURE")
+def test_a_put_down_that_fails_for_good_in_the_cafe_ends_in_failure_in_btcpp_4_10():
+    _name, task, domain = load_case("cafe", "On(Coffee,Table2)")
+    xml_text = export_tree(plan(task).tree, task, "btcpp", domain)
+    run = run_task(xml_text, task, domain=domain, max_ticks=300,
+                   failures=[PlannedFailure("PutDown(Coffee,Table2)", permanent=True)])
+    assert run.status == "FAILURE" and run.failure_reason == FAILURE_REASON

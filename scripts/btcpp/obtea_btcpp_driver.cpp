@@ -44,7 +44,10 @@
 //    "ticks": n, "statuses": [root status of each tick], "goal_at_start": [bool per tick],
 //    "started": [...], "completed": [...], "failed": [...], "halted": [...],
 //    "refused": [...], "spurious": [...], "cost": c, "condition_ticks": n,
-//    "state": [sorted atoms], "goal_reached": bool}
+//    "state": [sorted atoms], "goal_reached": bool, "failure_reason": "..."}
+//
+// "failure_reason" is the root blackboard's string entry `obtea_failure` (what the goal
+// guard's _onFailure script of `obtea export --retries N` writes), present only when set.
 //
 // Action lists hold ground names in order. "halted" are the halts the tree itself made while
 // running (a run cut short by --max-ticks halts its action afterwards; that is not counted).
@@ -69,6 +72,8 @@
 #include <behaviortree_cpp/contrib/json.hpp>
 #include <behaviortree_cpp/loggers/bt_file_logger_v2.h>
 
+
+constexpr const char* kFailureKey = "obtea_failure";
 using json = nlohmann::json;
 
 namespace {
@@ -458,6 +463,11 @@ int main(int argc, char** argv) {
         result["error"] = err.what();
       }
       world.recording = false;
+      // The reason a tree written with the failure policy leaves when its root fails.
+      std::string failure_reason;
+      if (tree->rootBlackboard()->get(kFailureKey, failure_reason)) {
+        result["failure_reason"] = failure_reason;
+      }
       if (logger) {
         // FileLogger2's writer thread drains its queue every 10 ms, and a logger destroyed
         // sooner after the last transition loses them (seen with 4.10.0): give it time.

@@ -163,6 +163,8 @@ class DriverRun:
     state: list[str] = field(default_factory=list)
     goal_reached: bool = False
     error: str | None = None
+    #: The blackboard entry ``obtea_failure`` after the run (the failure policy's reason), if set.
+    failure_reason: str | None = None
 
     @classmethod
     def from_json(cls, data: Mapping[str, Any]) -> DriverRun:
