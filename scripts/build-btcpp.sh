@@ -9,7 +9,7 @@
 #   OBTEA_BTCPP_SRC    vendored source (default: ../shared/vendor/BehaviorTree.CPP-4.10.0,
 #                      relative to the repository, or to the main checkout of a git worktree)
 #   OBTEA_BTCPP_PREFIX install prefix (default: ${XDG_CACHE_HOME:-~/.cache}/obtea/btcpp-4.10.0)
-#   OBTEA_BTCPP_JOBS   parallel compile jobs (default: 1)
+#   OBTEA_BTCPP_JOBS   parallel compile jobs (default: the cores, nproc)
 #
 # Result (a stable interface; tests and benchmarks rely on it):
 #   $PREFIX/lib/libbehaviortree_cpp.so, $PREFIX/include/behaviortree_cpp/...   the library
@@ -43,7 +43,7 @@ else
   SRC=$OBTEA_BTCPP_SRC
 fi
 PREFIX=${OBTEA_BTCPP_PREFIX:-${XDG_CACHE_HOME:-$HOME/.cache}/obtea/btcpp-4.10.0}
-JOBS=${OBTEA_BTCPP_JOBS:-1}
+JOBS=${OBTEA_BTCPP_JOBS:-$(nproc 2>/dev/null || echo 1)}
 DRIVER_SRC=$REPO/scripts/btcpp/obtea_btcpp_driver.cpp
 say() { printf '[build-btcpp] %s\n' "$*" >&2; }
 
