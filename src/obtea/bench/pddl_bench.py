@@ -78,11 +78,7 @@ class PddlJob:
         if grounded:
             row.update(atoms=grounded["atoms"], actions=grounded["actions"],
                        ground_seconds=grounded["ground_seconds"])
-        if planned and self.time_limit is not None and done.cpu_seconds > self.time_limit:
-            # the worker's limit is its own CPU time; what it ran (Fast Downward, for the guided
-            # search) counts against the problem's time too
-            row["error"] = f"time limit ({self.time_limit:g} s, with Fast Downward's search)"
-        elif planned and not done.timed_out:
+        if planned and not done.timed_out:
             row.update(plan_seconds=planned["plan_seconds"], expanded=planned["expanded"],
                        explored=planned["explored"], tree_nodes=planned["tree_nodes"],
                        plan_length=len(planned["plan"]), cost=planned["cost"],
@@ -92,7 +88,10 @@ class PddlJob:
             row["error"] = failed["error"]
             row["unreachable"] = failed["unreachable"]
         elif done.timed_out:
-            row["error"] = f"time limit ({self.time_limit or 0:g} s)"
+            # the CPU time counted is the worker's and its children's: with the guided search a
+            # plan can come back inside the worker's own limit and still be past the problem's
+            by = ", with Fast Downward's search" if planned and planned.get("forward_planner") == "fast-downward" else ""
+            row["error"] = f"time limit ({self.time_limit or 0:g} s{by})"
         elif done.returncode < 0:
             row["error"] = f"killed by signal {-done.returncode}"
         else:
