@@ -51,3 +51,8 @@ FUNCTION_WORDS = CONNECTIVE_WORDS | {"what", "which"}
 WEAK_WORDS = {"is", "are", "be", "to", "at", "on", "for", "in", "of", "from", "with", "by", "off",
               "over", "stays", "stay", "away", "up", "down", "the", "it", "there", "out", "into", "onto"}
 
+#: Words asking to remedy what was just described ("please fix that", "can you sort it out").
+REMEDIES = {("fix",), ("sort",), ("deal", "with"), ("take", "care", "of"), ("handle",), ("remedy",),
+            ("do", "something", "about")}
+#: Words after a remedy that point back at the described state.
+REMEDY_OBJECTS = {"that", "it", "this", "them", "those", "these", "everything", "all"}

@@ -103,6 +103,12 @@ class Phrase:
         return bool(self.elements) and isinstance(self.elements[0], Slot)
 
 
+def opposite_state_words(word: str) -> set[str]:
+    """The words naming the opposite of the state word ``word`` ("clean" -> "dirty"), from the
+    table of common states (empty when ``word`` is none of them)."""
+    return {w for w in _STATES.get(word, "").split("|") if w}
+
+
 def _slot_index(key: str, predicate: str, domain: Domain) -> int:
     params = domain.predicates[predicate].parameters
     for index, param in enumerate(params):

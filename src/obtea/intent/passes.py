@@ -25,6 +25,9 @@ from collections.abc import Callable
 from ..domain.model import Domain
 from .clause_reader import ClauseReader
 from .clauses import AND, OR, merge_join
+from .cues import REMEDIES, REMEDY_OBJECTS
+from .induction import split_name
+from .lexicon import Phrase, Word, opposite_state_words
 from .reading import Unit, Value
 from .text import span_text
 
@@ -236,6 +239,39 @@ def repair(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
     return units
 
 
+def remedy_described(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
+    """"The AC is on and the curtains are open; please fix that": a description of the state
+    followed by a request to remedy it asks for the opposite of what it describes. A phrase
+    that asks for its predicate in words naming the opposite state ("the floor is dirty" read
+    as ``IsClean``) already reads the remedy and keeps its polarity."""
+    remedy = _remedy_position(reader)
+    if remedy is None:
+        return units
+    for unit in units:
+        if unit.last < remedy and unit.phrase is not None and unit.phrase.bare \
+                and not (_names_opposite(unit.phrase) and not unit.phrase.negative):
+            unit.negative = not unit.negative
+            log.debug("%s: a described state to remedy, polarity flipped", unit.predicate)
+    return units
+
+
+def _remedy_position(reader: ClauseReader) -> int | None:
+    """Where a request to remedy what was described begins ("fix that", "sort it out")."""
+    words = [t.text for t in reader.tokens]
+    for i in range(len(words)):
+        for cue in REMEDIES:
+            end = i + len(cue)
+            if tuple(words[i:end]) == cue and set(words[end : end + 2]) & REMEDY_OBJECTS:
+                return i
+    return None
+
+
+def _names_opposite(phrase: Phrase) -> bool:
+    """Do the phrase's words name the opposite of its predicate's state ("dirty" of IsClean)?"""
+    opposite = set().union(*(opposite_state_words(w) for w in split_name(phrase.predicate).words))
+    return any(opposite & element.stems for element in phrase.elements if isinstance(element, Word))
+
+
 def drop_steps(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
     """"Grab the yogurt and bring it to table 3": holding the yogurt is a step, undone by
     the delivery (an action adding the later literal deletes the earlier one over the same
@@ -296,4 +332,4 @@ def _consumed_pairs(domain: Domain) -> set[tuple[str, str]]:
 
 #: The passes that complete the units, in the order they run.
 PASSES: tuple[Callable[[ClauseReader, list[Unit]], list[Unit]], ...] = (
-    lend_triggers, inherit, align, share_arguments, repair)
+    lend_triggers, inherit, align, share_arguments, repair, remedy_described)

@@ -1,0 +1,43 @@
+"""The café's harder kinds of instruction, one mechanism each, on hand-written sentences (none
+from the evaluation sets): a described state followed by a request to remedy it, ..."""
+
+from __future__ import annotations
+
+import pytest
+
+from obtea.domain.cafe import load_cafe_domain
+from obtea.intent.analysis import analyse
+from obtea.logic import equivalent, parse_goal, to_text
+
+CAFE = load_cafe_domain()
+
+
+def first_reading(instruction: str) -> str | None:
+    reading = analyse(instruction, CAFE)
+    return to_text(reading.candidates[0]) if reading.candidates else None
+
+
+def assert_reads(instruction: str, goal: str) -> None:
+    got = first_reading(instruction)
+    assert got is not None, f"no goal for {instruction!r}"
+    assert equivalent(parse_goal(got), parse_goal(goal)), f"{instruction!r} read as {got}, not {goal}"
+
+
+@pytest.mark.parametrize("instruction, goal", [
+    ("The AC is on. Could you deal with it?", "~Active(AC)"),
+    ("The curtains are open. Can you sort that out?", "Closed(Curtain)"),
+    ("The AC is on and the tube light is off, can you fix that?", "~Active(AC) & Active(TubeLight)"),
+    # "dirty" is read as the cleaning it asks for: the remedy keeps that polarity
+    ("The hall light is on and the floor is dirty; please fix that.", "~Active(HallLight) & IsClean(Floor)"),
+])
+def test_a_described_state_followed_by_a_remedy_asks_for_its_opposite(instruction, goal):
+    assert_reads(instruction, goal)
+
+
+@pytest.mark.parametrize("instruction, goal", [
+    ("Make sure the AC is on", "Active(AC)"),  # a state asked for, no remedy
+    ("The floor is dirty, please clean it", "IsClean(Floor)"),  # the request says what it wants
+    ("It's too dark in here, please fix that", "Active(TubeLight) | Active(HallLight)"),  # a complaint
+])
+def test_without_a_described_state_to_remedy_the_polarity_stays(instruction, goal):
+    assert_reads(instruction, goal)
