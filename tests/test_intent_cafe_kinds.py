@@ -1,5 +1,6 @@
 """The café's harder kinds of instruction, one mechanism each, on hand-written sentences (none
-from the evaluation sets): a described state followed by a request to remedy it, ..."""
+from the evaluation sets): a described state followed by a request to remedy it, "or rather"
+and "otherwise" ..."""
 
 from __future__ import annotations
 
@@ -40,4 +41,23 @@ def test_a_described_state_followed_by_a_remedy_asks_for_its_opposite(instructio
     ("It's too dark in here, please fix that", "Active(TubeLight) | Active(HallLight)"),  # a complaint
 ])
 def test_without_a_described_state_to_remedy_the_polarity_stays(instruction, goal):
+    assert_reads(instruction, goal)
+
+
+@pytest.mark.parametrize("instruction, goal", [
+    ("Bring a water to table 2 — or rather a coffee", "On(Coffee,Table2)"),
+    ("Bring a water to table 2. Or rather, a coffee.", "On(Coffee,Table2)"),
+    ("Bring a milk to table 1, or rather to table 3", "On(Milk,Table3)"),
+    ("Switch on the AC and bring a water to table 2, or rather a coffee", "Active(AC) & On(Coffee,Table2)"),
+])
+def test_or_rather_replaces_the_request_before_with_the_one_after(instruction, goal):
+    assert_reads(instruction, goal)
+
+
+@pytest.mark.parametrize("instruction, goal", [
+    ("Bring a coffee to table 2, otherwise a water", "On(Coffee,Table2) | On(Water,Table2)"),
+    ("Bring a coffee to table 2. Otherwise, a water.", "On(Coffee,Table2) | On(Water,Table2)"),
+    ("Switch the AC on. Otherwise open the curtains.", "Active(AC) | ~Closed(Curtain)"),
+])
+def test_otherwise_offers_an_alternative_also_across_a_full_stop(instruction, goal):
     assert_reads(instruction, goal)

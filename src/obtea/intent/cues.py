@@ -56,3 +56,7 @@ REMEDIES = {("fix",), ("sort",), ("deal", "with"), ("take", "care", "of"), ("han
             ("do", "something", "about")}
 #: Words after a remedy that point back at the described state.
 REMEDY_OBJECTS = {"that", "it", "this", "them", "those", "these", "everything", "all"}
+#: Words that take back the request before and give the one after instead ("or rather").
+CORRECTIONS = {("or", "rather"), ("or", "actually"), ("or", "better"), ("no", "wait")}
+#: Words opening a sentence that offer an alternative to the request before ("Otherwise, ...").
+ALTERNATIVES = {"otherwise", "alternatively", "or"}

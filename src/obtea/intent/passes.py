@@ -25,13 +25,57 @@ from collections.abc import Callable
 from ..domain.model import Domain
 from .clause_reader import ClauseReader
 from .clauses import AND, OR, merge_join
-from .cues import REMEDIES, REMEDY_OBJECTS
+from .cues import ALTERNATIVES, CORRECTIONS, REMEDIES, REMEDY_OBJECTS
 from .induction import split_name
 from .lexicon import Phrase, Word, opposite_state_words
 from .reading import Unit, Value
-from .text import span_text
+from .text import SENTENCE_END, span_text
 
 log = logging.getLogger(__name__)
+
+
+def mark_corrections(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
+    """"a water to table 2 — or rather a coffee": the unit after "or rather" is a correction of
+    the request before, to replace it at the end of the passes (:func:`apply_corrections`). A
+    correction, or an alternative opening a sentence ("... to table 2. Otherwise, a water."),
+    joins the sentence before with ``|``, so it shares that request's arguments."""
+    words = [t.text for t in reader.tokens]
+    for position in range(len(words)):
+        correcting = any(tuple(words[position : position + len(cue)]) == cue for cue in CORRECTIONS)
+        opening = words[position] in ALTERNATIVES and (position == 0 or words[position - 1] in SENTENCE_END)
+        if not (correcting or opening):
+            continue
+        index = next((i for i, u in enumerate(units) if u.first > position and reader.real_mentions(u)), None)
+        before = next((u for u in reversed(units[:index or 0]) if u.last < position and reader.real_mentions(u)),
+                      None)
+        if index is None or before is None:
+            continue
+        unit = units[index]
+        unit.correction, unit.join = unit.correction or correcting, OR
+        unit.strong = unit.strong or opening  # "... Otherwise, open the curtains": whole requests
+        moved = unit.sentence
+        for later in units[index:]:
+            if later.sentence == moved:
+                later.sentence = before.sentence
+    return units
+
+
+def apply_corrections(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
+    """Each correction replaces the nearest earlier request of the same predicate, and takes
+    its place in the connectives ("bring a water to table 2, or rather a coffee": the coffee)."""
+    dropped: set[int] = set()
+    for index, unit in enumerate(units):
+        if not unit.correction or unit.predicate is None:
+            continue
+        earlier = next((i for i in range(index - 1, -1, -1) if i not in dropped
+                        and units[i].predicate == unit.predicate and units[i].sentence == unit.sentence), None)
+        if earlier is None:
+            continue
+        dropped.add(earlier)
+        unit.join, unit.marker, unit.strong = units[earlier].join, units[earlier].marker, units[earlier].strong
+        log.debug("'%s' corrected by a later request",
+                  span_text(reader.text, reader.tokens, units[earlier].first, units[earlier].last))
+    return [u for i, u in enumerate(units) if i not in dropped]
 
 
 def lend_triggers(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
@@ -332,4 +376,5 @@ def _consumed_pairs(domain: Domain) -> set[tuple[str, str]]:
 
 #: The passes that complete the units, in the order they run.
 PASSES: tuple[Callable[[ClauseReader, list[Unit]], list[Unit]], ...] = (
-    lend_triggers, inherit, align, share_arguments, repair, remedy_described)
+    mark_corrections, lend_triggers, inherit, align, share_arguments, repair, remedy_described,
+    apply_corrections)

@@ -53,6 +53,7 @@ class Unit(Clause):
     context: str | None = None  # "I am at table 3": a place, not a request
     rejected: Phrase | None = None  # a phrase that matched but cannot take the unit's objects
     options: list = field(default_factory=list)  # every phrase that reads the unit: (phrase, bound, cue)
+    correction: bool = False  # after "or rather": it replaces the request before it
 
 
 @dataclass
