@@ -1,6 +1,6 @@
 """The café's harder kinds of instruction, one mechanism each, on hand-written sentences (none
 from the evaluation sets): a described state followed by a request to remedy it, "or rather"
-and "otherwise" ..."""
+and "otherwise", an elliptical clause that carries a negation ..."""
 
 from __future__ import annotations
 
@@ -60,4 +60,18 @@ def test_or_rather_replaces_the_request_before_with_the_one_after(instruction, g
     ("Switch the AC on. Otherwise open the curtains.", "Active(AC) | ~Closed(Curtain)"),
 ])
 def test_otherwise_offers_an_alternative_also_across_a_full_stop(instruction, goal):
+    assert_reads(instruction, goal)
+
+
+@pytest.mark.parametrize("instruction, goal", [
+    ("Don't turn on the AC, and the hall light too", "~Active(AC) & ~Active(HallLight)"),
+    ("Please don't switch on the AC, or the hall light either", "~Active(AC) & ~Active(HallLight)"),
+    ("Don't leave the chips on table 1, and the yogurt neither", "~On(Chips,Table1) & ~On(Yogurt,Table1)"),
+    # after "nor" the connective negates: the negation before is not counted twice
+    ("Don't turn on the AC nor the hall light", "~Active(AC) & ~Active(HallLight)"),
+    ("Don't put a coffee on table 1 nor on table 2", "~On(Coffee,Table1) & ~On(Coffee,Table2)"),
+    ("Don't put a coffee on table 1, nor a water", "~On(Coffee,Table1) & ~On(Water,Table1)"),
+    ("Don't turn on the AC, nor open the curtains", "~Active(AC) & Closed(Curtain)"),
+])
+def test_an_elliptical_clause_carries_the_negation_to_its_object(instruction, goal):
     assert_reads(instruction, goal)

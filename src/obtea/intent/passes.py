@@ -24,7 +24,7 @@ from collections.abc import Callable
 
 from ..domain.model import Domain
 from .clause_reader import ClauseReader
-from .clauses import AND, OR, merge_join
+from .clauses import AND, NOR, OR, merge_join
 from .cues import ALTERNATIVES, CORRECTIONS, REMEDIES, REMEDY_OBJECTS
 from .induction import split_name
 from .lexicon import Phrase, Word, opposite_state_words
@@ -126,7 +126,7 @@ def inherit(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
                         reader.adopt(unit, previous.phrase, not previous.negated)
                         _except(reader, previous, unit)
                 else:
-                    reader.adopt(unit, previous.phrase, previous.negated or unit.negated)
+                    reader.adopt(unit, previous.phrase, _continued_negation(unit, previous))
             elif later is not None:
                 unit.inherited = True
                 reader.adopt(unit, later.phrase, unit.negated or later.negated)
@@ -139,6 +139,15 @@ def inherit(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
         if unit.phrase is not None:
             previous = unit
     return units
+
+
+def _continued_negation(unit: Unit, previous: Unit) -> bool:
+    """Is an elliptical unit that continues ``previous`` negated? It carries the negation of the
+    request before ("don't turn on the AC, and the hall light too": neither), except after
+    "nor", whose join negates it already ("don't turn on the AC nor the hall light")."""
+    if unit.join == NOR and unit.marker is None:
+        return unit.negated
+    return previous.negated or unit.negated
 
 
 def _except(reader: ClauseReader, request: Unit, exception: Unit) -> None:
