@@ -1,6 +1,7 @@
 """The café's harder kinds of instruction, one mechanism each, on hand-written sentences (none
 from the evaluation sets): a described state followed by a request to remedy it, "or rather"
-and "otherwise", an elliptical clause that carries a negation ..."""
+and "otherwise", an elliptical clause that carries a negation,
+the speaker's place and the wanted object in different sentences ..."""
 
 from __future__ import annotations
 
@@ -75,3 +76,22 @@ def test_otherwise_offers_an_alternative_also_across_a_full_stop(instruction, go
 ])
 def test_an_elliptical_clause_carries_the_negation_to_its_object(instruction, goal):
     assert_reads(instruction, goal)
+
+
+@pytest.mark.parametrize("instruction, goal", [
+    ("We're sitting at table 6. A coffee, please.", "On(Coffee,WindowTable6)"),
+    ("I'm currently at table 3. A milk would be great.", "On(Milk,Table3)"),
+    ("I'm at table 2. A coffee and a cake, please.", "On(Coffee,Table2) & On(Cake,Table2)"),
+    ("I'm at table 3. Turn on the AC. A coffee too, please.", "Active(AC) & On(Coffee,Table3)"),
+    ("I'm seated at table two. Could I get a water?", "On(Water,Table2)"),
+])
+def test_the_speakers_place_in_one_sentence_receives_the_object_named_in_another(instruction, goal):
+    assert_reads(instruction, goal)
+
+
+@pytest.mark.parametrize("instruction", [
+    "I'm at table 3. The coffee was cold.",  # a remark about the coffee, not a request
+    "A coffee, please.",  # no place said
+])
+def test_an_object_named_alone_asks_for_nothing_without_a_place_or_with_other_words(instruction):
+    assert first_reading(instruction) is None

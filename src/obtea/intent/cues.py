@@ -60,3 +60,7 @@ REMEDY_OBJECTS = {"that", "it", "this", "them", "those", "these", "everything", 
 CORRECTIONS = {("or", "rather"), ("or", "actually"), ("or", "better"), ("no", "wait")}
 #: Words opening a sentence that offer an alternative to the request before ("Otherwise, ...").
 ALTERNATIVES = {"otherwise", "alternatively", "or"}
+#: The only words besides an object's name in a request that names nothing but the object
+#: ("a coffee, please", "a milk would be great"): wrappers of politeness, never a verb of its own.
+BARE_REQUEST_WORDS = {"please", "thanks", "thank", "you", "would", "be", "great", "lovely", "nice", "perfect",
+                      "too", "also", "as", "well", "another", "more", "for", "me", "us", "and", "then", "just"}

@@ -3,14 +3,18 @@
 
 In order (:data:`PASSES`, run by :func:`obtea.intent.analysis.analyse`):
 
+* :func:`mark_corrections` — "or rather" marks a correction, "Otherwise, ..." an alternative;
 * :func:`lend_triggers` — a request word with nothing to act on passes its phrase on;
 * :func:`inherit` — a unit without a phrase continues the request before it ("clean the floor
   and the chairs"), with its negation, or shares the phrase after it ("a coffee and a cake to
   table two");
 * :func:`align` — a verb read one way alone joins the request the next unit completes;
+* :func:`deliver_to_speaker` — "I'm at table 3. A water, please.": the thing to the speaker;
 * :func:`share_arguments` — a parameter a unit leaves open is shared with its neighbours
   ("a milk or a yogurt at the bar"), or set by "I am at table 3";
-* :func:`repair` — an incomplete request takes a neighbour's predicate its mentions complete.
+* :func:`repair` — an incomplete request takes a neighbour's predicate its mentions complete;
+* :func:`remedy_described` — "the AC is on; please fix that" asks for the opposite state;
+* :func:`apply_corrections` — a correction replaces the request it corrects.
 
 After them, once the units have predicates, :func:`drop_steps` drops a held object delivered
 later (a step, not a goal) and :func:`drop_contradicted` a request a later one undoes.
@@ -25,7 +29,7 @@ from collections.abc import Callable
 from ..domain.model import Domain
 from .clause_reader import ClauseReader
 from .clauses import AND, NOR, OR, merge_join
-from .cues import ALTERNATIVES, CORRECTIONS, REMEDIES, REMEDY_OBJECTS
+from .cues import ALTERNATIVES, BARE_REQUEST_WORDS, CORRECTIONS, DETERMINERS, REMEDIES, REMEDY_OBJECTS
 from .induction import split_name
 from .lexicon import Phrase, Word, opposite_state_words
 from .reading import Unit, Value
@@ -232,6 +236,34 @@ def by_types(reader: ClauseReader, unit: Unit) -> None:
         unit.values[index] = reader.value(mention, allowed)
 
 
+def deliver_to_speaker(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
+    """"I'm at table three. A water, please.": a request that names only things to serve, with
+    the speaker's place known, asks for them at that place (the one relation of a thing and a
+    place whose places include the speaker's). Words other than politeness ("the coffee was
+    cold") make it no request."""
+    context = reader.context
+    if context is None:
+        return units
+    for unit in units:
+        mentions = reader.real_mentions(unit)
+        if unit.predicate is not None or unit.rejected is not None or not mentions or unit.negated:
+            continue
+        words = {reader.tokens[i].text for i in range(unit.first, unit.last + 1) if i not in reader.in_mention}
+        if not words <= BARE_REQUEST_WORDS | DETERMINERS | {",", "!"}:
+            continue
+        relations = [name for name, domains in reader.param_domains.items()
+                     if len(domains) == 2 and context in domains[1]
+                     and all(set(m.objects) & domains[0] for m in mentions)]
+        if len(relations) != 1:
+            continue
+        unit.predicate, unit.negative = relations[0], False
+        domains = reader.param_domains[unit.predicate]
+        unit.values[0] = reader.value(mentions[0], domains[0], unit) if len(mentions) == 1 else \
+            Value(tuple(o for m in mentions for o in m.objects if o in domains[0]), "and", None)
+        unit.values[1] = Value((context,))
+    return units
+
+
 def share_arguments(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
     """Open parameters from the neighbours that ask for the same predicate (the nearest
     after first, "coffee and dessert to table 3"; then before), then from "I am at ..."."""
@@ -385,5 +417,5 @@ def _consumed_pairs(domain: Domain) -> set[tuple[str, str]]:
 
 #: The passes that complete the units, in the order they run.
 PASSES: tuple[Callable[[ClauseReader, list[Unit]], list[Unit]], ...] = (
-    mark_corrections, lend_triggers, inherit, align, share_arguments, repair, remedy_described,
+    mark_corrections, lend_triggers, inherit, align, deliver_to_speaker, share_arguments, repair, remedy_described,
     apply_corrections)
