@@ -1,7 +1,8 @@
 """The café's harder kinds of instruction, one mechanism each, on hand-written sentences (none
 from the evaluation sets): a described state followed by a request to remedy it, "or rather"
 and "otherwise", an elliptical clause that carries a negation,
-the speaker's place and the wanted object in different sentences ..."""
+the speaker's place and the wanted object in different sentences, and coordinated requests
+that must not borrow each other's arguments."""
 
 from __future__ import annotations
 
@@ -95,3 +96,19 @@ def test_the_speakers_place_in_one_sentence_receives_the_object_named_in_another
 ])
 def test_an_object_named_alone_asks_for_nothing_without_a_place_or_with_other_words(instruction):
     assert first_reading(instruction) is None
+
+
+@pytest.mark.parametrize("instruction, goal", [
+    ("Take the milk to table 1 or table 2, and the chips to table 3",
+     "(On(Milk,Table1) | On(Milk,Table2)) & On(Chips,Table3)"),
+    ("Take the milk to table 1 or table 2 and the chips to table 3",
+     "(On(Milk,Table1) | On(Milk,Table2)) & On(Chips,Table3)"),
+    ("Put a water on table 2 or table 3, and a cake on the bar",
+     "(On(Water,Table2) | On(Water,Table3)) & On(Cake,Bar)"),
+    # sharing forward stays where nothing before has the argument
+    ("Bring either a coffee, a cake, or a yogurt to table 2",
+     "On(Coffee,Table2) | On(Cake,Table2) | On(Yogurt,Table2)"),
+    ("Bring a coffee to table 1 or a cake", "On(Coffee,Table1) | On(Cake,Table1)"),
+])
+def test_coordinated_requests_keep_their_own_arguments(instruction, goal):
+    assert_reads(instruction, goal)

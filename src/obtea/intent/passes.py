@@ -288,11 +288,15 @@ def _neighbour_value(reader: ClauseReader, units: list[Unit], index: int, param:
     predicate = predicate or unit.predicate
     after = []
     for other in units[index + 1 :]:
+        if other.strong and other.join == AND:  # ", and the chips to table 3": a request of its own
+            break
         if other.phrase is not None and not other.inherited and not other.phrase.bare \
                 and other.phrase is not unit.phrase:
             break
         after.append(other)
-    for other in [*after, *reversed(units[:index])]:
+    before = list(reversed(units[:index]))
+    # "the milk to table 1 or table 2 and ...": an alternative shares with the request before
+    for other in [*before, *after] if unit.join == OR else [*after, *before]:
         if other.sentence == unit.sentence and other.predicate == predicate and param in other.values:
             return other.values[param]
     return None
