@@ -288,8 +288,6 @@ def _neighbour_value(reader: ClauseReader, units: list[Unit], index: int, param:
     predicate = predicate or unit.predicate
     after = []
     for other in units[index + 1 :]:
-        if other.strong and other.join == AND:  # ", and the chips to table 3": a request of its own
-            break
         if other.phrase is not None and not other.inherited and not other.phrase.bare \
                 and other.phrase is not unit.phrase:
             break
