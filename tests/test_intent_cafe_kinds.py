@@ -109,6 +109,8 @@ def test_an_object_named_alone_asks_for_nothing_without_a_place_or_with_other_wo
     ("Bring either a coffee, a cake, or a yogurt to table 2",
      "On(Coffee,Table2) | On(Cake,Table2) | On(Yogurt,Table2)"),
     ("Bring a coffee to table 1 or a cake", "On(Coffee,Table1) | On(Cake,Table1)"),
+    ("Bring the chips, a yogurt, and a milk to table 2",
+     "On(Chips,Table2) & On(Yogurt,Table2) & On(Milk,Table2)"),
 ])
 def test_coordinated_requests_keep_their_own_arguments(instruction, goal):
     assert_reads(instruction, goal)
