@@ -34,6 +34,7 @@ from ..domain.model import Domain
 from ..logic import And, Atom, Formula, Not, Or, to_text
 from .clause_reader import ClauseReader
 from .clauses import AND, OR, Part, cut_clauses, join_all, join_sentence, merge_join
+from .distribution import assignment, counted
 from .passes import PASSES, drop_contradicted, drop_steps
 from .reading import Anchor, Reading, Unit
 from .reports import report_ungrounded, report_unused
@@ -102,20 +103,25 @@ def unit_formulas(reader: ClauseReader, unit: Unit) -> list[Formula]:
     if any(i not in unit.values for i in range(len(domains))):
         return []
     anchor = reader.anchor(unit.first, unit.last)
+    values = [unit.values[index] for index in range(len(domains))]
+    distributed = assignment(values)  # "one seedling in each pot": a pot each, not every pairing
+    if distributed is not None:
+        return [literals(reader, unit, distributed, {"and"}, anchor)]
     options: list[list[tuple[tuple[str, ...], str]]] = []
-    for index in range(len(domains)):
-        value = unit.values[index]
+    for value in values:
         if value.mode == "ambiguous":
             options.append([((o,), "one") for o in value.objects])
         else:
-            options.append([(value.objects, value.mode)])
-    return [literals(reader, unit, choice, anchor) for choice in itertools.product(*options)]
+            options.append([(counted(value), value.mode)])
+    return [literals(reader, unit, list(itertools.product(*(objects for objects, _ in choice))),
+                     {mode for objects, mode in choice if len(objects) > 1}, anchor)
+            for choice in itertools.product(*options)]
 
-def literals(reader: ClauseReader, unit: Unit, choice, anchor: Anchor) -> Formula:
-    """The literals of one reading: several objects joined as their mention joins them; a
-    negating word over several objects asks for none of them."""
-    combos = list(itertools.product(*(objects for objects, _ in choice)))
-    modes = {mode for objects, mode in choice if len(objects) > 1}
+def literals(reader: ClauseReader, unit: Unit, combos: list[tuple[str, ...]], modes: set[str],
+             anchor: Anchor) -> Formula:
+    """The literals of one reading, one per argument tuple of ``combos``: several objects
+    joined as their mentions join them (``modes``); a negating word over several objects asks
+    for none of them."""
     parts: list[Formula] = []
     for args in combos:
         atom = Atom(unit.predicate, tuple(args))

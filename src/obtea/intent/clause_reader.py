@@ -38,6 +38,7 @@ from .cues import (
     WEAK_WORDS,
     WRAPPERS,
 )
+from .distribution import counted_positions, quantifier
 from .grammar import goal_parameter_types, goal_predicates
 from .induction import split_name
 from .lexicon import Phrase, Slot, Word, domain_phrases
@@ -55,7 +56,8 @@ class ClauseReader:
         self.text = instruction
         self.domain = domain
         self.tokens = tokenize(instruction)
-        self.mentions = find_mentions(self.tokens, domain)
+        self.counts = counted_positions(instruction, self.tokens)  # "two bulbs": a count, not bulb 2
+        self.mentions = find_mentions(self.tokens, domain, self.counts)
         self.unknowns = [u for u in find_unknowns(self.tokens, domain)
                          if not any(m.first <= u.last and u.first <= m.last for m in self.mentions if m.exact)]
         self.mentions = _resolve_heads(self.mentions)
@@ -394,6 +396,16 @@ class ClauseReader:
                 unit.values[index] = default
 
     def value(self, mention: Mention, allowed: set[str], unit: Unit | None = None) -> Value:
+        """The objects of ``mention`` that fit a parameter, how they combine, and how the
+        words around it spread them (a count, "each", "separate", "a")."""
+        value = self._combined(mention, allowed, unit)
+        value.count = self.counts.get(mention.first - 1)
+        value.quantifier = quantifier(self.text, self.tokens, mention.first - (value.count is not None))
+        if value.count == 1 and value.mode == "and" and not mention.exact:  # "one seedling": any one
+            value.mode = "ambiguous"
+        return value
+
+    def _combined(self, mention: Mention, allowed: set[str], unit: Unit | None = None) -> Value:
         objects = tuple(o for o in mention.objects if o in allowed)
         if not mention.exact and unit is not None:  # "the light in the hall": the hall light
             for other in unit.mentions:

@@ -15,6 +15,7 @@ Names of things the domain does not have (``Domain.related``: "cappuccino" -> cl
 
 from __future__ import annotations
 
+from collections.abc import Collection
 from dataclasses import dataclass
 
 from ..domain.model import Domain
@@ -61,8 +62,9 @@ def _content(tokens: list[Token]) -> list[int]:
     return keep
 
 
-def find_mentions(tokens: list[Token], domain: Domain) -> list[Mention]:
-    """The object mentions of ``tokens``, longest phrase first, in order."""
+def find_mentions(tokens: list[Token], domain: Domain, counts: Collection[int] = ()) -> list[Mention]:
+    """The object mentions of ``tokens``, longest phrase first, in order; a number at one of
+    the ``counts`` positions counts the noun after it ("two bulbs") and names no object."""
     index = name_index(domain)
     positions = _content(tokens)
     words = spell([singular(tokens[i].text) for i in positions], index.vocabulary)
@@ -72,6 +74,9 @@ def find_mentions(tokens: list[Token], domain: Domain) -> list[Mention]:
     start = 0
     while start < len(words):
         found = None
+        if positions[start] in counts:
+            start += 1
+            continue
         for length in range(min(max(index.longest, 3), len(words) - start), 0, -1):
             span = words[start : start + length]
             if any(tokens[positions[start + k]].is_punct for k in range(length)):
@@ -111,7 +116,7 @@ def find_mentions(tokens: list[Token], domain: Domain) -> list[Mention]:
             numbered[positions[end - 1]] = name_words(objects[0])
         start = end
     for k, word in enumerate(words):
-        if covered[k]:
+        if covered[k] or positions[k] in counts:
             continue
         if word.isdigit() and _stands_alone(words, k):  # "water to table 1 and coffee to the 2nd"
             earlier = [w for at, w in numbered.items() if at < positions[k] and w[-1].isdigit()]

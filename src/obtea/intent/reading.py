@@ -35,6 +35,8 @@ class Value:
     objects: tuple[str, ...]
     mode: str = "one"  # one | and | or | ambiguous
     mention: Mention | None = None
+    count: int | None = None  # "two bulbs": how many of the objects are asked for
+    quantifier: str | None = None  # each | separate | a: how the value spreads (obtea.intent.distribution)
 
 
 @dataclass
