@@ -100,3 +100,9 @@ def test_too_few_objects_for_distinct_shares_is_no_assignment(shed):
     # four bulbs, two crates: no crate each; the reading falls back to one crate for all
     inside = pairs(literals("Put every bulb in a crate.", shed))
     assert len(inside) == 1 and len(next(iter(inside.values()))) == 4
+
+
+def test_counts_of_several_placing_requests_take_different_objects(shed):
+    found = literals("Put one bulb on the trowel and two bulbs into the first crate.", shed)
+    placed = [literal.split("(")[1].split(",")[0] for literal in found]
+    assert len(found) == 3 and len(set(placed)) == 3

@@ -34,7 +34,7 @@ from ..domain.model import Domain
 from ..logic import And, Atom, Formula, Not, Or, to_text
 from .clause_reader import ClauseReader
 from .clauses import AND, OR, Part, cut_clauses, join_all, join_sentence, merge_join
-from .distribution import assignment, counted
+from .distribution import assignment, counted, distinct_counts
 from .passes import PASSES, drop_contradicted, drop_steps
 from .reading import Anchor, Reading, Unit
 from .reports import report_ungrounded, report_unused
@@ -63,6 +63,7 @@ def analyse(instruction: str, domain: Domain) -> Reading:
     units = drop_contradicted(reader, drop_steps(reader, units))
     for unit in units:
         reader.settle(unit)
+    distinct_counts([u.values for u in units])  # "one bulb here, two bulbs there": three bulbs
     reading.induced = any(u.phrase is not None and u.phrase.derived for u in units)
     alternatives = [unit_formulas(reader, u) for u in units]
     kept = [(u, a) for u, a in zip(units, alternatives) if a]

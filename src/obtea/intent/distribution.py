@@ -14,7 +14,8 @@ grounding, since any one of them is what the person asked for.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import MutableMapping, Sequence
+from dataclasses import replace
 
 from .reading import Value
 from .text import NUMBER_WORDS, Token, singular
@@ -93,6 +94,26 @@ def assignment(values: Sequence[Value]) -> list[tuple[str, ...]] | None:
 def counted(value: Value) -> tuple[str, ...]:
     """The objects a counted value asks for where nothing distributes it: the first ``count``."""
     return value.objects[: value.count] if value.count else value.objects
+
+
+def distinct_counts(requests: Sequence[MutableMapping[int, Value]]) -> None:
+    """Counted values of several requests take different objects, in order: "one bulb on the
+    bench and two bulbs in the crate" are three bulbs. Each request's parameter values are
+    replaced (never changed in place: requests may share them). Only relations take objects
+    (a thing is in one place; "soak two seedlings" and "pot one seedling" may share one); a
+    request that distributes, or a count the objects left cannot meet, keeps its values."""
+    taken: set[str] = set()
+    for values in requests:
+        if len(values) < 2 or assignment([values[index] for index in sorted(values)]) is not None:
+            continue
+        for index, value in list(values.items()):
+            if not value.count:
+                continue
+            free = tuple(o for o in value.objects if o not in taken)
+            if len(free) < value.count:
+                continue
+            values[index] = replace(value, objects=free if value.mode == "ambiguous" else free[: value.count])
+            taken.update(free[: value.count])
 
 
 def _share(over: Value, shared: Value) -> int | None:
