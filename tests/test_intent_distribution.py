@@ -106,3 +106,9 @@ def test_counts_of_several_placing_requests_take_different_objects(shed):
     found = literals("Put one bulb on the trowel and two bulbs into the first crate.", shed)
     placed = [literal.split("(")[1].split(",")[0] for literal in found]
     assert len(found) == 3 and len(set(placed)) == 3
+
+
+def test_separate_across_a_list_gives_each_item_its_own_container(shed):
+    inside = pairs(literals("Put the first seedling and the second bulb into separate flowerpots.", shed))
+    assert len(inside) == 2 and all(len(things) == 1 for things in inside.values())
+    assert sorted(t for things in inside.values() for t in things) == ["bulb_n_01_2", "seedling_n_01_1"]

@@ -98,7 +98,8 @@ def counted(value: Value) -> tuple[str, ...]:
 
 def distinct_counts(requests: Sequence[MutableMapping[int, Value]]) -> None:
     """Counted values of several requests take different objects, in order: "one bulb on the
-    bench and two bulbs in the crate" are three bulbs. Each request's parameter values are
+    bench and two bulbs in the crate" are three bulbs, "a seedling and a bulb into separate
+    pots" two pots. Each request's parameter values are
     replaced (never changed in place: requests may share them). Only relations take objects
     (a thing is in one place; "soak two seedlings" and "pot one seedling" may share one); a
     request that distributes, or a count the objects left cannot meet, keeps its values."""
@@ -107,13 +108,17 @@ def distinct_counts(requests: Sequence[MutableMapping[int, Value]]) -> None:
         if len(values) < 2 or assignment([values[index] for index in sorted(values)]) is not None:
             continue
         for index, value in list(values.items()):
-            if not value.count:
+            count = value.count or (1 if value.quantifier == "separate" else None)
+            if not count:
                 continue
             free = tuple(o for o in value.objects if o not in taken)
-            if len(free) < value.count:
+            if len(free) < count:
                 continue
-            values[index] = replace(value, objects=free if value.mode == "ambiguous" else free[: value.count])
-            taken.update(free[: value.count])
+            if value.quantifier == "separate" and not value.count:  # "an apple and a pear on separate plates"
+                values[index] = replace(value, objects=free[:1], mode="one")
+            else:
+                values[index] = replace(value, objects=free if value.mode == "ambiguous" else free[:count])
+            taken.update(free[:count])
 
 
 def _share(over: Value, shared: Value) -> int | None:
