@@ -112,3 +112,9 @@ def test_separate_across_a_list_gives_each_item_its_own_container(shed):
     inside = pairs(literals("Put the first seedling and the second bulb into separate flowerpots.", shed))
     assert len(inside) == 2 and all(len(things) == 1 for things in inside.values())
     assert sorted(t for things in inside.values() for t in things) == ["bulb_n_01_2", "seedling_n_01_1"]
+
+
+def test_a_quantifier_after_a_preposition_is_no_missing_object(shed):
+    assert analyse("Please put two bulbs in each crate.", shed).warnings == []
+    warnings = analyse("Please put two bulbs in each patio.", shed).warnings
+    assert any("'patio'" in w for w in warnings) and not any("'each'" in w for w in warnings)

@@ -11,11 +11,13 @@ from .clause_reader import ClauseReader
 from .cues import (
     COMMON,
     DETERMINERS,
+    EVERY,
     FUNCTION_WORDS,
     NEGATORS,
     PLACE_PREPOSITIONS,
     PRONOUNS,
 )
+from .distribution import SEPARATE
 from .grammar import goal_parameter_types
 from .lexicon import Word
 from .reading import Unit
@@ -68,7 +70,7 @@ def report_unknown_places(reader: ClauseReader, reported: set) -> None:
         if token.text not in PLACE_PREPOSITIONS:
             continue
         j = i + 1
-        while j < len(reader.tokens) and reader.tokens[j].text in DETERMINERS:
+        while j < len(reader.tokens) and reader.tokens[j].text in DETERMINERS | EVERY | SEPARATE:  # "in each crate"
             j += 1
         if j >= len(reader.tokens) or j in reader.in_mention:
             continue
