@@ -9,7 +9,8 @@ before its noun, or a plural whose partner is "separate") gets its own share of 
 
 The words are read around each mention (:func:`quantifier`, :func:`counted_positions`); the
 assignment is made over the problem's objects in their order (:func:`assignment`): one
-grounding, since any one of them is what the person asked for.
+grounding, since any one of them is what the person asked for. Counts and "separate" spread
+over several requests take different objects (:func:`distinct_counts`).
 """
 
 from __future__ import annotations
@@ -99,8 +100,8 @@ def counted(value: Value) -> tuple[str, ...]:
 def distinct_counts(requests: Sequence[MutableMapping[int, Value]]) -> None:
     """Counted values of several requests take different objects, in order: "one bulb on the
     bench and two bulbs in the crate" are three bulbs, "a seedling and a bulb into separate
-    pots" two pots. Each request's parameter values are
-    replaced (never changed in place: requests may share them). Only relations take objects
+    pots" two pots. Each request's parameter values are replaced (never changed in place:
+    requests may share them). Only relations take objects
     (a thing is in one place; "soak two seedlings" and "pot one seedling" may share one); a
     request that distributes, or a count the objects left cannot meet, keeps its values."""
     taken: set[str] = set()
