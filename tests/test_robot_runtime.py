@@ -88,6 +88,41 @@ def test_an_action_that_always_fails_is_given_up_after_the_retries_with_the_reas
     assert run.halts == 0 and run.spurious_starts == 0
 
 
+@pytest.mark.parametrize("failing", ["PutDown(Coffee,Table2)", "MoveTo(Table2)"])
+def test_the_bound_holds_when_the_cafe_tree_leaves_the_branch_and_comes_back(cafe, failing):
+    """The café tree leaves a failing action's branch (``MoveTo(Coffee)``) and comes back: the
+    count goes on across the re-entries, so the run ends in FAILURE with the reason after
+    RETRY_ATTEMPTS attempts instead of cycling RUNNING to the tick limit; without a planner,
+    the tree alone ends it when it comes back to a state it left."""
+    _, task = cafe
+    world = SimulatedWorld(task, duration=lambda _a: 2, flaky=lambda a: a.name == failing)
+    run = run_on_robot(plan(task).tree, world, replan=replanner, tick_limit=300)
+    assert run.status is Status.FAILURE and run.given_up == [failing]
+    assert run.failed_attempts == RETRY_ATTEMPTS and run.halts == 0 and run.spurious_starts == 0
+    assert run.reason.startswith(f"{failing} failed {RETRY_ATTEMPTS} times in a row; the goal is unreachable "
+                                 "from the state reached (")
+    world = SimulatedWorld(task, duration=lambda _a: 2, flaky=lambda a: a.name == failing)
+    run = run_on_robot(plan(task).tree, world, tick_limit=300)
+    assert run.status is Status.FAILURE and run.failed_attempts == RETRY_ATTEMPTS and run.halts == 0
+    assert run.reason == (f"{failing} failed {RETRY_ATTEMPTS} times in a row; the tree comes back to a "
+                          "state it left without reaching the goal")
+
+
+def test_failures_of_an_action_that_then_succeeds_do_not_add_up(cafe):
+    """The count is of failures since the action's last success: an action failing 4 times
+    before each of its successes is never given up on, and the goal is reached."""
+    _, task = cafe
+    attempts: dict[str, int] = {}
+
+    def four_then_one(action) -> bool:
+        attempts[action.name] = attempts.get(action.name, 0) + 1
+        return attempts[action.name] % RETRY_ATTEMPTS != 0
+    result = plan(task)
+    run = run_on_robot(result.tree, SimulatedWorld(task, flaky=four_then_one), replan=replanner)
+    assert run.reached and run.given_up == [] and run.replans == 0
+    assert run.failed_attempts == (RETRY_ATTEMPTS - 1) * len(result.plan)
+
+
 def test_a_locked_door_makes_the_robot_take_another_way_or_say_why(hospital):
     _, task = hospital
     world = SimulatedWorld(task, flaky=lambda a: a.name == OPEN_PHARMACY)

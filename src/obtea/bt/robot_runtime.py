@@ -15,13 +15,17 @@ with the failure policy a robot can live with:
   to the next branch;
 * **bounded retry**: an action that fails is retried by the tree itself: the tick returns
   RUNNING and the next tick decides again from the root, where the same branch applies while
-  the state is the same. After :data:`RETRY_ATTEMPTS` failures in a row in one state the
-  action counts as failing in that state (the walk skips it, so another branch may apply);
-  the count restarts whenever the state changes;
-* **FAILURE only when the goal is unreachable**: when no branch applies, the goal is planned
-  from the state reached, without the actions given up on. Reachable, the run goes on with
-  that tree (at most :data:`MAX_REPLANS` times a run); unreachable, the root fails and
-  :attr:`RobotRun.reason` says why.
+  the state is the same. Its failures are counted from its last success, across every
+  branch and state that chooses it, so a tree that leaves the branch and comes back (the
+  café's ``MoveTo(Coffee)`` one) does not restart the count. After :data:`RETRY_ATTEMPTS`
+  failures the action is given up on for the rest of the run: the walk skips it;
+* **FAILURE only when the goal is unreachable**: when an action is given up on, or no branch
+  applies, the goal is planned from the state reached, without the actions given up on.
+  Reachable, the run goes on with that tree (at most :data:`MAX_REPLANS` times a run);
+  unreachable, the root fails and :attr:`RobotRun.reason` says why. Without a planner, the
+  tree alone decides: the run fails when no branch applies, or when, once an action is given
+  up on, an action's completion brings the world back to a state it was in since (the
+  walk depends only on the state and the actions given up on, so the tree would cycle).
 
 :class:`RobotRun` counts what a robot team measures: halts, spurious starts (an action
 started whose effect already held: zero under this policy), failed attempts, replans.
@@ -160,8 +164,8 @@ def run_on_robot(
     covers ends the run with the reason).
     """
     run = RobotRun(Status.RUNNING, world)
-    failures: dict[str, int] = {}
-    failure_state: State | None = None
+    failures: dict[str, int] = {}  # failed attempts of each action since its last success
+    since_given_up: set[State] = set()  # states completions reached since the last give-up
     job: ActionJob | None = None
     walker = _Walker(lambda action: failures.get(action.name, 0) < attempts)
     while run.ticks < tick_limit:
@@ -169,9 +173,6 @@ def run_on_robot(
             between_ticks(run.ticks, world)
         run.ticks += 1
         world.metrics.steps += 1
-        if world.state != failure_state:  # a new state: every action may be tried again
-            failures.clear()
-            failure_state = world.state
         if world.goal_holds():
             if job is not None:
                 job.halt()
@@ -199,8 +200,25 @@ def run_on_robot(
         if result is Status.FAILURE:
             failures[action.name] = failures.get(action.name, 0) + 1
             job = None
+            if failures[action.name] == attempts:  # given up on: is the goal reachable without it?
+                since_given_up.clear()
+                if replan is not None:
+                    tree = _recover(run, world, failures, attempts, replan)
+                    if tree is None:
+                        run.status = Status.FAILURE
+                        return run
         elif result is Status.SUCCESS:
+            failures.pop(action.name, None)
             job = None
+            given_up = _given_up(failures, attempts)
+            if given_up and replan is None:
+                if world.state in since_given_up:
+                    run.given_up = given_up
+                    run.reason = (f"{', '.join(given_up)} failed {attempts} times in a row; the tree "
+                                  "comes back to a state it left without reaching the goal")
+                    run.status = Status.FAILURE
+                    return run
+                since_given_up.add(world.state)
     run.status = Status.RUNNING
     run.reason = f"the tick limit of {tick_limit} was reached"
     if job is not None:
@@ -208,11 +226,16 @@ def run_on_robot(
     return run
 
 
+def _given_up(failures: dict[str, int], attempts: int) -> list[str]:
+    """The actions given up on: those that failed ``attempts`` times since their last success."""
+    return sorted(name for name, count in failures.items() if count >= attempts)
+
+
 def _recover(run: RobotRun, world: SimulatedWorld, failures: dict[str, int], attempts: int,
              replan: Planner | None) -> Node | None:
     """No branch applies: a tree planned from the state reached without the actions given up
     on, or ``None`` with ``run.reason`` set when the goal is unreachable (or no replanning)."""
-    given_up = sorted(name for name, count in failures.items() if count >= attempts)
+    given_up = _given_up(failures, attempts)
     run.given_up = given_up
     failing = f"{', '.join(given_up)} failed {attempts} times in a row; " if given_up else ""
     task = world.task
