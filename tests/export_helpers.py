@@ -177,7 +177,7 @@ FORBIDDEN = set(" \t\n\r<>&\"'/\\:*?|.")
 RESERVED = {"name", "ID", "_autoremap", "_skipIf", "_failureIf", "_successIf", "_while",
             "_onSuccess", "_onFailure", "_onHalted", "_post"}
 CONTROLS = {"Fallback", "Sequence", "ReactiveFallback", "ReactiveSequence"}
-BUILTIN_LEAVES = {"AlwaysSuccess", "AlwaysFailure"}
+BUILTIN_LEAVES = {"AlwaysSuccess", "AlwaysFailure", "Script", "ScriptCondition"}
 DECORATORS = {"Inverter", "ForceFailure", "KeepRunningUntilFailure", "RetryUntilSuccessful"}
 
 
@@ -241,7 +241,7 @@ def btcpp_problems(xml_text: str) -> list[str]:
             model_kind, ports = declared[node_id]
             if model_kind != kind:
                 problems.append(f"leaf {node_id!r} is a {kind} but declared as {model_kind}")
-            attributes = set(element.attrib) - {"ID", "name"}
+            attributes = set(element.attrib) - RESERVED  # the failure policy's scripts are no ports
             if attributes != ports:
                 problems.append(f"leaf {node_id!r} uses ports {sorted(attributes)}, declared {sorted(ports)}")
             if len(element):

@@ -19,7 +19,7 @@ from obtea.bt import execute
 from obtea.bt.btcpp_driver import DriverRun, Perturbation, PlannedFailure, run_task
 from obtea.bt.btcpp_xml import read_btcpp
 from obtea.bt.export import export_tree
-from obtea.bt.export.btcpp_failures import FAILURE_REASON
+from obtea.bt.export.btcpp_failures import FAILURE_REASON, given_up_reason
 from obtea.bt.robot_runtime import RETRY_ATTEMPTS
 from obtea.bt.runlog import read_btlog, runtime_xml
 from obtea.bt.simulation import SimulatedWorld, TickRun
@@ -240,7 +240,8 @@ def policy_run(xml_text: str, task: Task, domain, ticks: dict[str, int], **world
     assert run.error is None
     assert_contract(run)
     assert run.spurious == []
-    assert run.status != "FAILURE" or run.failure_reason == FAILURE_REASON
+    reasons = {FAILURE_REASON, *(given_up_reason(action.name, RETRY_ATTEMPTS) for action in task.actions)}
+    assert run.status != "FAILURE" or run.failure_reason in reasons
     assert run.status == "FAILURE" or run.failure_reason is None
     return run
 
@@ -301,16 +302,31 @@ def test_an_action_that_fails_for_good_ends_in_failure_with_the_reason_in_btcpp_
     for name in result.plan:
         run = policy_run(xml_text, task, domain, ticks, failures=[PlannedFailure(name, permanent=True)])
         assert run.status == "FAILURE" and not run.goal_reached, name
-        assert run.failure_reason == FAILURE_REASON and run.halted == []
+        assert run.failure_reason == given_up_reason(name, RETRY_ATTEMPTS) and run.halted == []
         assert (run.failed + run.refused).count(name) == RETRY_ATTEMPTS and name not in run.completed
 
 
-@pytest.mark.xfail(strict=True, reason="known limit (docs/EXPORTS.md, Failures): RetryUntilSuccessful's count "
-                   "restarts when the tree leaves the branch, and the café tree's MoveTo(Coffee) branch "
-                   "leaves it, so a PutDown that fails for good cycles RUNNING instead of FAILURE")
-def test_a_put_down_that_fails_for_good_in_the_cafe_ends_in_failure_in_btcpp_4_10():
+@pytest.mark.parametrize("failing", ["PutDown(Coffee,Table2)", "MoveTo(Table2)"])
+def test_an_action_that_fails_for_good_in_the_cafe_ends_in_failure_naming_it_in_btcpp_4_10(failing):
+    """The café tree leaves the failing action's branch (``MoveTo(Coffee)``) and comes back;
+    the count on the blackboard goes on across the re-entries, so after 5 failures nothing
+    more starts, nothing is halted, and the root fails with the reason naming the action."""
     _name, task, domain = load_case("cafe", "On(Coffee,Table2)")
     xml_text = export_tree(plan(task).tree, task, "btcpp", domain)
-    run = run_task(xml_text, task, domain=domain, max_ticks=300,
-                   failures=[PlannedFailure("PutDown(Coffee,Table2)", permanent=True)])
-    assert run.status == "FAILURE" and run.failure_reason == FAILURE_REASON
+    run = run_task(xml_text, task, domain=domain, max_ticks=300, ticks=lambda _action: 2,
+                   failures=[PlannedFailure(failing, permanent=True)])
+    assert run.error is None and run.status == "FAILURE" and not run.goal_reached
+    assert run.failure_reason == given_up_reason(failing, RETRY_ATTEMPTS) and run.halted == []
+    assert (run.failed + run.refused).count(failing) == RETRY_ATTEMPTS and run.spurious == []
+
+
+@pytest.mark.parametrize("failing", ["PutDown(Coffee,Table2)", "MoveTo(Table2)"])
+def test_an_action_that_fails_for_good_in_the_cafe_ends_in_failure_in_btcpp_4_8(failing):
+    """The same in the 4.8.2 that ``behaviortreepy`` bundles, ticking the exported XML."""
+    _name, task, domain = load_case("cafe", "On(Coffee,Table2)")
+    xml_text = export_tree(plan(task).tree, task, "btcpp", domain)
+    world = SimulatedWorld(task, duration=lambda _action: 2, flaky=lambda action: action.name == failing)
+    run = simulate(read_btcpp(xml_text), world, domain=domain, tick_limit=300)
+    assert run.status.name == "FAILURE" and not world.goal_holds()
+    assert sum(event == ("fail", failing) for event in world.events) == RETRY_ATTEMPTS
+    assert not any(kind == "halt" for kind, _ in world.events)

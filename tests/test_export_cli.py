@@ -147,8 +147,12 @@ def test_cli_writes_the_failure_policy_by_default_and_retries_sets_or_drops_it(t
             root = ET.fromstring(xml_text)
             retried = _retried_actions(root)
             assert retried and all(count == attempts for count, _name in retried), (argv, fmt, retried)
-            guard = root.find("BehaviorTree").find("ReactiveFallback")
+            guard = root.find("BehaviorTree").find(".//ReactiveFallback[@name='goal guard']")
             assert ("_onFailure" in guard.attrib) == (attempts is not None)
+            counted = [leaf for leaf in root.iter() if "_onFailure" in leaf.attrib and leaf is not guard]
+            assert len(counted) == len(retried) if attempts else counted == []  # one failure count per action
+            if attempts:
+                assert all(f">= {attempts})" in leaf.get("_onFailure") for leaf in counted)
     task = read_problem(COFFEE, goal="On(Coffee,Table1)")  # the bare form is exactly the library's retries=0
     assert out.read_text(encoding="utf-8") == export_tree(plan(task).tree, task, "btcpp-flat", retries=0)
 

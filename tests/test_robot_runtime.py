@@ -248,7 +248,7 @@ def test_the_export_with_the_policy_retries_in_behaviortree_cpp(cafe, hospital, 
 
 def test_the_export_with_the_policy_gives_up_with_the_reason_on_the_blackboard(cafe):
     pytest.importorskip("behaviortreepy")
-    from obtea.bt.export.btcpp_failures import FAILURE_KEY, FAILURE_REASON
+    from obtea.bt.export.btcpp_failures import FAILURE_KEY, given_up_reason
 
     domain, task = cafe
     world = SimulatedWorld(task, duration=lambda _a: 2, flaky=lambda a: a.name == "PickUp(Coffee)")
@@ -256,7 +256,7 @@ def test_the_export_with_the_policy_gives_up_with_the_reason_on_the_blackboard(c
     run = tick_until_done(tree, world)
     assert run.status is Status.FAILURE and run.ticks < 30
     assert sum(kind == "fail" for kind, _ in world.events) == RETRY_ATTEMPTS and spurious_starts(world) == 0
-    assert tree.root_blackboard().get_string(FAILURE_KEY) == FAILURE_REASON
+    assert tree.root_blackboard().get_string(FAILURE_KEY) == given_up_reason("PickUp(Coffee)", RETRY_ATTEMPTS)
 
 
 def test_obtea_run_on_the_simulated_robot(capsys):

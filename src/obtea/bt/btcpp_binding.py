@@ -29,6 +29,10 @@ from ..errors import ObteaError
 from .btcpp_xml import BtcppDocument, Leaf, read_btcpp, subtree_cycle
 from .runtime import Status
 
+#: A leaf's attributes BehaviorTree.CPP evaluates itself (the failure policy's counters).
+SCRIPT_ATTRIBUTES = frozenset({"_skipIf", "_failureIf", "_successIf", "_while",
+                               "_onSuccess", "_onFailure", "_onHalted", "_post"})
+
 
 class Job(Protocol):
     """What an action leaf runs: ``start`` then ``running`` each tick until not RUNNING; ``halt``."""
@@ -91,8 +95,10 @@ def load_tree(document: BtcppDocument | str, condition_for: ConditionFor, action
         element = copies[id(leaf.element)]
         node_id = f"obtea_leaf_{number}"
         element.tag = node_id
+        scripts = {key: value for key, value in element.attrib.items() if key in SCRIPT_ATTRIBUTES}
         element.attrib.clear()
         element.set("name", leaf.name or leaf.label)
+        element.attrib.update(scripts)  # the leaf's pre- and post-condition scripts stay BehaviorTree.CPP's
         check = condition_for(leaf)
         if check is not None:
             factory.register_simple_condition(

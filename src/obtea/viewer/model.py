@@ -13,6 +13,7 @@ from __future__ import annotations
 import xml.etree.ElementTree as ET
 from typing import Any
 
+from ..bt.export.btcpp_failures import INIT_NAME
 from ..bt.runlog import BtLog, BtStatus, RunLog, tree_nodes
 from ..errors import ObteaError
 
@@ -98,8 +99,13 @@ def view_from_btlog(log: BtLog, title: str | None = None) -> dict[str, Any]:
     action: str | None = None
     root_status = BtStatus.IDLE
     # a tick starts where the root starts (IDLE -> anything), or, in a tree ticked without
-    # halts, where the root's first child starts again while the root stays RUNNING
-    first = 1 if len(parents) > 1 and parents[1] == 0 else None
+    # halts, where the root's first child starts again while the root stays RUNNING (the
+    # failure policy's Script runs once, then the goal guard runs under the root: there the
+    # guard's first child)
+    first = _first_child(parents, 0)
+    if first is not None and labels[first] == INIT_NAME:
+        guard = _first_child(parents, 0, after=first)
+        first = _first_child(parents, guard) if guard is not None else None
     last = {0: BtStatus.IDLE, first: BtStatus.IDLE}
     first_started = False
 
@@ -173,8 +179,15 @@ def _btcpp_kind(tag: str, declared: dict[str, str]) -> str:
         return "fallback"
     if "Sequence" in tag:
         return "sequence"
+    if tag in ("Script", "ScriptCondition"):  # the failure policy's: no robot action (a log may declare them)
+        return "condition"
     if declared.get(tag) in ("Condition", "Action"):
         return declared[tag].lower()
     if tag in ("AlwaysSuccess", "AlwaysFailure"):
         return "condition"
     return "decorator"
+
+
+def _first_child(parents: list[int], node: int, after: int = 0) -> int | None:
+    """The first node (in depth-first order, past ``after``) whose parent is ``node``."""
+    return next((i for i in range(max(node, after) + 1, len(parents)) if parents[i] == node), None)

@@ -57,7 +57,14 @@ from typing import TYPE_CHECKING
 from ...strips import Task
 from ..btcpp_xml import BUILTINS
 from ..nodes import ActionNode, Condition, Fallback, Inverter, Node, Sequence, tree_size
-from .btcpp_failures import failure_script, retried_action_parent
+from .btcpp_failures import (
+    counted_action,
+    failure_script,
+    given_up_gate,
+    policy_main,
+    retried_action_parent,
+    set_counters,
+)
 from .names import identifier, split_ground_name, unique
 
 if TYPE_CHECKING:
@@ -242,14 +249,20 @@ def to_btcpp_xml(
     main = ET.SubElement(root, "BehaviorTree", {"ID": MAIN_TREE})
     writer = _Writer(task, types, reactive=not plain, root=root if subtrees else None, retries=retries)
     parent = main
+    init = None
     if not plain and task.goal is not None:
         terms = task.goal_terms()
-        guard = ET.SubElement(main, "ReactiveFallback", {"name": "goal guard", **(failure_script() if retries else {})})
+        if retries:
+            main, init = policy_main(main)
+            writer.counters = {}
+        guard = ET.SubElement(main, "ReactiveFallback", {"name": "goal guard",
+                                                         **(failure_script(retries) if retries else {})})
         goal = Fallback([Condition(term) for term in terms]) if len(terms) > 1 else Condition(terms[0])
         goal_name = GOAL_NAME_PREFIX + (" | ".join(" & ".join(task.condition_text(term)) for term in terms) or "true")
         writer.write(goal, writer.subtree(guard, GOAL_TREE, goal_name) if subtrees else guard)
         writer.current = MAIN_TREE
-        parent = ET.SubElement(guard, "ForceFailure", {"name": "no success without the goal"})
+        parent = ET.SubElement(given_up_gate(guard) if retries else guard, "ForceFailure",
+                               {"name": "no success without the goal"})
     alternatives = _alternatives(tree) if subtrees else None
     if alternatives is None:
         writer.write(tree, parent)
@@ -260,6 +273,8 @@ def to_btcpp_xml(
         for number, (term, node) in enumerate(alternatives, 1):
             writer.write(node, writer.subtree(parent, f"{ALTERNATIVE_TREE}{number}", _conjunction(task, term.literals)))
             writer.current = MAIN_TREE
+    if init is not None and writer.counters is not None:
+        set_counters(init, len(writer.counters))
     model = ET.SubElement(root, "TreeNodesModel")
     for node_type in types.all():
         declared = ET.SubElement(model, node_type.kind, {"ID": node_type.id})
@@ -338,6 +353,8 @@ class _Writer:
         self.root = root
         self.trees: list[str] = []
         self.current = MAIN_TREE
+        #: The failure policy's counter of each action (by name), when the guard keeps them.
+        self.counters: dict[str, int] | None = None
         self.branches: dict[str, int] = {}
         self.instance_names: dict[str, set[str]] = {}  # the sub-tree names used in each tree
 
@@ -374,7 +391,10 @@ class _Writer:
                 parent = retried_action_parent(self, node.action, parent, self.retries)
             if self.reactive:  # the contract: a finished action makes the tree re-decide
                 parent = ET.SubElement(parent, "KeepRunningUntilFailure")
-            self._leaf("Action", node.action.name, parent)
+            leaf = self._leaf("Action", node.action.name, parent)
+            if self.counters is not None:
+                counter = self.counters.setdefault(node.action.name, len(self.counters) + 1)
+                counted_action(leaf, node.action, counter, self.retries)
         elif isinstance(node, Inverter):
             self.write(node.child, ET.SubElement(parent, "Inverter"))
         elif isinstance(node, (Fallback, Sequence)):
@@ -408,7 +428,7 @@ class _Writer:
             target = ET.SubElement(parent, "Inverter") if lit & 1 else parent
             self._leaf("Condition", self.task.atoms.name(lit >> 1), target)
 
-    def _leaf(self, kind: str, ground: str, parent: ET.Element) -> None:
+    def _leaf(self, kind: str, ground: str, parent: ET.Element) -> ET.Element:
         node_type, ports = self.types.leaf(kind, ground)
         if self.reactive:
             element = ET.SubElement(parent, node_type.id)
@@ -416,3 +436,4 @@ class _Writer:
             element = ET.SubElement(parent, kind, {"ID": node_type.id})
         element.attrib.update(ports)
         element.set("name", ground)
+        return element

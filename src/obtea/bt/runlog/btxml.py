@@ -25,13 +25,19 @@ from dataclasses import dataclass
 from enum import IntEnum
 
 from ...errors import ObteaError
+from ..export.btcpp_failures import GATE_NAME, INIT_NAME
 
 EXPLICIT_TAGS = frozenset({"Action", "Condition", "Control", "Decorator", "SubTree"})
 
 CONTROLS = frozenset({"Sequence", "SequenceWithMemory", "ReactiveSequence", "Fallback", "ReactiveFallback"})
 DECORATORS = frozenset({"Inverter", "ForceSuccess", "ForceFailure", "RetryUntilSuccessful",
                         "KeepRunningUntilFailure", "Repeat", "SubTree"})
-CONSTANT_LEAVES = {"AlwaysSuccess": "SUCCESS", "AlwaysFailure": "FAILURE"}
+CONSTANT_LEAVES = {"AlwaysSuccess": "SUCCESS", "AlwaysFailure": "FAILURE",
+                   # the failure policy's two script leaves (export.btcpp_failures), by name
+                   # only: obtea's runs never fail an action, so none is ever given up on
+                   "Script": "SUCCESS", "ScriptCondition": "SUCCESS"}
+#: The only name each script leaf may have here.
+POLICY_SCRIPTS = {"Script": INIT_NAME, "ScriptCondition": GATE_NAME}
 
 
 class BtStatus(IntEnum):
@@ -100,6 +106,9 @@ def runtime_xml(xml_text: str) -> tuple[ET.Element, BtNode]:
         else:
             attrs = {"name": name, "_uid": str(uid)}
             kind = _kind(tag, type_id, kinds)
+            if type_id in POLICY_SCRIPTS and name != POLICY_SCRIPTS[type_id]:
+                raise ObteaError(f"cannot replay <{type_id} name={name!r}>: obtea replays only the failure "
+                                 f"policy's {type_id} ({POLICY_SCRIPTS[type_id]!r})")
         attrs.update((k, v) for k, v in element.attrib.items() if k not in ("ID", "name"))
         written = ET.SubElement(parent, "SubTree" if tag == "SubTree" else type_id, attrs)
         result = BtNode(written, type_id, kind, name, uid, [])
