@@ -17,7 +17,8 @@ with the failure policy a robot can live with:
   RUNNING and the next tick decides again from the root, where the same branch applies while
   the state is the same. Its failures are counted from its last success, across every
   branch and state that chooses it, so a tree that leaves the branch and comes back (the
-  café's ``MoveTo(Coffee)`` one) does not restart the count. After :data:`RETRY_ATTEMPTS`
+  café's ``MoveTo(Coffee)`` one) does not restart the count; a change of the world by itself
+  (``between_ticks``) does, for the actions not given up on. After :data:`RETRY_ATTEMPTS`
   failures the action is given up on for the rest of the run: the walk skips it;
 * **FAILURE only when the goal is unreachable**: when an action is given up on, or no branch
   applies, the goal is planned from the state reached, without the actions given up on.
@@ -170,7 +171,11 @@ def run_on_robot(
     walker = _Walker(lambda action: failures.get(action.name, 0) < attempts)
     while run.ticks < tick_limit:
         if between_ticks is not None and run.ticks:
+            before = world.state
             between_ticks(run.ticks, world)
+            if world.state != before:  # the world changed by itself: a new chance for every action not given up on
+                for name in [name for name, count in failures.items() if count < attempts]:
+                    del failures[name]
         run.ticks += 1
         world.metrics.steps += 1
         if world.goal_holds():
