@@ -95,7 +95,9 @@ def test_btlog_reads_back_and_replays_the_run(tmp_path: Path) -> None:
     assert log.start_usec == 1_700_000_000_000_000
     nodes = log.nodes()
     assert sorted(nodes) == list(range(1, len(nodes) + 1))  # BehaviorTree.CPP numbers nodes 1..N
-    assert nodes[1].tag == "ReactiveFallback" and nodes[1].get("name") == "goal guard"  # the contract form
+    # the form `obtea export --format btcpp` writes: the failure policy's Script, then the goal guard
+    assert nodes[1].tag == "Sequence" and nodes[2].tag == "Script"
+    assert any(node.tag == "ReactiveFallback" and node.get("name") == "goal guard" for node in nodes.values())
     root_uid = 1
     root_changes = [t.status for t in log.transitions if t.uid == root_uid]
     assert root_changes == [BtStatus.RUNNING, BtStatus.IDLE] * 5 + [BtStatus.RUNNING, BtStatus.SUCCESS, BtStatus.IDLE]
