@@ -193,3 +193,17 @@ def test_a_behavior_problem_that_does_not_load_counts_as_no_answer(capsys, data,
     (task,) = out["tasks"]
     assert task["scored"] and task["answer"] == [] and "cannot load the problem" in task["error"]
     assert task["fn_overall"] == 2 and out["rows"][0]["errors"] == 1
+
+
+def test_another_task_set_laid_beside_the_dev_sets_is_run_with_set(capsys, data, answers):
+    answers["Light the lantern and keep the crate shut."] = "lit(lantern) & ~open(crate)"
+    answers["Light the lantern."] = "lit(lantern)"
+    held = {"id": "lamp2", "instruction": "Light the lantern.", "problem": "behavior/problem_pddl/b1.pddl",
+            "goal_conditions": [[["lit lantern"]]]}
+    (data / "goal_interpretation/behavior_test.jsonl").write_text(json.dumps(held) + "\n")
+    out = json.loads(run(capsys, "--data", str(data), "--suite", "behavior", "--set", "test", "--json"))
+    assert [t["id"] for t in out["tasks"]] == ["lamp2"]
+    out = json.loads(run(capsys, "--data", str(data), "--suite", "behavior", "--json"))
+    assert [t["id"] for t in out["tasks"]] == ["lamp"]  # the default set is dev
+    with pytest.raises(ObteaError, match="behavior_other.jsonl: the behavior task list is missing"):
+        run(capsys, "--data", str(data), "--suite", "behavior", "--set", "other")

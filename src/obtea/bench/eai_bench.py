@@ -27,6 +27,7 @@ from __future__ import annotations
 import json
 import logging
 import os
+import re
 import statistics
 import time
 from collections.abc import Iterator, Sequence
@@ -43,7 +44,7 @@ SUITES = ("virtualhome", "behavior")
 #: The suite's domain file, relative to the data folder.
 DOMAIN_FILES = {"virtualhome": "virtualhome/virtualhome.pddl", "behavior": "behavior/behavior.pddl"}
 #: The suite's task list, relative to the data folder.
-TASK_FILES = {suite: f"goal_interpretation/{suite}_dev.jsonl" for suite in SUITES}
+TASK_FILES = {suite: f"goal_interpretation/{suite}_dev.jsonl" for suite in SUITES}  # what marks a data folder
 #: Where the data folder is looked for above the repository: ``<ancestor>/shared/datasets/eai``.
 DATA_RELATIVE = Path("shared") / "datasets" / "eai"
 DATA_ENVIRONMENT = "OBTEA_EAI_DATA"
@@ -102,11 +103,20 @@ class EaiTask:
     conditions: tuple[Condition, ...] | None = None
 
 
-def read_tasks(data: Path, suite: str) -> list[EaiTask]:
-    """The tasks of ``suite`` in file order."""
+def task_file(suite: str, task_set: str = "dev") -> str:
+    """Where ``suite``'s tasks of ``task_set`` lie in the data folder: the development sets are
+    ``dev``; a held-out set laid beside them in the same form (``virtualhome_test.jsonl``) is
+    run with ``--set test``."""
+    return f"goal_interpretation/{suite}_{task_set}.jsonl"
+
+
+def read_tasks(data: Path, suite: str, task_set: str = "dev") -> list[EaiTask]:
+    """The tasks of ``suite`` (of ``task_set``) in file order."""
     if suite not in SUITES:
         raise ObteaError(f"unknown EAI suite {suite!r}; expected one of {', '.join(SUITES)}")
-    path = data / TASK_FILES[suite]
+    if not re.fullmatch(r"[A-Za-z0-9_-]+", task_set):
+        raise ObteaError(f"--set {task_set!r}: a set is named by letters, digits, '-' and '_' (e.g. dev)")
+    path = data / task_file(suite, task_set)
     if not path.is_file():
         raise ObteaError(f"{path}: the {suite} task list is missing from the data folder")
     tasks: list[EaiTask] = []

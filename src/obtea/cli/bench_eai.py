@@ -36,6 +36,9 @@ def register(benches: argparse._SubParsersAction) -> None:
     )
     parser.add_argument("--suite", choices=eai_bench.SUITES, action="append",
                         help="the suite to run (repeatable; default both)")
+    parser.add_argument("--set", dest="task_set", default="dev", metavar="NAME",
+                        help="the task set: goal_interpretation/<suite>_<NAME>.jsonl in the data folder "
+                             "(default dev, the development sets)")
     parser.add_argument("--data", metavar="DIR",
                         help=f"the EAI data folder (goal_interpretation/, virtualhome/, behavior/); "
                              f"default ${eai_bench.DATA_ENVIRONMENT}, else ../{eai_bench.DATA_RELATIVE} "
@@ -66,7 +69,7 @@ def handle(args: argparse.Namespace) -> int:
     suites = list(dict.fromkeys(args.suite or eai_bench.SUITES))
     tasks = []
     for suite in suites:
-        chosen = eai_bench.read_tasks(data, suite)
+        chosen = eai_bench.read_tasks(data, suite, args.task_set)
         tasks.extend(chosen[: args.limit] if args.limit else chosen)
     settings = eai_bench.InterpreterSettings(
         args.pipeline, backend=args.backend, model=args.model, base_url=args.base_url,

@@ -3,11 +3,14 @@
 from __future__ import annotations
 
 import argparse
+import json
+import re
 import sys
 from typing import Any
 
 from ..domain import Domain, describe_group, ground_with_report, load_domain
 from ..domain.model import ActionSchema
+from ..errors import ObteaError
 from .common import add_command, print_json
 
 
@@ -23,17 +26,28 @@ def register(subparsers: argparse._SubParsersAction) -> None:
             "examples:\n"
             "  obtea domain show cafe\n"
             "  obtea domain show cafe --json\n"
-            "  obtea domain show examples/pddl/gripper/domain.pddl --problem examples/pddl/gripper/p01.pddl"
+            "  obtea domain show examples/pddl/gripper/domain.pddl --problem examples/pddl/gripper/p01.pddl\n"
+            "  obtea domain show examples/pddl/hospital/domain.pddl --problem examples/pddl/hospital/p01.pddl \\\n"
+            "      --lexicon > hospital-words.toml      (edit it, then: obtea interpret ... --lexicon hospital-words.toml)"
         ),
     )
     parser.add_argument("action", choices=("show",), help="what to do (show)")
     parser.add_argument("domain", metavar="NAME|FILE", help="cafe, FILE.pddl or FILE.toml / FILE.json")
     parser.add_argument("--problem", metavar="FILE", help="the PDDL problem of a PDDL domain")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.add_argument("--lexicon", action="store_true",
+                        help="print the words the intent stage reads for each goal predicate, the domain's own "
+                             "or those induced from its names, as a lexicon file (TOML) to correct and pass "
+                             "back with --lexicon FILE")
 
 
 def handle(args: argparse.Namespace) -> int:
     domain = load_domain(args.domain, args.problem)
+    if args.lexicon:
+        if args.json:
+            raise ObteaError("--lexicon prints a TOML lexicon file; leave out --json")
+        sys.stdout.write(lexicon_toml(domain))
+        return 0
     task, report = ground_with_report(domain)
     summary = domain_summary(domain)
     summary.update(
@@ -50,6 +64,27 @@ def handle(args: argparse.Namespace) -> int:
     else:
         sys.stdout.write(domain_text(summary))
     return 0
+
+
+def lexicon_toml(domain: Domain) -> str:
+    """``[lexicon.<Predicate>]`` tables of every goal predicate, in the syntax of a lexicon file
+    (docs/DOMAINS.md), each marked as the domain's own words or as induced from its names."""
+    from ..intent.lexicon import domain_lexicon
+
+    lines = [f"# The words obtea reads for the goal predicates of {domain.name}: edit, then pass with --lexicon FILE.",
+             "# A {slot} is a parameter of the predicate (docs/DOMAINS.md, the intent lexicon)."]
+    for predicate, (entry, induced) in domain_lexicon(domain).items():
+        names = [param.name.lstrip("?") for param in domain.predicates[predicate].parameters]
+
+        def named(text: str, names: list[str] = names) -> str:
+            # induced phrases number their slots; a lexicon file names them
+            return re.sub(r"\{(\d+)", lambda m: "{" + names[int(m.group(1))], text)
+
+        lines += ["", f"# {'induced from the names' if induced else 'written in the domain'}",
+                  f"[lexicon.{json.dumps(predicate) if not predicate.isidentifier() else predicate}]",
+                  f"says = {json.dumps([named(t) for t in entry.positive], ensure_ascii=False)}",
+                  f"negated = {json.dumps([named(t) for t in entry.negative], ensure_ascii=False)}"]
+    return "\n".join(lines) + "\n"
 
 
 def domain_summary(domain: Domain) -> dict[str, Any]:

@@ -259,6 +259,18 @@ def _passive(phrase: Phrase) -> Phrase | None:
                   phrase.complaint, derived=True)
 
 
+def domain_lexicon(domain: Domain) -> dict[str, tuple[PredicatePhrases, bool]]:
+    """The phrase texts of each goal predicate as the intent stage reads them: the domain's own
+    lexicon entry, else the one induced from the domain's names (flagged True), which
+    ``obtea domain show D --lexicon`` writes out for a user to read and correct."""
+    verbs = _action_verbs(domain)
+    lexicon: dict[str, tuple[PredicatePhrases, bool]] = {}
+    for predicate in goal_predicates(domain):
+        entry = domain.lexicon.get(predicate)
+        lexicon[predicate] = (entry, False) if entry is not None else (_derived(domain, predicate, verbs), True)
+    return lexicon
+
+
 def domain_phrases(domain: Domain) -> tuple[Phrase, ...]:
     """Every phrase of ``domain``'s goal predicates: its lexicon, else phrases derived from names."""
     key = (id(domain), tuple(sorted(domain.lexicon)), len(domain.objects))
@@ -266,12 +278,7 @@ def domain_phrases(domain: Domain) -> tuple[Phrase, ...]:
     if cached is not None and cached[0] is domain:
         return cached[1]
     phrases: list[Phrase] = []
-    verbs = _action_verbs(domain)
-    for predicate in goal_predicates(domain):
-        entry = domain.lexicon.get(predicate)
-        derived = entry is None
-        if entry is None:
-            entry = _derived(domain, predicate, verbs)
+    for predicate, (entry, derived) in domain_lexicon(domain).items():
         for negative, texts in ((False, entry.positive), (True, entry.negative)):
             for text in texts:
                 phrase = compile_phrase(text, predicate, negative, domain, derived)
