@@ -2,7 +2,26 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
+from obtea.domain import load_domain
 from obtea.domain.model import Domain, Parameter, Predicate
+from obtea.intent.analysis import analyse
+from obtea.logic import dnf
+
+
+def pddl_domain(folder: Path, domain_text: str, problem_text: str) -> Domain:
+    """A PDDL domain and problem written for a test, loaded as obtea loads them."""
+    (folder / "domain.pddl").write_text(domain_text)
+    (folder / "problem.pddl").write_text(problem_text)
+    return load_domain(folder / "domain.pddl", folder / "problem.pddl")
+
+
+def first_term_literals(instruction: str, domain: Domain) -> set[str]:
+    """The literals of the first DNF term of the analysis's first reading."""
+    reading = analyse(instruction, domain)
+    assert reading.candidates, f"no reading for {instruction!r}"
+    return {str(literal) for literal in next(iter(dnf(reading.candidates[0])))}
 
 
 def small_cafe() -> Domain:

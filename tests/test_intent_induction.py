@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import pytest
 
-from obtea.domain import load_domain
+from intent_support import first_term_literals, pddl_domain
 from obtea.intent.analysis import analyse
 from obtea.intent.induction import (
     kind_phrases,
@@ -59,16 +59,10 @@ PROBLEM = """
 
 @pytest.fixture(scope="module")
 def scullery(tmp_path_factory):
-    folder = tmp_path_factory.mktemp("scullery")
-    (folder / "domain.pddl").write_text(DOMAIN)
-    (folder / "problem.pddl").write_text(PROBLEM)
-    return load_domain(folder / "domain.pddl", folder / "problem.pddl")
+    return pddl_domain(tmp_path_factory.mktemp("scullery"), DOMAIN, PROBLEM)
 
 
-def literals(instruction: str, domain) -> set[str]:
-    reading = analyse(instruction, domain)
-    assert reading.candidates, f"no reading for {instruction!r}"
-    return {str(literal) for literal in next(iter(dnf(reading.candidates[0])))}
+literals = first_term_literals
 
 
 def test_names_split_at_sense_suffixes_instance_ids_and_case():
