@@ -87,10 +87,7 @@ def load_tree(document: BtcppDocument | str, condition_for: ConditionFor, action
     status = {Status.SUCCESS: bt.NodeStatus.SUCCESS, Status.FAILURE: bt.NodeStatus.FAILURE,
               Status.RUNNING: bt.NodeStatus.RUNNING}
     factory = bt.BehaviorTreeFactory()
-    root = copy.deepcopy(document.root)
-    copies = {id(original): twin for original, twin in zip(document.root.iter(), root.iter())}
-    for models in root.findall("TreeNodesModel"):
-        root.remove(models)
+    root, copies = _working_copy(document)
     for number, leaf in enumerate(document.leaves):
         element = copies[id(leaf.element)]
         node_id = f"obtea_leaf_{number}"
@@ -212,13 +209,20 @@ def _port_names(document: BtcppDocument) -> dict[str, tuple[str, ...]]:
     return names
 
 
-def _ports_through_subtrees(document: BtcppDocument) -> ET.Element:
-    """The document's XML with every leaf that has ports replaced by an unnamed ``<SubTree>``
-    passing them (as literal values) to a sub-tree of its own holding the bare leaf."""
+def _working_copy(document: BtcppDocument) -> tuple[ET.Element, dict[int, ET.Element]]:
+    """A copy of the document's XML to rewrite for the binding, without its node models, and
+    each original element's twin in it (by ``id``)."""
     root = copy.deepcopy(document.root)
     copies = {id(original): twin for original, twin in zip(document.root.iter(), root.iter())}
     for models in root.findall("TreeNodesModel"):
         root.remove(models)
+    return root, copies
+
+
+def _ports_through_subtrees(document: BtcppDocument) -> ET.Element:
+    """The document's XML with every leaf that has ports replaced by an unnamed ``<SubTree>``
+    passing them (as literal values) to a sub-tree of its own holding the bare leaf."""
+    root, copies = _working_copy(document)
     for number, leaf in enumerate(document.leaves):
         element = copies[id(leaf.element)]
         bare = ET.Element(leaf.id, {"name": leaf.name or leaf.id})

@@ -325,16 +325,6 @@ def _alternatives(tree: Node) -> list[tuple[Condition, Node]] | None:
     return None if single is None or isinstance(tree, Condition) else [(single, tree)]
 
 
-def _unique_name(name: str, taken: set[str]) -> str:
-    """``name``, or ``name #2``, ``name #3``... whichever is not in ``taken`` (then added)."""
-    candidate, n = name, 1
-    while candidate in taken:
-        n += 1
-        candidate = f"{name} #{n}"
-    taken.add(candidate)
-    return candidate
-
-
 class _Writer:
     """Turns obtea nodes into XML elements under a parent element.
 
@@ -366,7 +356,7 @@ class _Writer:
         """
         assert self.root is not None
         node_id = unique(node_id, self.types.taken)
-        name = _unique_name(name, self.instance_names.setdefault(self.current, set()))
+        name = unique(name, self.instance_names.setdefault(self.current, set()), " #")
         ET.SubElement(parent, "SubTree", {"ID": node_id, "name": name})
         self.trees.append(node_id)
         self.current = node_id

@@ -47,11 +47,12 @@ def identifier(text: str) -> str:
     return f"_{ident}" if ident[0].isdigit() else ident
 
 
-def unique(candidate: str, taken: set[str]) -> str:
-    """``candidate``, or ``candidate_2``, ``candidate_3``... whichever is not in ``taken`` (then added)."""
+def unique(candidate: str, taken: set[str], separator: str = "_") -> str:
+    """``candidate``, or ``candidate_2``, ``candidate_3``... (``separator`` before the number)
+    whichever is not in ``taken`` (then added)."""
     name, n = candidate, 1
     while name in taken:
         n += 1
-        name = f"{candidate}_{n}"
+        name = f"{candidate}{separator}{n}"
     taken.add(name)
     return name
