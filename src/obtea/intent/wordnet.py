@@ -188,17 +188,22 @@ class WordNet:
     def hypernyms(self, synset: Synset, depth: int) -> Iterator[tuple[Synset, int]]:
         """The synsets above ``synset`` (class and instance hypernyms) up to ``depth`` levels,
         with their distance, nearest first."""
+        return self._walk(synset, ("@", "@i"), depth)
+
+    def _walk(self, synset: Synset, symbols: tuple[str, ...], depth: int) -> Iterator[tuple[Synset, int]]:
+        """The synsets reached from ``synset`` along the pointers ``symbols`` up to ``depth``
+        steps, breadth first, each once, with its distance."""
         frontier = [synset]
         seen = {synset.offset}
         for level in range(1, depth + 1):
             following = []
             for current in frontier:
-                for pointer in current.related("@", "@i"):
+                for pointer in current.related(*symbols):
                     if pointer.offset not in seen:
                         seen.add(pointer.offset)
-                        above = self.follow(pointer)
-                        following.append(above)
-                        yield above, level
+                        reached = self.follow(pointer)
+                        following.append(reached)
+                        yield reached, level
             frontier = following
 
     def depth(self, synset: Synset) -> int:
@@ -219,18 +224,7 @@ class WordNet:
 
     def hyponyms(self, synset: Synset, depth: int) -> Iterator[Synset]:
         """The synsets below ``synset`` (kinds of it, ways of doing it) up to ``depth`` levels."""
-        frontier = [synset]
-        seen = {synset.offset}
-        for _ in range(depth):
-            following = []
-            for current in frontier:
-                for pointer in current.related("~", "~i"):
-                    if pointer.offset not in seen:
-                        seen.add(pointer.offset)
-                        below = self.follow(pointer)
-                        following.append(below)
-                        yield below
-            frontier = following
+        return (below for below, _ in self._walk(synset, ("~", "~i"), depth))
 
     def antonyms(self, word: str, pos: str) -> list[str]:
         """Words of the opposite meaning: the word's own antonyms, and for an adjective satellite
