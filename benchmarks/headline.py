@@ -22,6 +22,7 @@ Each setting runs in this one process, one goal after the other, as ``obtea benc
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import statistics
 import sys
@@ -30,8 +31,9 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from typing import Any
 
-from obtea.bench import cafe_bench, scaling_bench
+from obtea.bench import cafe_bench, random_bench, scaling_bench
 from obtea.bench.cafe_bench import CafeSetting, cafe_goals, cafe_jobs
+from obtea.bench.random_bench import random_jobs
 from obtea.bench.report import format_seconds, markdown_table
 from obtea.bench.scaling_bench import scaling_jobs
 
@@ -46,9 +48,11 @@ class Figure:
     row: str  # a difficulty, or a scaling size
     algorithm: str  # "obtea" or "bt-expansion"
     field: str  # a summary field: cost, reference_condition_ticks, planning_seconds
-    value: float  # as documented (seconds for planning_seconds)
+    value: float  # as documented (seconds for planning_seconds; a time's median)
     doc: str  # the file that states it
     text: str  # how that file writes it
+    low: float | None = None  # a time's documented range over the idle runs, in seconds
+    high: float | None = None
 
     @property
     def timed(self) -> bool:
@@ -58,6 +62,13 @@ class Figure:
 def _figures(setting: str, doc: str, field: str, algorithm: str,
              values: dict[str, tuple[float, str]]) -> list[Figure]:
     return [Figure(setting, row, algorithm, field, value, doc, text) for row, (value, text) in values.items()]
+
+
+def _times(setting: str, doc: str, algorithm: str,
+           values: dict[str, tuple[float, float, float, str]]) -> list[Figure]:
+    """Planning times documented as median and range, in milliseconds: (median, low, high, text)."""
+    return [Figure(setting, row, algorithm, _PLAN, median / 1e3, doc, text, low / 1e3, high / 1e3)
+            for row, (median, low, high, text) in values.items()]
 
 
 _README, _BENCH = "README.md", "docs/BENCHMARKS.md"
@@ -72,43 +83,64 @@ DOCUMENTED: tuple[Figure, ...] = (
               {"easy": (123.7, "123.7"), "medium": (171.1, "171.1"), "hard": (204.8, "204.8")}),
     *_figures("cafe-reference-10", _README, _TICKS, "obtea",
               {"easy": (11.1, "11.1"), "medium": (32.1, "32.1"), "hard": (71.9, "71.9")}),
-    *_figures("cafe-reference-10", _BENCH, _PLAN, "obtea",
-              {"easy": (0.40e-3, "0.40 / 0.13 ms"), "medium": (1.22e-3, "1.22 / 0.74 ms"),
-               "hard": (5.22e-3, "5.22 / 2.15 ms")}),
+    *_times("cafe-reference-10", _BENCH, "obtea",
+            {"easy": (0.78, 0.53, 0.84, "0.78 ms (0.53–0.84)"), "medium": (2.13, 1.65, 2.60, "2.13 ms (1.65–2.60)"),
+             "hard": (8.68, 7.04, 10.0, "8.68 ms (7.04–10.0)")}),
     # the same, one list without copies
     *_figures("cafe-reference-1", _BENCH, _COST, "obtea",
               {"easy": (113.1, "113.1"), "medium": (157.4, "157.4"), "hard": (192.8, "192.8")}),
     *_figures("cafe-reference-1", _BENCH, _TICKS, "obtea",
               {"easy": (11.1, "11.1"), "medium": (34.5, "34.5"), "hard": (79.2, "79.2")}),
-    *_figures("cafe-reference-1", _BENCH, _PLAN, "obtea",
-              {"easy": (0.25e-3, "0.25 / 0.13 ms"), "medium": (0.66e-3, "0.66 / 0.54 ms"),
-               "hard": (1.71e-3, "1.71 / 1.02 ms")}),
+    *_times("cafe-reference-1", _BENCH, "obtea",
+            {"easy": (0.30, 0.29, 0.30, "0.30 ms (0.29–0.30)"), "medium": (0.87, 0.86, 0.91, "0.87 ms (0.86–0.91)"),
+             "hard": (2.83, 2.73, 7.36, "2.83 ms (2.73–7.36)")}),
     # the fixed café, one list without copies
     *_figures("cafe-1", _README, _TICKS, "obtea",
               {"easy": (12.5, "12.5"), "medium": (34.3, "34.3"), "hard": (83.5, "83.5")}),
     *_figures("cafe-1", _BENCH, _COST, "obtea",
               {"easy": (113.1, "113.1"), "medium": (140.8, "140.8"), "hard": (167.5, "167.5")}),
-    *_figures("cafe-1", _BENCH, _PLAN, "obtea",
-              {"easy": (3.53e-3, "3.53 ms"), "medium": (50e-3, "50 ms"), "hard": (119e-3, "119 ms")}),
-    *_figures("cafe-1", _BENCH, _PLAN, "bt-expansion",
-              {"easy": (2.10e-3, "2.10 ms"), "medium": (55e-3, "55 ms"), "hard": (177e-3, "177 ms")}),
+    *_times("cafe-1", _BENCH, "obtea",
+            {"easy": (8.08, 5.97, 8.15, "8.08 ms (5.97–8.15)"), "medium": (97, 93, 98, "97 ms (93–98)"),
+             "hard": (283, 246, 300, "283 ms (246–300)")}),
+    *_times("cafe-1", _BENCH, "bt-expansion",
+            {"easy": (4.53, 3.37, 5.00, "4.53 ms (3.37–5.00)"), "medium": (122, 115, 136, "122 ms (115–136)"),
+             "hard": (424, 342, 439, "424 ms (342–439)")}),
     # the fixed café, the paper's 10 lists with copies
     *_figures("cafe-10", _README, _TICKS, "obtea",
               {"easy": (11.3, "11.3"), "medium": (31.5, "31.5"), "hard": (78.1, "78.1")}),
     *_figures("cafe-10", _BENCH, _COST, "obtea",
               {"easy": (67.4, "67.4"), "medium": (81.4, "81.4"), "hard": (92.6, "92.6")}),
-    *_figures("cafe-10", _BENCH, _PLAN, "obtea",
-              {"easy": (5.79e-3, "5.79 ms"), "medium": (94e-3, "94 ms"), "hard": (262e-3, "262 ms")}),
+    # the fixed café, one list without copies, A* with h_max
+    *_figures("cafe-1-astar", _BENCH, _COST, "obtea",
+              {"easy": (113.1, "113.1"), "medium": (140.8, "140.8"), "hard": (167.5, "167.5")}),
+    *_figures("cafe-1-astar", _BENCH, _TICKS, "obtea",
+              {"easy": (10.6, "10.6"), "medium": (23.3, "23.3"), "hard": (77.2, "77.2")}),
+    # the fixed café, the human-experience costs
+    *_figures("cafe-human", _BENCH, _COST, "obtea",
+              {"easy": (53.7, "53.7"), "medium": (63.2, "63.2"), "hard": (78.9, "78.9")}),
+    *_figures("cafe-human", _BENCH, _TICKS, "obtea",
+              {"easy": (11.6, "11.6"), "medium": (24.9, "24.9"), "hard": (50.8, "50.8")}),
+    # the reduced random run: case 3, 20 problems
+    *_figures("random-3-20", _BENCH, _COST, "obtea", {"3": (26.0, "26.0")}),
+    *_figures("random-3-20", _BENCH, _TICKS, "obtea", {"3": (27.4, "27.4")}),
+    *_figures("random-3-20", _BENCH, _TICKS, "bt-expansion", {"3": (44.9, "44.9")}),
     # scaling, schemas series: 30,000 relevant ground actions
-    *_figures("scaling-30000", _README, _PLAN, "obtea", {"30000": (4e-3, "4 ms")}),
-    *_figures("scaling-30000", _README, _PLAN, "bt-expansion", {"30000": (39e-3, "39 ms")}),
+    *_times("scaling-30000", _README, "obtea", {"30000": (16, 11, 18, "16 ms (11–18 ms")}),
+    *_times("scaling-30000", _README, "bt-expansion", {"30000": (72, 49, 79, "72 ms (49–79 ms)")}),
 )
 
 
-def _cafe(setting: CafeSetting) -> Callable[[], Summary]:
+def _cafe(setting: CafeSetting, search: str = "dijkstra") -> Callable[[], Summary]:
     def run() -> Summary:
-        rows = [row for job in cafe_jobs(setting, cafe_goals()) for row in job.run()]
+        rows = [row for job in cafe_jobs(setting, cafe_goals(), search=search) for row in job.run()]
         return {(e["difficulty"], e["algorithm"]): e for e in cafe_bench.summarize(rows)}
+    return run
+
+
+def _random(case: int, runs: int) -> Callable[[], Summary]:
+    def run() -> Summary:
+        rows = [row for job in random_jobs(case, runs) for row in job.run()]
+        return {(str(e["case"]), e["algorithm"]): e for e in random_bench.summarize(rows)}
     return run
 
 
@@ -139,12 +171,16 @@ SETTINGS: dict[str, Setting] = {
                       "obtea bench cafe --costs paper --lists 1 --copies 0"),
     "cafe-10": Setting(_cafe(CafeSetting(costs="paper", lists=10)), "obtea bench cafe --costs paper --lists 10",
                        default=False),
+    "cafe-1-astar": Setting(_cafe(CafeSetting(costs="paper", lists=1, copies=0), search="astar"),
+                            "obtea bench cafe --costs paper --lists 1 --copies 0 --search astar", default=False),
+    "cafe-human": Setting(_cafe(CafeSetting(costs="human")), "obtea bench cafe --costs human", default=False),
+    "random-3-20": Setting(_random(3, 20), "obtea bench random --case 3 --runs 20"),
     "scaling-30000": Setting(_scaling(30000, 20), "obtea bench scaling --series schemas --sizes 30000 --runs 20"),
 }
 
 
-def _load() -> str:
-    return "load {:.2f} {:.2f} {:.2f}".format(*os.getloadavg())
+def _load(averages: tuple[float, float, float]) -> str:
+    return "load {:.2f} {:.2f} {:.2f}".format(*averages)
 
 
 def _time_cell(values: list[float]) -> str:
@@ -163,9 +199,14 @@ def compare(figures: Iterable[Figure], runs: list[Summary]) -> list[list[str]]:
         if not measured:
             lines.append([figure.setting, figure.row, figure.algorithm, figure.field, figure.text, "–", "MISSING"])
         elif figure.timed:
-            ratio = statistics.median(measured) / figure.value
+            median = statistics.median(measured)
+            verdict = f"{median / figure.value:.2f}×"
+            documented = format_seconds(figure.value)
+            if figure.low is not None and figure.high is not None:
+                documented = _time_cell([figure.low, figure.value, figure.high])
+                verdict += " inside" if figure.low <= median <= figure.high else " OUTSIDE"
             lines.append([figure.setting, figure.row, figure.algorithm, "plan (mean)",
-                          format_seconds(figure.value), _time_cell(measured), f"{ratio:.2f}×"])
+                          documented, _time_cell(measured), verdict])
         else:
             shown = {round(v, 1) for v in measured}
             verdict = "ok" if shown == {round(figure.value, 1)} else "DIFFERS"
@@ -183,23 +224,36 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--repeat", type=int, default=1, help="runs of each setting (default 1; 3 for the docs)")
     parser.add_argument("--only", action="append", choices=sorted(SETTINGS), metavar="SETTING",
                         help=f"run only this setting (repeatable): {', '.join(SETTINGS)}; "
-                             "default: all but cafe-10")
+                             "default: all but cafe-10, cafe-1-astar and cafe-human")
+    parser.add_argument("--json", metavar="FILE",
+                        help="also write every run's summary, duration and load average to FILE")
     args = parser.parse_args(argv)
     if args.repeat < 1:
         parser.error("--repeat must be at least 1")
     chosen = args.only or [name for name, setting in SETTINGS.items() if setting.default]
 
     lines = []
+    record: dict[str, Any] = {}
     for name in chosen:
         setting = SETTINGS[name]
         runs = []
+        record[name] = {"command": setting.command, "runs": []}
         for number in range(1, args.repeat + 1):
-            before = _load()
+            before = os.getloadavg()
             started = time.perf_counter()
             runs.append(setting.run())
-            print(f"{name} run {number}/{args.repeat}: {time.perf_counter() - started:.1f} s "
-                  f"({before}; after: {_load()})  [{setting.command}]", file=sys.stderr)
+            seconds = time.perf_counter() - started
+            after = os.getloadavg()
+            print(f"{name} run {number}/{args.repeat}: {seconds:.1f} s "
+                  f"({_load(before)}; after: {_load(after)})  [{setting.command}]", file=sys.stderr)
+            record[name]["runs"].append({
+                "seconds": seconds, "load_before": before, "load_after": after,
+                "summary": [{"row": row, "algorithm": algorithm, **entry}
+                            for (row, algorithm), entry in runs[-1].items()]})
         lines.extend(compare([f for f in DOCUMENTED if f.setting == name], runs))
+        if args.json:  # rewritten after every setting, so a long run keeps what it measured
+            with open(args.json, "w", encoding="utf-8") as handle:
+                json.dump(record, handle, indent=1, default=str)
     print(markdown_table(["setting", "row", "algorithm", "figure", "documented", "measured", "check"], lines),
           end="")
     differs = sum(line[-1] in ("DIFFERS", "MISSING") for line in lines)
