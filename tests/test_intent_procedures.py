@@ -166,3 +166,29 @@ def test_a_step_whose_objects_the_domain_lacks_is_reported(domain):
     procedure = read_procedure("Grab the telescope, then switch on the lamp.", domain)
     assert to_text(procedure.goal) == "lit(lamp) & plugged(lamp)"
     assert "step 'Grab the telescope' names nothing its action can act on; skipped" in procedure.warnings
+
+
+def test_a_heading_names_the_activity_the_steps_lead_to(domain):
+    # without the heading, sitting on the bench is where the steps end
+    assert goal_of("Grab the seed catalog, walk to the bench and sit on it.", domain) == (
+        "holding(gardener,seed_catalog) & seated(gardener) & seated_on(gardener,bench)")
+    # under a heading, the heading's activity comes last: sitting down is done in order to read
+    procedure = read_procedure("Read catalog. Grab the seed catalog, walk to the bench and sit on it.", domain)
+    assert [a.call[0] for a in procedure.steps] == ["grab", "walk_to", "sit", "read"]
+    assert to_text(procedure.goal) == "holding(gardener,seed_catalog)"
+    # a heading makes a list of steps a procedure even where nobody says "I"
+    result = interpret("Read catalog. Pick up the seed catalog, then sit down on the bench.", domain, None,
+                       pipeline="structure")
+    assert to_text(result.goal) == "holding(gardener,seed_catalog)"
+    assert result.warnings[0].startswith("read as a procedure of 3 steps")
+
+
+def test_a_first_sentence_with_articles_is_a_request_not_a_heading(domain):
+    procedure = read_procedure("Sit on the bench. Then read the seed catalog.", domain)
+    assert [a.call[0] for a in procedure.steps] == ["sit", "read"]  # in the order said
+
+
+def test_an_action_inserted_for_an_earlier_step_is_not_done_again(domain):
+    procedure = read_procedure("Read the seed catalog, then grab it and sit on the couch.", domain)
+    assert procedure.steps[0].inserted == ["walk_to(gardener, seed_catalog)", "grab(gardener, seed_catalog)"]
+    assert [a.how for a in procedure.steps] == ["completed", "repeated", "completed"]

@@ -233,6 +233,8 @@ class Simulation:
                 self.world.effects(action.effect, self.state, binding, adds, deletes)
                 self.state = (self.state - deletes) | adds
                 args = [binding[param] for param, _ in action.parameters]
+                if not _has_forall(action.effect):  # a later step saying it again repeats it (not a walk)
+                    self.done.add((name, tuple(args)))
                 return [*inserted, f"{name}({', '.join(args)})"]
         return []
 
@@ -353,8 +355,8 @@ class Simulation:
         if not any(len(made) == 2 and made[1] in self.agents for made in steps[index].adds):
             return False
         own = set(steps[index].call[1])
-        return any(later.how not in ("repeated", "skipped") and not later.step.approach
-                   and set(later.call[1]) - own - set(self.agents) for later in steps[index + 1 :])
+        return any(later.how != "skipped" and set(later.call[1]) - own - set(self.agents)
+                   for later in steps[index + 1 :])
 
 
 _CONNECTIVES = {"and", "or", "not", "imply", "exists", "forall", "when", "="}

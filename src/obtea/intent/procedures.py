@@ -41,6 +41,7 @@ from ..logic.formula import conjunction
 from .procedure_simulation import Applied, Simulation, pddl_world
 from .procedure_steps import Step, StepReader
 from .reading import Anchor, Reading
+from .text import SENTENCE_END, tokenize
 
 #: A procedure is read as one when it has at least this many steps.
 MIN_STEPS = 2
@@ -84,7 +85,7 @@ def read_procedure(instruction: str, domain: Domain) -> ProcedureReading | None:
     simulation = Simulation(world, domain)
     reading = StepReader(domain, movements=simulation.movements).read(instruction)
     result = ProcedureReading(moves=reading.moves)
-    for step in reading.steps:
+    for step in _heading_last(instruction, reading.steps):
         result.steps.append(simulation.apply(step))
     for applied in result.steps:
         if applied.how == "relaxed":
@@ -115,7 +116,8 @@ def adopt_procedure(reading: Reading, domain: Domain) -> bool:
     extends = bool(reading.candidates) and _extends(procedure.goal, reading.candidates[0])
     if not procedure.is_procedure and (not procedure.effective_steps or (reading.candidates and not extends)):
         return False  # one step, and the words read as another request: the request stands
-    if (reading.candidates and reading.complete and not extends and not _narrated(reading.instruction)
+    narrated = _narrated(reading.instruction) or _heading(reading.instruction) is not None
+    if (reading.candidates and reading.complete and not extends and not narrated
             and (procedure.mostly_relaxed or not procedure.moves)):
         # requests the analysis reads whole, with no one telling what they do, and either no
         # way walked (no verb of the domain's movements) or steps that mostly cannot run from
@@ -137,6 +139,39 @@ def adopt_procedure(reading: Reading, domain: Domain) -> bool:
     reading.warnings = [f"read as a procedure of {steps} step{plural}: the goal is the state it ends in",
                         *procedure.warnings]
     return True
+
+
+#: A first sentence of at most this many words, followed by more, is a heading.
+HEADING_WORDS = 5
+
+
+def _heading_last(instruction: str, steps: list[Step]) -> list[Step]:
+    """The steps in the order they are done: a heading's ("Water the plants. I fill the can,
+    walk to the pots and pour.") after the others, since it names what the steps lead to, the
+    activity the procedure ends with (see :func:`_heading`)."""
+    heading_end = _heading(instruction)
+    if heading_end is None:
+        return steps
+    heading = [step for step in steps if step.start < heading_end]
+    rest = [step for step in steps if step.start >= heading_end]
+    return [*rest, *heading] if heading and rest else steps
+
+
+#: Words a heading leaves out: it is written as a title ("Water plants"), not as a request
+#: ("Water the plants, please") nor told by someone ("I water plants").
+_NOT_IN_HEADINGS = _FIRST_PERSON | {"the", "a", "an", "this", "that", "it", "please", "you", "your"}
+
+
+def _heading(instruction: str) -> int | None:
+    """Where the instruction's heading ends (its first sentence written as a title, of at most
+    :data:`HEADING_WORDS` words, with more after it), or ``None``."""
+    tokens = tokenize(instruction)
+    end = next((k for k, token in enumerate(tokens) if token.text in SENTENCE_END), None)
+    if end is None or not 0 < end <= HEADING_WORDS or end == len(tokens) - 1:
+        return None
+    if any(token.text in _NOT_IN_HEADINGS for token in tokens[:end]):
+        return None
+    return tokens[end].start
 
 
 def _extends(goal: Formula, request: Formula) -> bool:
