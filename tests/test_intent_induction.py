@@ -162,8 +162,11 @@ def test_a_reading_through_induced_words_is_marked_and_less_certain(scullery):
 
 
 def test_partial_and_empty_readings_are_marked(scullery):
-    partial = interpret("Put the pear in the wardrobe.", scullery, None, pipeline="structure")
+    partial = interpret("Take the pear to the wardrobe.", scullery, None, pipeline="structure")
     assert partial.to_json()["coverage"] == "partial" and partial.needs_confirmation
+    # "in" names no action but placing inside, and the wardrobe is missing: nothing is guessed
+    missing = interpret("Put the pear in the wardrobe.", scullery, None, pipeline="structure")
+    assert missing.goal is None and missing.to_json()["coverage"] == "empty"
     empty = interpret("What a lovely morning.", scullery, None, pipeline="structure")
     assert empty.to_json()["coverage"] == "empty" and empty.goal is None
 

@@ -39,6 +39,7 @@ class Applied:
     inserted: list[str] = field(default_factory=list)
     purpose: bool = False  # an action without effects: the state it is done in is the point
     movement: bool = False  # an action with universal effects: it moves the agent
+    stateless: bool = False  # relaxed, needing a mode its object has none of (see Simulation._stateless)
 
 
 
@@ -110,8 +111,12 @@ class Simulation:
                 return self._run(step, name, args, "completed", inserted)
             self.state = before
         for name, args in options:
-            if self._possible(self.world.actions[name].precondition, self._binding(name, args)):
-                return self._run(step, name, args, "relaxed", [])
+            binding = self._binding(name, args)
+            precondition = self.world.actions[name].precondition
+            if self._possible(precondition, binding):
+                applied = self._run(step, name, args, "relaxed", [])
+                applied.stateless = self._stateless(precondition, binding)
+                return applied
         return Applied(step, "skipped", call=options[0])  # a fixed property of the objects forbids it
 
     def _fill(self, name: str, args: tuple[str | None, ...]) -> tuple[str, tuple[str, ...]] | None:
@@ -180,6 +185,17 @@ class Simulation:
             return self.world._ground(node, binding) in self.state
 
         return static(precondition)
+
+    def _stateless(self, precondition: SExpr | None, binding: dict[str, str]) -> bool:
+        """Does the precondition need an object in a mode it has none of: a switched state
+        (``closed`` for opening) where the initial state gives the object neither it nor any
+        of its opposites (a book that is neither open nor closed is not opened in this domain)."""
+        for fact, positive in self._needs(precondition, binding) or []:
+            if positive and len(fact) == 2 and fact[0] in self.opposite and fact[1] not in self.agents:
+                modes = {fact, *self._opposites(fact)}
+                if not modes & self.start:
+                    return True
+        return False
 
     def _complete(self, precondition: SExpr | None, binding: dict[str, str], depth: int) -> list[str]:
         """Insert actions that make the precondition's false literals true (trying the
@@ -314,7 +330,7 @@ class Simulation:
         for fact, index in made.items():
             if fact not in self.state or fact in self.start or fact[0] not in self.fluents:
                 continue
-            if self._means(fact, index, steps):
+            if self._means(fact, index, steps) or self._preparation(fact, index, steps):
                 continue
             if steps[index].movement:
                 moved[fact] = index
@@ -342,6 +358,18 @@ class Simulation:
             last = max(moved.values())
             kept = {fact: steps[index].step for fact, index in moved.items() if index == last}
         return dict(sorted(kept.items()))
+
+    def _preparation(self, fact: Fact, index: int, steps: list[Applied]) -> bool:
+        """A mode set on an object that had none of that kind (opening a book that is neither
+        open nor closed) in order to do, later, an activity on it (reading it), or to undo
+        what an earlier step set (turning the tap off again): not an end."""
+        modes = {fact, *self._opposites(fact)}
+        if len(modes) > 1 and not modes & self.start and any(modes & earlier.adds for earlier in steps[:index]):
+            return True  # back to the mode it had before the earlier step (the tap turned on, then off)
+        if not steps[index].stateless:
+            return False
+        return any(later.purpose and later.how != "skipped" and set(fact[1:]) <= set(later.call[1])
+                   for later in steps[index + 1 :])
 
     def _means(self, fact: Fact, index: int, steps: list[Applied]) -> bool:
         """A relation of the agent that a later step with effects relied on, or a posture

@@ -69,6 +69,11 @@ PARTICLES: dict[str, frozenset[str]] = {
 }
 #: Readings kept per step (action and arguments).
 MAX_OPTIONS = 8
+#: Readings that fit the words this much worse than the best are not kept: "turn on the tap"
+#: is switching it on (or, where it has no switch, nothing), not turning towards it.
+MAX_FIT_GAP = 2.5
+#: Words by which a person names themselves as the object of an action (``put_on_character``).
+REFLEXIVES = frozenset({"me", "myself", "yourself", "himself", "herself", "themselves", "ourselves"})
 PRONOUNS = frozenset({"it", "them", "this", "that", "these", "those", "one"})
 #: Words that name nothing: a step of only these (and particles) names no object of its own.
 FUNCTION_WORDS = frozenset({"the", "a", "an", "my", "your", "his", "her", "our", "their", "some", "down",
@@ -199,6 +204,7 @@ class StepReader:
         self.schemas = {schema.name: schema for schema in domain.actions}
         self.roles = role_objects(domain)
         self.singletons = agents_by_type(domain)
+        self.agent_types = {word for kind in self.singletons for word in action_words(kind)}
         # the domain as the steps' nouns are matched against it: with WordNet's words for plain names
         self.named = dataclasses.replace(domain, synonyms={**plain_name_synonyms(domain), **domain.synonyms})
 
@@ -281,12 +287,17 @@ class StepReader:
         verb = tokens[first]
         names = self.verbs.get(verb.text) or self.verbs.get(verb.form) or []
         rest = set(words[1:])
+        if not rest & REFLEXIVES:  # "put it on" the agent ("put_on_character") needs "me", "yourself"
+            names = [name for name in names if not set(action_words(name)[1:]) & self.agent_types]
         scored: list[tuple[float, int, str, tuple[str, ...]]] = []
         for rank, name in enumerate(names):
             for order, args in enumerate(dict.fromkeys(self._bindings(name, objects, previous))):
                 score = self._fit(name, args, rest) - 0.25 * rank - 0.5 * order - 1.5 * args.count(None)
                 scored.append((score, len(scored), name, args))
         scored.sort(key=lambda item: (-item[0], item[1]))
+        if scored:  # "turn on the tap": switching it, or nothing; not turning towards it
+            best = scored[0][0]
+            scored = [item for item in scored if item[0] > best - MAX_FIT_GAP]
         return [(name, args) for _, _, name, args in scored[:MAX_OPTIONS]]
 
     def _bindings(self, name: str, objects: list[str], previous: list[str]) -> list[tuple[str | None, ...]]:

@@ -1,0 +1,92 @@
+"""Which reading of a step the simulation takes, and which of its effects are ends: readings
+that contradict the step's words, actions on the agent itself, modes an object does not have
+(on a workshop domain written for these tests)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from obtea.domain import load_domain
+from obtea.intent.procedures import read_procedure
+from obtea.logic import to_text
+
+DOMAIN = """(define (domain workshop)
+  (:requirements :typing :negative-preconditions :conditional-effects)
+  (:types worker thing)
+  (:predicates (near ?w - worker ?t - thing) (holding ?w - worker ?t - thing) (worn ?t - thing ?w - worker)
+               (facing ?w - worker ?t - thing) (resting_on ?t - thing ?s - thing)
+               (open ?t - thing) (shut ?t - thing) (running ?t - thing) (stopped ?t - thing)
+               (has_switch ?t - thing) (openable ?t - thing) (portable ?t - thing) (readable ?t - thing))
+  (:action walk_to :parameters (?w - worker ?t - thing)
+    :effect (and (near ?w ?t) (forall (?o - thing) (when (not (= ?o ?t)) (not (near ?w ?o))))))
+  (:action grab :parameters (?w - worker ?t - thing) :precondition (and (near ?w ?t) (portable ?t))
+    :effect (holding ?w ?t))
+  (:action put_on :parameters (?w - worker ?t - thing ?s - thing) :precondition (and (holding ?w ?t) (near ?w ?s))
+    :effect (and (resting_on ?t ?s) (not (holding ?w ?t))))
+  (:action put_on_worker :parameters (?w - worker ?t - thing) :precondition (holding ?w ?t)
+    :effect (and (worn ?t ?w) (not (holding ?w ?t))))
+  (:action turn_to :parameters (?w - worker ?t - thing) :effect (facing ?w ?t))
+  (:action switch_on :parameters (?w - worker ?t - thing) :precondition (and (near ?w ?t) (has_switch ?t) (stopped ?t))
+    :effect (and (running ?t) (not (stopped ?t))))
+  (:action switch_off :parameters (?w - worker ?t - thing) :precondition (and (near ?w ?t) (has_switch ?t) (running ?t))
+    :effect (and (stopped ?t) (not (running ?t))))
+  (:action open :parameters (?w - worker ?t - thing) :precondition (and (near ?w ?t) (openable ?t) (shut ?t))
+    :effect (and (open ?t) (not (shut ?t))))
+  (:action shut :parameters (?w - worker ?t - thing) :precondition (and (near ?w ?t) (openable ?t) (open ?t))
+    :effect (and (shut ?t) (not (open ?t))))
+  (:action read :parameters (?w - worker ?t - thing) :precondition (and (holding ?w ?t) (readable ?t)) :effect ()))
+"""
+PROBLEM = """(define (problem shift) (:domain workshop)
+  (:objects mechanic - worker manual lathe bench radio toolbox goggles kettle - thing)
+  (:init (portable manual) (readable manual) (openable manual) (portable goggles)
+         (has_switch lathe) (stopped lathe) (has_switch kettle) (openable toolbox) (shut toolbox))
+  (:goal (running lathe)))
+"""
+
+
+@pytest.fixture
+def domain(tmp_path: Path):
+    (tmp_path / "domain.pddl").write_text(DOMAIN)
+    (tmp_path / "p.pddl").write_text(PROBLEM)
+    return load_domain(tmp_path / "domain.pddl", tmp_path / "p.pddl")
+
+
+def goal_of(text: str, domain) -> str | None:
+    procedure = read_procedure(text, domain)
+    return None if procedure is None or procedure.goal is None else to_text(procedure.goal)
+
+
+def test_a_step_whose_words_name_an_impossible_action_is_not_read_as_another(domain):
+    # the radio has no switch: "turn on" is not "turn to" it; what is left is where the worker went
+    procedure = read_procedure("Walk over to the radio and turn it on.", domain)
+    assert [a.how for a in procedure.steps] == ["applied", "skipped"]
+    assert to_text(procedure.goal) == "near(mechanic,radio)"
+    assert goal_of("Walk over to the lathe and turn it on.", domain) == "running(lathe)"
+
+
+def test_an_action_on_the_agent_itself_needs_words_for_the_agent(domain):
+    assert goal_of("Pick up the goggles, walk to the bench and put the goggles on it.", domain) == (
+        "resting_on(goggles,bench)")
+    procedure = read_procedure("Pick up the goggles and put them on.", domain)
+    assert all(a.call[0] != "put_on_worker" for a in procedure.steps)
+    assert goal_of("Pick up the goggles and put them on myself.", domain) == "worn(goggles,mechanic)"
+
+
+def test_a_mode_an_object_lacks_set_for_a_later_activity_is_a_means(domain):
+    # the manual is neither open nor shut in this problem: opening it serves the reading
+    procedure = read_procedure("Pick up the manual, open it and read it.", domain)
+    assert procedure.steps[1].how == "relaxed" and procedure.steps[1].stateless
+    assert to_text(procedure.goal) == "holding(mechanic,manual)"
+    # the toolbox is shut: opening it is a change the words ask for
+    assert goal_of("Walk to the toolbox and open it.", domain) == "open(toolbox)"
+
+
+def test_a_mode_set_and_undone_on_an_object_that_had_none_is_no_end(domain):
+    # the kettle is neither running nor stopped here: on and then off again changes nothing asked for
+    procedure = read_procedure("Walk to the kettle, switch it on and then switch it off again.", domain)
+    assert [a.how for a in procedure.steps] == ["applied", "relaxed", "applied"]
+    assert procedure.goal is None  # walking there served the switching
+    assert goal_of("Walk to the lathe, switch it on and then switch it off again.", domain) is None
+    assert goal_of("Walk to the kettle and switch it on.", domain) == "running(kettle)"
