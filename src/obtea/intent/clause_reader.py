@@ -20,6 +20,7 @@ import itertools
 from dataclasses import replace
 
 from ..domain.model import Domain
+from .anaphora import SLOT_PRONOUNS, antecedent_objects
 from .clauses import AND
 from .cues import (
     ANAPHORS,
@@ -265,6 +266,7 @@ class ClauseReader:
         word before a later slot may be missing with its slot ("bring {item} to {place}"
         matches "bring a coffee"), to be filled from the unit's neighbours."""
         starts = {m.first: m for m in unit.mentions if m not in used and not m.weak}
+        pronoun = self.pronoun(unit)
         domains = self.param_domains[phrase.predicate]
         elements = phrase.elements
         best: tuple | None = None
@@ -295,6 +297,8 @@ class ClauseReader:
             assert isinstance(element, Slot)
             for j in range(pos, limit + 1):
                 mention = starts.get(j)
+                if mention is None and j == pronoun:  # "put them on the bed": them fills a slot
+                    mention = self.pronoun_mention(j, domains[element.parameter])
                 if mention is None or mention in bound.values():
                     continue
                 if any(o in domains[element.parameter] for o in mention.objects):
@@ -324,7 +328,7 @@ class ClauseReader:
                             if m not in taken and any(o in allowed for o in m.objects)), None)
             if mention is not None:
                 taken.add(mention)
-            elif self.default(phrase, index) is None and self.antecedent(unit, allowed) is None \
+            elif self.default(phrase, index) is None and not self.antecedents(unit, allowed) \
                     and self.context not in allowed:
                 return False
         return True
@@ -341,9 +345,10 @@ class ClauseReader:
         return None
 
     def antecedent(self, unit: Unit, allowed: set[str]) -> Mention | None:
-        """What "it", "them" or "one" of the unit stands for: the last earlier mention that fits."""
+        """What "one" or "there" of the unit stands for: the last earlier mention that fits
+        (the pronouns of :data:`~obtea.intent.anaphora.SLOT_PRONOUNS`: :meth:`antecedents`)."""
         said = {self.raw(i) for i in range(unit.first, unit.last + 1) if i not in self.in_mention}
-        if not said & ANAPHORS:
+        if not said & ANAPHORS - SLOT_PRONOUNS:
             return None
         if said & ANAPHORS == {"there"}:  # "bring a yogurt there": a place named before
             allowed = allowed & self.places
@@ -351,27 +356,33 @@ class ClauseReader:
                    and self.tokens[m.first].text not in PRONOUNS and any(o in allowed for o in m.objects)]
         return earlier[-1] if earlier else None
 
+    def pronoun(self, unit: Unit) -> int | None:
+        """The position of the unit's first "it", "them", "they", ... (none inside a mention)."""
+        return next((i for i in range(unit.first, unit.last + 1)
+                     if i not in self.in_mention and self.raw(i) in SLOT_PRONOUNS), None)
+
+    def pronoun_mention(self, position: int, allowed: set[str]) -> Mention | None:
+        """The pronoun at ``position`` as a mention of what it stands for among ``allowed``."""
+        objects = antecedent_objects(self.tokens, self.mentions, position, allowed, self.quantified)
+        if not objects:
+            return None
+        return Mention(position, position, objects, plural=self.raw(position) in PLURAL_ANAPHORS)
+
     def antecedents(self, unit: Unit, allowed: set[str]) -> tuple[str, ...]:
         """The objects a pronoun of the unit stands for: "them" after "the coffee nor the
-        dessert" is both, "it" the last one."""
+        dessert" is both, "it" the last one (:mod:`obtea.intent.anaphora`)."""
+        position = self.pronoun(unit)
+        if position is not None:
+            return antecedent_objects(self.tokens, self.mentions, position, allowed, self.quantified)
         last = self.antecedent(unit, allowed)
-        if last is None:
-            return ()
-        said = {self.raw(i) for i in range(unit.first, unit.last + 1) if i not in self.in_mention}
-        if not said & PLURAL_ANAPHORS:
-            return tuple(o for o in last.objects if o in allowed)
-        sentence = [t for t in self.tokens[: last.first] if t.text in SENTENCE_END]
-        start = self.tokens.index(sentence[-1]) if sentence else -1
-        group = [m for m in self.mentions if start < m.first and m.last < unit.first and m.exact
-                 and self.tokens[m.first].text not in PRONOUNS and any(o in allowed for o in m.objects)]
-        return tuple(dict.fromkeys(o for m in group for o in m.objects if o in allowed))
+        return () if last is None else tuple(o for o in last.objects if o in allowed)
 
     def fill(self, unit: Unit) -> None:
         """Parameters from the bound slots, then from the unit's other mentions by type, then
         from the phrase's defaults or what a pronoun stands for."""
         domains = self.param_domains[unit.predicate]
         for index, mention in list(unit.bound.items()):
-            if self.tokens[mention.first].text in PRONOUNS:  # "join me at the bar": the bar
+            if self.tokens[mention.first].text in PRONOUNS - SLOT_PRONOUNS:  # "join me at the bar": the bar
                 other = [m for m in self.real_mentions(unit) if m not in unit.bound.values()
                          and any(o in domains[index] for o in m.objects)]
                 if other:

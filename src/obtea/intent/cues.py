@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from .clauses import CONNECTIVE_WORDS
 
-NEGATORS = {"not", "never", "no", "avoid", "refrain", "stop", "nothing", "neither", "nor", "prevent"}
+NEGATORS = {"not", "never", "no", "avoid", "refrain", "stop", "nothing", "none", "neither", "nor", "prevent"}
 CANCEL_NEGATION = {"forget", "fail", "hesitate"}  # "don't forget to ..." asks for it
 #: "no matter what", "no problem": a "no" that negates nothing.
 NOT_NEGATING_AFTER_NO = {"matter", "problem", "worries", "worry", "rush", "hurry", "doubt"}
@@ -27,9 +27,9 @@ EVERY = {"every", "each", "all", "both"}
 #: Words that may stand between such a quantifier and its noun ("all of the", "each of my").
 QUANTIFIER_GAP = {"the", "of", "my", "our", "your", "these", "those", "this", "that"}
 #: Words that stand for several things named earlier.
-PLURAL_ANAPHORS = {"them", "both", "those", "these"}
+PLURAL_ANAPHORS = {"them", "they", "both", "those", "these"}
 #: Words that stand for something named earlier ("put it down", "whip one up").
-ANAPHORS = {"it", "them", "one", "those", "these", "both", "there"}
+ANAPHORS = {"it", "them", "they", "one", "those", "these", "both", "there"}
 #: Words that wrap a request without changing it ("make sure", "please"): never phrase words.
 WRAPPERS = {("make", "sure"), ("make", "certain"), ("see", "to")}
 DETERMINERS = {"a", "an", "some", "the", "my", "any", "this", "that", "our", "your", "more"}
