@@ -72,7 +72,7 @@ class Simulation:
         self.agents = sorted({name.lower() for name in agents_by_type(domain).values()})
         self.done: set[tuple[str, tuple[str, ...]]] = set()
         self.made: set[Fact] = set()  # what the steps made true: completions do not undo it
-        self.movements = {name for name, action in world.actions.items() if _has_forall(action.effect)}
+        self.movements = {name for name, action in world.actions.items() if _has_forall(action.effect, conditional=True)}
         self.opposite: dict[str, set[str]] = {}
         for action in world.actions.values():  # a switch: needs Q, ends Q, makes P (closed -> open)
             adds, deletes = _plain_effects(action.effect)
@@ -406,9 +406,18 @@ def _empty(effect: SExpr | None) -> bool:
     return not any(True for _ in _effect_atoms(effect))
 
 
-def _has_forall(effect: SExpr | None) -> bool:
+def _has_forall(effect: SExpr | None, conditional: bool = False) -> bool:
+    """Does ``effect`` hold a universal effect (with ``conditional``: one whose parts depend on
+    where things are, ``forall ... when``, as walking away from what is not near the goal; a
+    grasp that lets go of every relation of the object it takes is no movement)?"""
     if not isinstance(effect, list) or not effect:
         return False
     if effect[0] == "forall":
-        return True
-    return effect[0] == "and" and any(_has_forall(part) for part in effect[1:])
+        return not conditional or _has_when(effect)
+    return effect[0] == "and" and any(_has_forall(part, conditional) for part in effect[1:])
+
+
+def _has_when(effect: SExpr) -> bool:
+    if not isinstance(effect, list) or not effect:
+        return False
+    return effect[0] == "when" or any(_has_when(part) for part in effect[1:])
