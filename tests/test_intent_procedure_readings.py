@@ -17,6 +17,7 @@ DOMAIN = """(define (domain workshop)
   (:types worker thing)
   (:predicates (near ?w - worker ?t - thing) (holding ?w - worker ?t - thing) (worn ?t - thing ?w - worker)
                (facing ?w - worker ?t - thing) (resting_on ?t - thing ?s - thing)
+               (beside ?t - thing ?s - thing) (within ?t - thing ?s - thing)
                (open ?t - thing) (shut ?t - thing) (running ?t - thing) (stopped ?t - thing)
                (has_switch ?t - thing) (openable ?t - thing) (portable ?t - thing) (readable ?t - thing))
   (:action walk_to :parameters (?w - worker ?t - thing)
@@ -24,7 +25,9 @@ DOMAIN = """(define (domain workshop)
   (:action grab :parameters (?w - worker ?t - thing) :precondition (and (near ?w ?t) (portable ?t))
     :effect (holding ?w ?t))
   (:action put_on :parameters (?w - worker ?t - thing ?s - thing) :precondition (and (holding ?w ?t) (near ?w ?s))
-    :effect (and (resting_on ?t ?s) (not (holding ?w ?t))))
+    :effect (and (resting_on ?t ?s) (beside ?t ?s) (not (holding ?w ?t))))
+  (:action put_inside :parameters (?w - worker ?t - thing ?s - thing) :precondition (and (holding ?w ?t) (near ?w ?s))
+    :effect (and (within ?t ?s) (not (holding ?w ?t))))
   (:action put_on_worker :parameters (?w - worker ?t - thing) :precondition (holding ?w ?t)
     :effect (and (worn ?t ?w) (not (holding ?w ?t))))
   (:action turn_to :parameters (?w - worker ?t - thing) :effect (facing ?w ?t))
@@ -39,8 +42,8 @@ DOMAIN = """(define (domain workshop)
   (:action read :parameters (?w - worker ?t - thing) :precondition (and (holding ?w ?t) (readable ?t)) :effect ()))
 """
 PROBLEM = """(define (problem shift) (:domain workshop)
-  (:objects mechanic - worker manual lathe bench radio toolbox goggles kettle - thing)
-  (:init (portable manual) (readable manual) (openable manual) (portable goggles)
+  (:objects mechanic - worker manual lathe bench radio toolbox goggles kettle crate - thing)
+  (:init (within goggles crate) (portable manual) (readable manual) (openable manual) (portable goggles)
          (has_switch lathe) (stopped lathe) (has_switch kettle) (openable toolbox) (shut toolbox))
   (:goal (running lathe)))
 """
@@ -90,3 +93,15 @@ def test_a_mode_set_and_undone_on_an_object_that_had_none_is_no_end(domain):
     assert procedure.goal is None  # walking there served the switching
     assert goal_of("Walk to the lathe, switch it on and then switch it off again.", domain) is None
     assert goal_of("Walk to the kettle and switch it on.", domain) == "running(kettle)"
+
+
+def test_a_placing_that_changes_nothing_is_read_as_the_one_that_does(domain):
+    # the goggles are in the crate already: putting them "in" it again can only mean on it
+    assert goal_of("Pick up the goggles and put them in the crate.", domain) == "resting_on(goggles,crate)"
+    assert goal_of("Pick up the manual and put it in the crate.", domain) == "within(manual,crate)"
+
+
+def test_of_the_facts_one_action_makes_on_the_same_objects_its_name_says_which_is_the_point(domain):
+    # put_on makes the manual rest on the bench and stand beside it: "on" is what it is for
+    assert goal_of("Pick up the manual, walk to the bench and put the manual on it.", domain) == (
+        "resting_on(manual,bench)")

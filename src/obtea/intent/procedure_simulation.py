@@ -16,7 +16,7 @@ from ..domain.model import Domain
 from ..domain.pddl.replay import Fact, PddlWorld, ReplayError, SExpr, _show
 from ..errors import ObteaError
 from ..logic import Atom
-from .procedure_steps import Step, agents_by_type
+from .procedure_steps import PARTICLES, Step, action_words, agents_by_type
 
 log = logging.getLogger(__name__)
 
@@ -98,6 +98,11 @@ class Simulation:
             return Applied(step, "skipped", call=(step.action.lower(), ()))
         if options[0] in self.done:
             return Applied(step, "repeated", call=options[0])
+        if self._idle(*options[0]):  # "in" the dishwasher the plate is already in: placed on it
+            changing = [filled for name, args in step.fallbacks
+                        if (filled := self._fill(name.lower(), tuple(None if a is None else a.lower() for a in args)))
+                        and filled[1] == options[0][1] and not self._idle(*filled)]
+            options = changing[:1] + options
         for name, args in options:
             binding = self._binding(name, args)
             precondition = self.world.actions[name].precondition
@@ -118,6 +123,16 @@ class Simulation:
                 applied.stateless = self._stateless(precondition, binding)
                 return applied
         return Applied(step, "skipped", call=options[0])  # a fixed property of the objects forbids it
+
+    def _idle(self, name: str, args: tuple[str, ...]) -> bool:
+        """Does the reading act on the named objects but change nothing of them (putting a
+        plate inside a dishwasher it is already inside of)?"""
+        adds: set[Fact] = set()
+        deletes: set[Fact] = set()
+        self.world.effects(self.world.actions[name].effect, self.state, self._binding(name, args), adds, deletes)
+        things, agents = set(args) - set(self.agents), set(self.agents)
+        touched = [f for f in adds | deletes if set(f[1:]) & things and not set(f[1:]) & agents]
+        return bool(touched) and all((f in self.state) == (f in adds) for f in touched)
 
     def _fill(self, name: str, args: tuple[str | None, ...]) -> tuple[str, tuple[str, ...]] | None:
         """The reading with its open arguments filled by the one object each that the action's
@@ -322,7 +337,7 @@ class Simulation:
             for fact in applied.deletes:
                 made.pop(fact, None)
             named = set(applied.call[1])
-            for fact in applied.adds:
+            for fact in _named_effects(applied):
                 if set(fact[1:]) <= named:
                     made[fact] = index
         kept: dict[Fact, Step] = {}
@@ -388,6 +403,30 @@ class Simulation:
 
 
 _CONNECTIVES = {"and", "or", "not", "imply", "exists", "forall", "when", "="}
+
+
+def _named_effects(applied: Applied) -> set[Fact]:
+    """The facts the step added, less the side effects its action's name does not speak of:
+    where it made several facts on the same objects (``put_on``: ``obj_ontop`` and
+    ``obj_next_to``), those whose predicate the name's words say ("on" for ``ontop``)."""
+    said = set(action_words(applied.call[0])[1:])
+    by_args: dict[tuple[str, ...], list[Fact]] = {}
+    for fact in applied.adds:
+        by_args.setdefault(fact[1:], []).append(fact)
+    kept: set[Fact] = set()
+    for facts in by_args.values():
+        spoken = [f for f in facts if _speaks_of(said, f[0])]
+        kept.update(spoken if len(facts) > 1 and spoken else facts)
+    return kept
+
+
+def _speaks_of(words: set[str], predicate: str) -> bool:
+    """Do the action-name ``words`` name ``predicate`` ("on" names ``obj_ontop``, "inside"
+    ``obj_inside``)?"""
+    for part in action_words(predicate):
+        if part in words or PARTICLES.get(part, frozenset()) & words:
+            return True
+    return False
 
 
 def _effect_atoms(effect: SExpr | None) -> Iterable[tuple[str, ...]]:

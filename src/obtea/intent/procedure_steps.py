@@ -95,6 +95,8 @@ class Step:
     end: int
     text: str
     approach: bool = False  # words naming an object but no action: the agent goes to it
+    # readings the words fit far worse, taken only where the others would change nothing
+    fallbacks: tuple[tuple[str, tuple[str | None, ...]], ...] = ()
 
     @property
     def action(self) -> str:
@@ -232,12 +234,12 @@ class StepReader:
             objects = [obj for _, obj in sorted(named, key=lambda item: item[0])]
             # a step that names nothing ("and sit down") acts on what the step before named
             bare = all(w in PRONOUNS or w in FUNCTION_WORDS or w in _ALL_PARTICLES for w in words[1:])
-            options = self._step(tokens, first, words, objects, previous if bare else [])
+            options, fallbacks = self._step(tokens, first, words, objects, previous if bare else [])
             start, end = tokens[first].start, tokens[last].end
             if not options:
                 result.unread.append(instruction[start:end])
                 continue
-            result.steps.append(Step(tuple(options), start, end, instruction[start:end]))
+            result.steps.append(Step(tuple(options), start, end, instruction[start:end], fallbacks=tuple(fallbacks)))
             previous = [o for o in objects if o not in self.singletons.values()] or [
                 a for a in options[0][1] if a is not None and a not in self.singletons.values()] or previous
         result.steps += self._approaches(instruction, tokens, mentions, result.steps)
@@ -281,9 +283,11 @@ class StepReader:
         return token.text in self.verbs or token.form in self.verbs
 
     def _step(self, tokens: list[Token], first: int, words: list[str], objects: list[str],
-              previous: list[str]) -> list[tuple[str, tuple[str, ...]]]:
+              previous: list[str]) -> tuple[list[tuple[str, tuple[str | None, ...]]],
+                                            list[tuple[str, tuple[str | None, ...]]]]:
         """The actions the step's verb may name with arguments from its objects, best first:
-        the name's other words said, roles filled, objects in the order of mention."""
+        the name's other words said, roles filled, objects in the order of mention; and the
+        readings that fit the words far worse (:data:`MAX_FIT_GAP`), kept apart."""
         verb = tokens[first]
         names = self.verbs.get(verb.text) or self.verbs.get(verb.form) or []
         rest = set(words[1:])
@@ -295,10 +299,11 @@ class StepReader:
                 score = self._fit(name, args, rest) - 0.25 * rank - 0.5 * order - 1.5 * args.count(None)
                 scored.append((score, len(scored), name, args))
         scored.sort(key=lambda item: (-item[0], item[1]))
+        kept = [(name, args) for _, _, name, args in scored[:MAX_OPTIONS]]
         if scored:  # "turn on the tap": switching it, or nothing; not turning towards it
             best = scored[0][0]
-            scored = [item for item in scored if item[0] > best - MAX_FIT_GAP]
-        return [(name, args) for _, _, name, args in scored[:MAX_OPTIONS]]
+            kept = [(name, args) for score, _, name, args in scored if score > best - MAX_FIT_GAP][:MAX_OPTIONS]
+        return kept, [(name, args) for _, _, name, args in scored if (name, args) not in kept][:MAX_OPTIONS]
 
     def _bindings(self, name: str, objects: list[str], previous: list[str]) -> list[tuple[str | None, ...]]:
         """Arguments for ``name``'s parameters: the agent, then the step's objects (in order of
