@@ -19,7 +19,8 @@ DOMAIN = """(define (domain workshop)
                (facing ?w - worker ?t - thing) (resting_on ?t - thing ?s - thing)
                (beside ?t - thing ?s - thing) (within ?t - thing ?s - thing)
                (open ?t - thing) (shut ?t - thing) (running ?t - thing) (stopped ?t - thing)
-               (has_switch ?t - thing) (openable ?t - thing) (portable ?t - thing) (readable ?t - thing))
+               (has_switch ?t - thing) (openable ?t - thing) (portable ?t - thing) (readable ?t - thing)
+               (drinkable ?t - thing) (cup ?t - thing) (raised ?t - thing))
   (:action walk_to :parameters (?w - worker ?t - thing)
     :effect (and (near ?w ?t) (forall (?o - thing) (when (not (= ?o ?t)) (not (near ?w ?o))))))
   (:action grab :parameters (?w - worker ?t - thing) :precondition (and (near ?w ?t) (portable ?t))
@@ -39,11 +40,16 @@ DOMAIN = """(define (domain workshop)
     :effect (and (open ?t) (not (shut ?t))))
   (:action shut :parameters (?w - worker ?t - thing) :precondition (and (near ?w ?t) (openable ?t) (open ?t))
     :effect (and (shut ?t) (not (open ?t))))
+  (:action pour :parameters (?w - worker ?t - thing ?c - thing) :precondition (and (near ?w ?t) (holding ?w ?c))
+    :effect (within ?t ?c))
+  (:action sip :parameters (?w - worker ?t - thing)
+    :precondition (or (and (drinkable ?t) (holding ?w ?t)) (and (cup ?t) (holding ?w ?t))) :effect ())
+  (:action wave :parameters (?w - worker ?t - thing) :precondition (or (raised ?t) (holding ?w ?t)) :effect ())
   (:action read :parameters (?w - worker ?t - thing) :precondition (and (holding ?w ?t) (readable ?t)) :effect ()))
 """
 PROBLEM = """(define (problem shift) (:domain workshop)
-  (:objects mechanic - worker manual lathe bench radio toolbox goggles kettle crate - thing)
-  (:init (within goggles crate) (portable manual) (readable manual) (openable manual) (portable goggles)
+  (:objects mechanic - worker manual lathe bench radio toolbox goggles kettle crate tea mug flag - thing)
+  (:init (within goggles crate) (drinkable tea) (cup mug) (portable mug) (portable manual) (readable manual) (openable manual) (portable goggles)
          (has_switch lathe) (stopped lathe) (has_switch kettle) (openable toolbox) (shut toolbox))
   (:goal (running lathe)))
 """
@@ -105,3 +111,17 @@ def test_of_the_facts_one_action_makes_on_the_same_objects_its_name_says_which_i
     # put_on makes the manual rest on the bench and stand beside it: "on" is what it is for
     assert goal_of("Pick up the manual, walk to the bench and put the manual on it.", domain) == (
         "resting_on(manual,bench)")
+
+
+def test_an_activity_on_a_thing_is_done_on_what_a_step_put_it_in(domain):
+    # the tea cannot be sipped on its own: from the mug it was poured into, which is in hand
+    procedure = read_procedure("Pick up the mug, pour the tea into it and sip the tea.", domain)
+    assert procedure.steps[2].call == ("sip", ("mechanic", "mug"))
+    assert to_text(procedure.goal) == "holding(mechanic,mug) & within(tea,mug)"
+
+
+def test_a_relaxed_activity_is_assumed_done_as_the_domain_would_bring_it_about(domain):
+    # the flag cannot be picked up; waving it needs it raised (nothing raises things) or held
+    procedure = read_procedure("Walk to the flag and wave it.", domain)
+    assert procedure.steps[1].how == "relaxed"
+    assert to_text(procedure.goal) == "holding(mechanic,flag)"

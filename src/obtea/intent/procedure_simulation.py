@@ -108,6 +108,9 @@ class Simulation:
             precondition = self.world.actions[name].precondition
             if self.world.holds(precondition, self.state, binding):
                 return self._run(step, name, args, "applied", [])
+            held = self._through_container(name, args)
+            if held is not None:  # "drink the water": from the glass in hand it was poured into
+                return self._run(step, name, held, "applied", [])
             if not self._possible(precondition, binding):
                 continue
             before = set(self.state)
@@ -123,6 +126,24 @@ class Simulation:
                 applied.stateless = self._stateless(precondition, binding)
                 return applied
         return Applied(step, "skipped", call=options[0])  # a fixed property of the objects forbids it
+
+    def _through_container(self, name: str, args: tuple[str, ...]) -> tuple[str, ...] | None:
+        """For an activity (an action without effects) that cannot be done on a thing, the
+        arguments with the thing replaced by what an earlier step put it in, where the activity
+        can be done on that ("drink the water" poured into the glass one holds: drink from the
+        glass)."""
+        if not _empty(self.world.actions[name].effect):
+            return None
+        agents = set(self.agents)
+        for index, arg in enumerate(args):
+            if arg in agents:
+                continue
+            for fact in sorted(self.made & self.state):  # put there by a step, not by the scene
+                if len(fact) == 3 and fact[1] == arg and fact[2] not in agents and fact[2] not in args:
+                    changed = (*args[:index], fact[2], *args[index + 1 :])
+                    if self.world.holds(self.world.actions[name].precondition, self.state, self._binding(name, changed)):
+                        return changed
+        return None
 
     def _idle(self, name: str, args: tuple[str, ...]) -> bool:
         """Does the reading act on the named objects but change nothing of them (putting a
@@ -168,7 +189,7 @@ class Simulation:
                           movement=_has_forall(action.effect))
         applied.used = self._used(action.precondition, binding)
         if how == "relaxed" and applied.purpose:  # its point is the state it needs: assume it
-            needed = self._needs(action.precondition, binding) or []
+            needed = self._assumed(action.precondition, binding)
             applied.used |= {fact for fact, positive in needed if positive}
             self.state |= {fact for fact, positive in needed if positive}
         self.world.effects(action.effect, self.state, binding, applied.adds, applied.deletes)
@@ -200,6 +221,32 @@ class Simulation:
             return self.world._ground(node, binding) in self.state
 
         return static(precondition)
+
+    def _assumed(self, precondition: SExpr | None, binding: dict[str, str]) -> list[tuple[Fact, bool]]:
+        """The literals a relaxed activity is assumed done in: of the cheapest disjuncts, the
+        first whose missing facts some action of the domain would make from here (holding a
+        glass in the hand grabbing fills first, not in whichever hand the domain lists first)."""
+        if not (isinstance(precondition, list) and precondition and precondition[0] == "or"):
+            return self._needs(precondition, binding) or []
+        options = [o for o in (self._needs(part, binding) for part in precondition[1:]) if o is not None]
+        if not options:
+            return []
+        cost = [sum((f in self.state) != positive for f, positive in o) for o in options]
+        cheapest = [o for o, c in zip(options, cost) if c == min(cost)]
+        for option in cheapest:
+            if all(fact in self.state or self._producible(fact) for fact, positive in option if positive):
+                return option
+        return cheapest[0]
+
+    def _producible(self, fact: Fact) -> bool:
+        """Would some action, applied now on the fact's objects, add the fact?"""
+        for action in self.world.actions.values():
+            for binding in self._bindings(action, fact[1:]):
+                adds: set[Fact] = set()
+                self.world.effects(action.effect, self.state, binding, adds, set())
+                if fact in adds:
+                    return True
+        return False
 
     def _stateless(self, precondition: SExpr | None, binding: dict[str, str]) -> bool:
         """Does the precondition need an object in a mode it has none of: a switched state
