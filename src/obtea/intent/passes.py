@@ -4,6 +4,8 @@
 In order (:data:`PASSES`, run by :func:`obtea.intent.analysis.analyse`):
 
 * :func:`mark_corrections` — "or rather" marks a correction, "Otherwise, ..." an alternative;
+* :func:`~obtea.intent.lists.share_list_destination` — "put the pens, the rulers and the
+  stapler into the drawer": every item into the drawer;
 * :func:`lend_triggers` — a request word with nothing to act on passes its phrase on;
 * :func:`inherit` — a unit without a phrase continues the request before it ("clean the floor
   and the chairs"), with its negation, or shares the phrase after it ("a coffee and a cake to
@@ -32,6 +34,7 @@ from .clauses import AND, NOR, OR, merge_join
 from .cues import ALTERNATIVES, BARE_REQUEST_WORDS, CORRECTIONS, DETERMINERS, REMEDIES, REMEDY_OBJECTS
 from .induction import split_name
 from .lexicon import Phrase, Word, opposite_state_words
+from .lists import share_list_destination
 from .reading import Unit, Value
 from .text import SENTENCE_END, span_text
 
@@ -419,5 +422,5 @@ def _consumed_pairs(domain: Domain) -> set[tuple[str, str]]:
 
 #: The passes that complete the units, in the order they run.
 PASSES: tuple[Callable[[ClauseReader, list[Unit]], list[Unit]], ...] = (
-    mark_corrections, lend_triggers, inherit, align, deliver_to_speaker, share_arguments, repair, remedy_described,
+    mark_corrections, share_list_destination, lend_triggers, inherit, align, deliver_to_speaker, share_arguments, repair, remedy_described,
     apply_corrections)
