@@ -20,7 +20,8 @@ DOMAIN = """(define (domain workshop)
                (beside ?t - thing ?s - thing) (within ?t - thing ?s - thing)
                (open ?t - thing) (shut ?t - thing) (running ?t - thing) (stopped ?t - thing)
                (has_switch ?t - thing) (openable ?t - thing) (portable ?t - thing) (readable ?t - thing)
-               (drinkable ?t - thing) (cup ?t - thing) (raised ?t - thing))
+               (drinkable ?t - thing) (cup ?t - thing) (raised ?t - thing) (perched_on ?w - worker ?t - thing)
+               (high ?w - worker))
   (:action walk_to :parameters (?w - worker ?t - thing)
     :effect (and (near ?w ?t) (forall (?o - thing) (when (not (= ?o ?t)) (not (near ?w ?o))))))
   (:action grab :parameters (?w - worker ?t - thing) :precondition (and (near ?w ?t) (portable ?t))
@@ -45,6 +46,9 @@ DOMAIN = """(define (domain workshop)
   (:action sip :parameters (?w - worker ?t - thing)
     :precondition (or (and (drinkable ?t) (holding ?w ?t)) (and (cup ?t) (holding ?w ?t))) :effect ())
   (:action wave :parameters (?w - worker ?t - thing) :precondition (or (raised ?t) (holding ?w ?t)) :effect ())
+  (:action perch :parameters (?w - worker ?t - thing) :precondition (near ?w ?t) :effect (perched_on ?w ?t))
+  (:action climb :parameters (?w - worker ?t - thing) :precondition (near ?w ?t)
+    :effect (and (perched_on ?w ?t) (high ?w)))
   (:action read :parameters (?w - worker ?t - thing) :precondition (and (holding ?w ?t) (readable ?t)) :effect ()))
 """
 PROBLEM = """(define (problem shift) (:domain workshop)
@@ -125,3 +129,10 @@ def test_a_relaxed_activity_is_assumed_done_as_the_domain_would_bring_it_about(d
     procedure = read_procedure("Walk to the flag and wave it.", domain)
     assert procedure.steps[1].how == "relaxed"
     assert to_text(procedure.goal) == "holding(mechanic,flag)"
+
+
+def test_a_relation_the_agent_is_already_in_is_not_made_again(domain):
+    # "relax on the bench" names perching on it, which climbing onto it already did
+    procedure = read_procedure("Walk to the bench and climb onto it. Relax on the bench.", domain)
+    assert [a.how for a in procedure.steps] == ["applied", "applied", "repeated"]
+    assert to_text(procedure.goal) == "high(mechanic) & perched_on(mechanic,bench)"

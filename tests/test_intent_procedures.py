@@ -192,3 +192,13 @@ def test_an_action_inserted_for_an_earlier_step_is_not_done_again(domain):
     procedure = read_procedure("Read the seed catalog, then grab it and sit on the couch.", domain)
     assert procedure.steps[0].inserted == ["walk_to(gardener, seed_catalog)", "grab(gardener, seed_catalog)"]
     assert [a.how for a in procedure.steps] == ["completed", "repeated", "completed"]
+
+
+def test_a_preposition_puts_the_agent_where_no_verb_of_the_domain_says_how(domain):
+    # "relax" names no action; "on" the couch names seated_on, which sitting makes
+    procedure = read_procedure("Go into the potting room. Relax on the couch.", domain)
+    assert procedure.steps[1].call == ("sit", ("gardener", "couch"))
+    assert to_text(procedure.goal) == "seated(gardener) & seated_on(gardener,couch)"
+    # without a preposition naming a relation, the words are done at the object: go to it
+    assert goal_of("Go into the potting room. Admire the fern.", domain) == "near(gardener,fern)"
+

@@ -96,7 +96,7 @@ class Simulation:
                    if (filled := self._fill(name.lower(), tuple(None if a is None else a.lower() for a in args)))]
         if not options:
             return Applied(step, "skipped", call=(step.action.lower(), ()))
-        if options[0] in self.done:
+        if options[0] in self.done or (step.placing and self._there(*options[0])):
             return Applied(step, "repeated", call=options[0])
         if self._idle(*options[0]):  # "in" the dishwasher the plate is already in: placed on it
             changing = [filled for name, args in step.fallbacks
@@ -126,6 +126,14 @@ class Simulation:
                 applied.stateless = self._stateless(precondition, binding)
                 return applied
         return Applied(step, "skipped", call=options[0])  # a fixed property of the objects forbids it
+
+    def _there(self, name: str, args: tuple[str, ...]) -> bool:
+        """Is the agent already in the relation to the object the reading would put it in
+        (on the sofa it lay down on, for "relax on the sofa")?"""
+        adds: set[Fact] = set()
+        self.world.effects(self.world.actions[name].effect, self.state, self._binding(name, args), adds, set())
+        relations = [f for f in adds if len(f) == 3 and set(f[1:]) & set(self.agents)]
+        return bool(relations) and all(f in self.state for f in relations)
 
     def _through_container(self, name: str, args: tuple[str, ...]) -> tuple[str, ...] | None:
         """For an activity (an action without effects) that cannot be done on a thing, the

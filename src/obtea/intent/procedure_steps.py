@@ -95,6 +95,7 @@ class Step:
     end: int
     text: str
     approach: bool = False  # words naming an object but no action: the agent goes to it
+    placing: bool = False  # a preposition puts the agent in a relation to the object ("relax on the sofa")
     # readings the words fit far worse, taken only where the others would change nothing
     fallbacks: tuple[tuple[str, tuple[str | None, ...]], ...] = ()
 
@@ -266,9 +267,33 @@ class StepReader:
             options = [(name, args) for name in self.movements
                        for args in self._bindings(name, list(_objects(mention)), []) if None not in args]
             options.sort(key=lambda option: -self._fit(option[0], option[1], set()))
-            if options:
+            placing = self._placing(tokens, first, mention)
+            if options or placing:
                 start, end = tokens[first].start, tokens[last].end
-                found.append(Step(tuple(options[:MAX_OPTIONS]), start, end, instruction[start:end], approach=True))
+                found.append(Step(tuple((placing + options)[:MAX_OPTIONS]), start, end, instruction[start:end],
+                                  approach=not placing, placing=bool(placing)))
+        return found
+
+    def _placing(self, tokens: list[Token], first: int, mention: Mention) -> list[tuple[str, tuple[str | None, ...]]]:
+        """For words that name no action but put the agent in a relation to an object by a
+        preposition ("relax *on* the sofa", "wait *in* the hall"), the actions that make
+        that relation (a fact over the agent and the object whose predicate the preposition
+        names: "on" for ``ontop``), bound to the agent and the object."""
+        k = mention.first - 1
+        while k >= first and tokens[k].text in FUNCTION_WORDS:
+            k -= 1
+        if k < first or tokens[k].text not in _ALL_PARTICLES or tokens[k].text in PARTICLES["to"]:
+            return []
+        particle = tokens[k].text
+        objects = list(_objects(mention))[:1]
+        found: list[tuple[str, tuple[str | None, ...]]] = []
+        for name, schema in self.schemas.items():
+            kinds = {p.name: p.type for p in schema.parameters}
+            for atom in schema.add:
+                if (len(atom.args) == 2 and kinds.get(atom.args[0]) in self.singletons
+                        and _names_relation(particle, atom.predicate)):
+                    found += [(name, args) for args in self._bindings(name, objects, []) if None not in args]
+                    break
         return found
 
     def _antecedent(self, mentions: list[Mention], first: int) -> str | None:
@@ -344,6 +369,11 @@ class StepReader:
             if role in self.roles and arg is not None:
                 score += 2.0 if arg in self.roles[role] else -3.0
         return score
+
+
+def _names_relation(particle: str, predicate: str) -> bool:
+    """Does the preposition name the predicate ("on" names ``ontop``, "in" ``inside``)?"""
+    return any(particle == part or particle in PARTICLES.get(part, frozenset()) for part in action_words(predicate))
 
 
 def _objects(mention: Mention) -> tuple[str, ...]:
