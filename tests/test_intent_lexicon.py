@@ -138,15 +138,18 @@ def test_the_structure_answers_without_the_model_and_ranks_ambiguity():
     class Ranking(ScriptedBackend):
         def score(self, messages, answers):
             self.scored = answers
-            return [-5.0 if "HallLight" in a else -9.0 for a in answers]
+            return [-5.0 if "CoffeeStation" in a else -9.0 for a in answers]
 
     backend = Ranking([])
     result = interpret("Bring me a coffee at table one", CAFE, backend)
     assert result.source == "structure" and result.confidence >= 0.6 and backend.calls == []
     assert result.anchors["On(Coffee,Table1)"].text == "Bring me a coffee at table one"
-    ranked = interpret("Please switch on the light", CAFE, backend)
-    assert ranked.source == "ranked" and to_text(ranked.goal) == "Active(HallLight)"
-    assert backend.scored == ["Active_TubeLight", "Active_HallLight"] and ranked.confidence > 0.5
+    ranked = interpret("Please put the chips at the station", CAFE, backend)
+    assert ranked.source == "ranked" and to_text(ranked.goal) == "On(Chips,CoffeeStation)"
+    assert backend.scored == ["On_Chips_WaterStation", "On_Chips_CoffeeStation"] and ranked.confidence > 0.5
+    # the tube light is on already: "the light" to switch on is the hall light, no ranking needed
+    settled = interpret("Please switch on the light", CAFE, backend)
+    assert settled.source == "structure" and to_text(settled.goal) == "Active(HallLight)"
     many = interpret("Please put the newspaper on the table", CAFE, backend)  # nine tables: ask
     assert many.source == "structure" and many.needs_confirmation
     only = interpret("Please put the newspaper on the table", CAFE, backend, pipeline="structure")

@@ -32,6 +32,7 @@ import itertools
 
 from ..domain.model import Domain
 from ..logic import And, Atom, Formula, Not, Or, to_text
+from .change import prefer_changes
 from .clause_reader import ClauseReader
 from .clauses import AND, OR, Part, cut_clauses, join_all, join_sentence, merge_join
 from .distribution import assignment, counted, distinct_counts
@@ -74,6 +75,7 @@ def analyse(instruction: str, domain: Domain) -> Reading:
         formula = combine(units, list(choice))
         if formula is not None and all(not _same(formula, c) for c in reading.candidates):
             reading.candidates.append(formula)
+    reading.candidates = prefer_changes(reading.candidates, reader.init)  # "the floor": the one to change
     return reading
 
 

@@ -41,6 +41,7 @@ from .cues import (
 )
 from .distribution import counted_positions, quantifier
 from .grammar import goal_parameter_types, goal_predicates
+from .imperatives import drop_opening_verbs
 from .induction import split_name
 from .lexicon import Phrase, Slot, Word, domain_phrases
 from .mentions import Mention, find_mentions, find_unknowns
@@ -61,7 +62,7 @@ class ClauseReader:
         self.mentions = find_mentions(self.tokens, domain, self.counts)
         self.unknowns = [u for u in find_unknowns(self.tokens, domain)
                          if not any(m.first <= u.last and u.first <= m.last for m in self.mentions if m.exact)]
-        self.mentions = _resolve_heads(self.mentions)
+        self.mentions = _resolve_heads(drop_opening_verbs(self.tokens, self.mentions))  # "Vacuum the rugs"
         self.in_mention = {i for m in self.mentions for i in range(m.first, m.last + 1)}
         self.wrapped = self._wrapped()
         self.phrases = [p for p in domain_phrases(domain) if p.words]
