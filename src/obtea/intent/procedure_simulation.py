@@ -16,7 +16,7 @@ from ..domain.model import Domain
 from ..domain.pddl.replay import Fact, PddlWorld, ReplayError, SExpr, _show
 from ..errors import ObteaError
 from ..logic import Atom
-from .procedure_steps import Step, agents_by_type
+from .procedure_steps import PARTICLES, Step, action_words, agents_by_type
 
 log = logging.getLogger(__name__)
 
@@ -39,6 +39,7 @@ class Applied:
     inserted: list[str] = field(default_factory=list)
     purpose: bool = False  # an action without effects: the state it is done in is the point
     movement: bool = False  # an action with universal effects: it moves the agent
+    stateless: bool = False  # relaxed, needing a mode its object has none of (see Simulation._stateless)
 
 
 
@@ -97,11 +98,19 @@ class Simulation:
             return Applied(step, "skipped", call=(step.action.lower(), ()))
         if options[0] in self.done:
             return Applied(step, "repeated", call=options[0])
+        if self._idle(*options[0]):  # "in" the dishwasher the plate is already in: placed on it
+            changing = [filled for name, args in step.fallbacks
+                        if (filled := self._fill(name.lower(), tuple(None if a is None else a.lower() for a in args)))
+                        and filled[1] == options[0][1] and not self._idle(*filled)]
+            options = changing[:1] + options
         for name, args in options:
             binding = self._binding(name, args)
             precondition = self.world.actions[name].precondition
             if self.world.holds(precondition, self.state, binding):
                 return self._run(step, name, args, "applied", [])
+            held = self._through_container(name, args)
+            if held is not None:  # "drink the water": from the glass in hand it was poured into
+                return self._run(step, name, held, "applied", [])
             if not self._possible(precondition, binding):
                 continue
             before = set(self.state)
@@ -110,9 +119,41 @@ class Simulation:
                 return self._run(step, name, args, "completed", inserted)
             self.state = before
         for name, args in options:
-            if self._possible(self.world.actions[name].precondition, self._binding(name, args)):
-                return self._run(step, name, args, "relaxed", [])
+            binding = self._binding(name, args)
+            precondition = self.world.actions[name].precondition
+            if self._possible(precondition, binding):
+                applied = self._run(step, name, args, "relaxed", [])
+                applied.stateless = self._stateless(precondition, binding)
+                return applied
         return Applied(step, "skipped", call=options[0])  # a fixed property of the objects forbids it
+
+    def _through_container(self, name: str, args: tuple[str, ...]) -> tuple[str, ...] | None:
+        """For an activity (an action without effects) that cannot be done on a thing, the
+        arguments with the thing replaced by what an earlier step put it in, where the activity
+        can be done on that ("drink the water" poured into the glass one holds: drink from the
+        glass)."""
+        if not _empty(self.world.actions[name].effect):
+            return None
+        agents = set(self.agents)
+        for index, arg in enumerate(args):
+            if arg in agents:
+                continue
+            for fact in sorted(self.made & self.state):  # put there by a step, not by the scene
+                if len(fact) == 3 and fact[1] == arg and fact[2] not in agents and fact[2] not in args:
+                    changed = (*args[:index], fact[2], *args[index + 1 :])
+                    if self.world.holds(self.world.actions[name].precondition, self.state, self._binding(name, changed)):
+                        return changed
+        return None
+
+    def _idle(self, name: str, args: tuple[str, ...]) -> bool:
+        """Does the reading act on the named objects but change nothing of them (putting a
+        plate inside a dishwasher it is already inside of)?"""
+        adds: set[Fact] = set()
+        deletes: set[Fact] = set()
+        self.world.effects(self.world.actions[name].effect, self.state, self._binding(name, args), adds, deletes)
+        things, agents = set(args) - set(self.agents), set(self.agents)
+        touched = [f for f in adds | deletes if set(f[1:]) & things and not set(f[1:]) & agents]
+        return bool(touched) and all((f in self.state) == (f in adds) for f in touched)
 
     def _fill(self, name: str, args: tuple[str | None, ...]) -> tuple[str, tuple[str, ...]] | None:
         """The reading with its open arguments filled by the one object each that the action's
@@ -148,7 +189,7 @@ class Simulation:
                           movement=_has_forall(action.effect))
         applied.used = self._used(action.precondition, binding)
         if how == "relaxed" and applied.purpose:  # its point is the state it needs: assume it
-            needed = self._needs(action.precondition, binding) or []
+            needed = self._assumed(action.precondition, binding)
             applied.used |= {fact for fact, positive in needed if positive}
             self.state |= {fact for fact, positive in needed if positive}
         self.world.effects(action.effect, self.state, binding, applied.adds, applied.deletes)
@@ -180,6 +221,43 @@ class Simulation:
             return self.world._ground(node, binding) in self.state
 
         return static(precondition)
+
+    def _assumed(self, precondition: SExpr | None, binding: dict[str, str]) -> list[tuple[Fact, bool]]:
+        """The literals a relaxed activity is assumed done in: of the cheapest disjuncts, the
+        first whose missing facts some action of the domain would make from here (holding a
+        glass in the hand grabbing fills first, not in whichever hand the domain lists first)."""
+        if not (isinstance(precondition, list) and precondition and precondition[0] == "or"):
+            return self._needs(precondition, binding) or []
+        options = [o for o in (self._needs(part, binding) for part in precondition[1:]) if o is not None]
+        if not options:
+            return []
+        cost = [sum((f in self.state) != positive for f, positive in o) for o in options]
+        cheapest = [o for o, c in zip(options, cost) if c == min(cost)]
+        for option in cheapest:
+            if all(fact in self.state or self._producible(fact) for fact, positive in option if positive):
+                return option
+        return cheapest[0]
+
+    def _producible(self, fact: Fact) -> bool:
+        """Would some action, applied now on the fact's objects, add the fact?"""
+        for action in self.world.actions.values():
+            for binding in self._bindings(action, fact[1:]):
+                adds: set[Fact] = set()
+                self.world.effects(action.effect, self.state, binding, adds, set())
+                if fact in adds:
+                    return True
+        return False
+
+    def _stateless(self, precondition: SExpr | None, binding: dict[str, str]) -> bool:
+        """Does the precondition need an object in a mode it has none of: a switched state
+        (``closed`` for opening) where the initial state gives the object neither it nor any
+        of its opposites (a book that is neither open nor closed is not opened in this domain)."""
+        for fact, positive in self._needs(precondition, binding) or []:
+            if positive and len(fact) == 2 and fact[0] in self.opposite and fact[1] not in self.agents:
+                modes = {fact, *self._opposites(fact)}
+                if not modes & self.start:
+                    return True
+        return False
 
     def _complete(self, precondition: SExpr | None, binding: dict[str, str], depth: int) -> list[str]:
         """Insert actions that make the precondition's false literals true (trying the
@@ -306,7 +384,7 @@ class Simulation:
             for fact in applied.deletes:
                 made.pop(fact, None)
             named = set(applied.call[1])
-            for fact in applied.adds:
+            for fact in _named_effects(applied):
                 if set(fact[1:]) <= named:
                     made[fact] = index
         kept: dict[Fact, Step] = {}
@@ -314,7 +392,7 @@ class Simulation:
         for fact, index in made.items():
             if fact not in self.state or fact in self.start or fact[0] not in self.fluents:
                 continue
-            if self._means(fact, index, steps):
+            if self._means(fact, index, steps) or self._preparation(fact, index, steps):
                 continue
             if steps[index].movement:
                 moved[fact] = index
@@ -343,6 +421,18 @@ class Simulation:
             kept = {fact: steps[index].step for fact, index in moved.items() if index == last}
         return dict(sorted(kept.items()))
 
+    def _preparation(self, fact: Fact, index: int, steps: list[Applied]) -> bool:
+        """A mode set on an object that had none of that kind (opening a book that is neither
+        open nor closed) in order to do, later, an activity on it (reading it), or to undo
+        what an earlier step set (turning the tap off again): not an end."""
+        modes = {fact, *self._opposites(fact)}
+        if len(modes) > 1 and not modes & self.start and any(modes & earlier.adds for earlier in steps[:index]):
+            return True  # back to the mode it had before the earlier step (the tap turned on, then off)
+        if not steps[index].stateless:
+            return False
+        return any(later.purpose and later.how != "skipped" and set(fact[1:]) <= set(later.call[1])
+                   for later in steps[index + 1 :])
+
     def _means(self, fact: Fact, index: int, steps: list[Applied]) -> bool:
         """A relation of the agent that a later step with effects relied on, or a posture
         taken before acting on other things."""
@@ -360,6 +450,30 @@ class Simulation:
 
 
 _CONNECTIVES = {"and", "or", "not", "imply", "exists", "forall", "when", "="}
+
+
+def _named_effects(applied: Applied) -> set[Fact]:
+    """The facts the step added, less the side effects its action's name does not speak of:
+    where it made several facts on the same objects (``put_on``: ``obj_ontop`` and
+    ``obj_next_to``), those whose predicate the name's words say ("on" for ``ontop``)."""
+    said = set(action_words(applied.call[0])[1:])
+    by_args: dict[tuple[str, ...], list[Fact]] = {}
+    for fact in applied.adds:
+        by_args.setdefault(fact[1:], []).append(fact)
+    kept: set[Fact] = set()
+    for facts in by_args.values():
+        spoken = [f for f in facts if _speaks_of(said, f[0])]
+        kept.update(spoken if len(facts) > 1 and spoken else facts)
+    return kept
+
+
+def _speaks_of(words: set[str], predicate: str) -> bool:
+    """Do the action-name ``words`` name ``predicate`` ("on" names ``obj_ontop``, "inside"
+    ``obj_inside``)?"""
+    for part in action_words(predicate):
+        if part in words or PARTICLES.get(part, frozenset()) & words:
+            return True
+    return False
 
 
 def _effect_atoms(effect: SExpr | None) -> Iterable[tuple[str, ...]]:
