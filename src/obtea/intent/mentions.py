@@ -24,6 +24,9 @@ from .text import Token, singular
 
 _FILLERS = {"number", "no", "nr", "num", "."}
 _LIST_WORDS = {"and": "and", "or": "or", ",": "and"}
+#: Words between two numbers that name every number between them ("tables 2 through 5").
+_RANGE_WORDS = {"through", "thru"}
+_LONGEST_RANGE = 50
 
 
 @dataclass(frozen=True)
@@ -108,6 +111,7 @@ def find_mentions(tokens: list[Token], domain: Domain, counts: Collection[int] =
             joiner = _LIST_WORDS[words[end]] if words[end] != "," else joiner
             objects += [o for o in _ordered(more, domain) if o not in objects]
             end += 2
+        end = _range_end(span, words, end, index, domain, objects)  # "books 1 through 4"
         covered[start:end] = [True] * (end - start)
         raw = tokens[positions[start]].text
         mentions.append(Mention(positions[start], positions[end - 1], tuple(objects), joiner,
@@ -131,6 +135,22 @@ def find_mentions(tokens: list[Token], domain: Domain, counts: Collection[int] =
             mentions.append(Mention(positions[k], positions[k], tuple(_ordered(heads or modifiers, domain)),
                                     exact=False, plural=raw != singular(raw), weak=bool(modifiers)))
     return sorted(mentions, key=lambda m: m.first)
+
+
+def _range_end(span: list[str], words: list[str], end: int, index, domain: Domain, objects: list[str]) -> int:
+    """After a numbered name ("books 1"), "through 4" names every number up to 4: their objects
+    join ``objects``; the end of the mention, past the range when there is one."""
+    if not (span[-1].isdigit() and end + 1 < len(words) and words[end] in _RANGE_WORDS and words[end + 1].isdigit()):
+        return end
+    low, high = int(span[-1]), int(words[end + 1])
+    if not low < high <= low + _LONGEST_RANGE:
+        return end
+    named = [index.phrases.get((*span[:-1], str(number))) for number in range(low + 1, high + 1)]
+    if not all(named):
+        return end
+    for names in named:
+        objects += [o for o in _ordered(names, domain) if o not in objects]
+    return end + 2
 
 
 def _stands_alone(words: list[str], k: int) -> bool:
