@@ -52,8 +52,9 @@ DOMAIN = """(define (domain workshop)
   (:action read :parameters (?w - worker ?t - thing) :precondition (and (holding ?w ?t) (readable ?t)) :effect ()))
 """
 PROBLEM = """(define (problem shift) (:domain workshop)
-  (:objects mechanic - worker manual lathe bench radio toolbox goggles kettle crate tea mug flag - thing)
-  (:init (within goggles crate) (drinkable tea) (cup mug) (portable mug) (portable manual) (readable manual) (openable manual) (portable goggles)
+  (:objects mechanic - worker manual lathe bench radio toolbox goggles kettle crate tea mug flag
+              tool_hammer tool_wrench oil_can - thing)
+  (:init (within goggles crate) (portable tool_hammer) (portable tool_wrench) (portable oil_can) (drinkable tea) (cup mug) (portable mug) (portable manual) (readable manual) (openable manual) (portable goggles)
          (has_switch lathe) (stopped lathe) (has_switch kettle) (openable toolbox) (shut toolbox))
   (:goal (running lathe)))
 """
@@ -136,3 +137,17 @@ def test_a_relation_the_agent_is_already_in_is_not_made_again(domain):
     procedure = read_procedure("Walk to the bench and climb onto it. Relax on the bench.", domain)
     assert [a.how for a in procedure.steps] == ["applied", "applied", "repeated"]
     assert to_text(procedure.goal) == "high(mechanic) & perched_on(mechanic,bench)"
+
+
+def test_a_plural_naming_several_objects_by_their_first_name_word_is_a_step_for_each(domain):
+    procedure = read_procedure("Walk to the bench. Put all the tools in the crate.", domain)
+    assert [a.call for a in procedure.steps[1:]] == [
+        ("put_inside", ("mechanic", "tool_hammer", "crate")), ("put_inside", ("mechanic", "tool_wrench", "crate"))]
+    assert to_text(procedure.goal) == "within(tool_hammer,crate) & within(tool_wrench,crate)"
+
+
+def test_a_plural_modifier_names_no_single_object_it_qualifies(domain):
+    # "the oil" may be the oil can; "the oils" are things of a kind, not the can
+    assert goal_of("Walk to the bench and pick up the oil.", domain) == "holding(mechanic,oil_can)"
+    assert all(a.call[1] != ("mechanic", "oil_can") for a in read_procedure(
+        "Walk to the bench and pick up the oils.", domain).steps)

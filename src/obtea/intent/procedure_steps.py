@@ -27,7 +27,7 @@ from functools import lru_cache
 from ..domain.model import Domain
 from .induction import split_name
 from .mentions import Mention, find_mentions
-from .text import SENTENCE_END, Token, tokenize
+from .text import SENTENCE_END, Token, singular, tokenize
 from .wordnet import wordnet
 
 #: Everyday verbs and the first words of action names they may stand for (general English,
@@ -208,12 +208,22 @@ class StepReader:
         self.roles = role_objects(domain)
         self.singletons = agents_by_type(domain)
         self.agent_types = {word for kind in self.singletons for word in action_words(kind)}
+        first_words: dict[str, list[str]] = {}
+        for name in domain.objects:
+            words = split_name(name).words
+            if len(words) > 1:
+                first_words.setdefault(words[0].lower(), []).append(name)
+        self.first_words = {word: tuple(names) for word, names in first_words.items()}
+        self._kinds: list[Mention] = []
         # the domain as the steps' nouns are matched against it: with WordNet's words for plain names
         self.named = dataclasses.replace(domain, synonyms={**plain_name_synonyms(domain), **domain.synonyms})
 
     def read(self, instruction: str) -> StepReading:
         tokens = tokenize(instruction)
         mentions = find_mentions(tokens, self.named)
+        mentions = [m for m in mentions if not (m.weak and m.plural and m.first == m.last)]  # kinds, below
+        self._kinds = self._plural_kinds(tokens, mentions)
+        mentions = sorted([*mentions, *self._kinds], key=lambda m: m.first)
         inside = {k for m in mentions for k in range(m.first, m.last + 1)}  # "washing machine" names a thing
         starts = [i for i in range(len(tokens)) if i not in inside and self._verb(tokens, i)]
         result = StepReading()
@@ -228,24 +238,49 @@ class StepReader:
             while last > first and tokens[last].text in _SEGMENT_ENDS:  # "..., then" joins, says nothing
                 last -= 1
             words = [t.text for t in tokens[first : last + 1]]
-            named = [(m.first, obj) for m in mentions if first <= m.first and m.last <= last for obj in _objects(m)]
+            inside_step = [m for m in mentions if first <= m.first and m.last <= last]
+            named = [(m.first, obj) for m in inside_step for obj in _objects(m)]
+            group = next((m.objects for m in inside_step if m.plural and m.exact and len(m.objects) > 1
+                          and m in self._kinds), ())
             for k in range(first + 1, last + 1):  # a pronoun stands for the last thing named before it
                 if tokens[k].text in PRONOUNS and (antecedent := self._antecedent(mentions, first)):
                     named.append((k, antecedent))
             objects = [obj for _, obj in sorted(named, key=lambda item: item[0])]
             # a step that names nothing ("and sit down") acts on what the step before named
             bare = all(w in PRONOUNS or w in FUNCTION_WORDS or w in _ALL_PARTICLES for w in words[1:])
-            options, fallbacks = self._step(tokens, first, words, objects, previous if bare else [])
             start, end = tokens[first].start, tokens[last].end
+            # "put all the clothes in the machine": the step once for each of them
+            variants = [[o for o in objects if o not in group or o == one] for one in group] or [objects]
+            readings = [self._step(tokens, first, words, variant, previous if bare else []) for variant in variants]
+            options, fallbacks = readings[0]
             if not options:
                 result.unread.append(instruction[start:end])
                 continue
-            result.steps.append(Step(tuple(options), start, end, instruction[start:end], fallbacks=tuple(fallbacks)))
+            for options, fallbacks in readings:
+                if options:
+                    result.steps.append(Step(tuple(options), start, end, instruction[start:end],
+                                             fallbacks=tuple(fallbacks)))
             previous = [o for o in objects if o not in self.singletons.values()] or [
                 a for a in options[0][1] if a is not None and a not in self.singletons.values()] or previous
         result.steps += self._approaches(instruction, tokens, mentions, result.steps)
         result.steps.sort(key=lambda step: step.start)
         return result
+
+    def _plural_kinds(self, tokens: list[Token], mentions: list[Mention]) -> list[Mention]:
+        """Plural words no mention covers that are the first name word of several objects
+        ("the clothes": ``clothes_shirt``, ``clothes_pants``, ...): a mention of all of them."""
+        covered = {k for m in mentions for k in range(m.first, m.last + 1)}
+        found = []
+        for k, token in enumerate(tokens):
+            if k in covered or token.is_punct or singular(token.text) == token.text:
+                continue
+            members = self.first_words.get(token.text) or self.first_words.get(singular(token.text))
+            after = tokens[k + 1] if k + 1 < len(tokens) else None
+            heads = after is None or after.is_punct or after.text in FUNCTION_WORDS or after.text in _ALL_PARTICLES \
+                or self._verb(tokens, k + 1)  # the noun's head ("the clothes in"), not a modifier ("clothes basket")
+            if members and len(members) > 1 and heads:
+                found.append(Mention(k, k, members, plural=True))
+        return found
 
     def _approaches(self, instruction: str, tokens: list[Token], mentions: list[Mention],
                     steps: list[Step]) -> list[Step]:
