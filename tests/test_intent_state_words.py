@@ -10,7 +10,7 @@ from __future__ import annotations
 import pytest
 
 from intent_support import first_term_literals, pddl_domain
-from obtea.intent.state_words import _forms
+from obtea.intent.state_words import state_forms
 
 DOMAIN = """
 (define (domain garage)
@@ -38,9 +38,9 @@ def garage(tmp_path_factory):
 
 
 def test_a_state_is_named_by_its_word_or_the_noun_it_is_made_from():
-    assert {"dusty", "dust"} <= _forms("dusty")
-    assert {"stained", "stain"} <= _forms("stained")
-    assert "greasy" in _forms("greasy")
+    assert {"dusty", "dust"} <= state_forms("dusty")
+    assert {"stained", "stain"} <= state_forms("stained")
+    assert "greasy" in state_forms("greasy")
 
 
 def test_nouns_of_states_over_clauses_name_each_state(garage):

@@ -18,7 +18,9 @@ In order (:data:`PASSES`, run by :func:`obtea.intent.analysis.analyse`):
   ("a milk or a yogurt at the bar"), or set by "I am at table 3";
 * :func:`repair` — an incomplete request takes a neighbour's predicate its mentions complete;
 * :func:`remedy_described` — "the AC is on; please fix that" asks for the opposite state;
-* :func:`apply_corrections` — a correction replaces the request it corrects.
+* :func:`apply_corrections` — a correction replaces the request it corrects;
+* :func:`~obtea.intent.instruments.instrument_states` — "... using a wet sponge": the sponge
+  wet too.
 
 After them, once the units have predicates, :func:`drop_steps` drops a held object delivered
 later (a step, not a goal) and :func:`drop_contradicted` a request a later one undoes.
@@ -35,6 +37,7 @@ from .clause_reader import ClauseReader
 from .clauses import AND, NOR, OR, merge_join
 from .cues import ALTERNATIVES, BARE_REQUEST_WORDS, CORRECTIONS, DETERMINERS, REMEDIES, REMEDY_OBJECTS
 from .induction import split_name
+from .instruments import instrument_states
 from .lexicon import Phrase, Word, opposite_state_words
 from .lists import share_list_destination
 from .reading import Unit, Value
@@ -426,4 +429,4 @@ def _consumed_pairs(domain: Domain) -> set[tuple[str, str]]:
 #: The passes that complete the units, in the order they run.
 PASSES: tuple[Callable[[ClauseReader, list[Unit]], list[Unit]], ...] = (
     mark_corrections, share_list_destination, name_states, lend_triggers, inherit, align, deliver_to_speaker, share_arguments, repair, remedy_described,
-    apply_corrections)
+    apply_corrections, instrument_states)

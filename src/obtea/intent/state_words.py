@@ -78,7 +78,7 @@ def _alternatives(reader: ClauseReader, head: Unit) -> dict[str, Phrase]:
 def _named_states(reader: ClauseReader, first: int, last: int, alternatives: dict[str, Phrase]) -> list[str]:
     """The predicates of ``alternatives`` a word between ``first`` and ``last`` names (outside
     object names), in the order the words come."""
-    forms = {predicate: _forms(predicate) for predicate in alternatives}
+    forms = {predicate: state_forms(predicate) for predicate in alternatives}
     named: list[str] = []
     for position in range(first, last + 1):
         if position in reader.in_mention:
@@ -91,7 +91,7 @@ def _named_states(reader: ClauseReader, first: int, last: int, alternatives: dic
     return named
 
 
-def _forms(predicate: str) -> set[str]:
+def state_forms(predicate: str) -> set[str]:
     """The words naming a state predicate: its last word, and that word without its adjective
     ending ("stained", "stain"; "dusty", "dust")."""
     words = split_name(predicate).words
