@@ -10,6 +10,8 @@ from __future__ import annotations
 import pytest
 
 from intent_support import first_term_literals, pddl_domain
+from obtea.intent.anaphora import group_ending
+from obtea.intent.clause_reader import ClauseReader
 
 DOMAIN = """
 (define (domain workshop)
@@ -72,3 +74,11 @@ def test_them_skips_a_single_thing_for_the_group_of_several_before_it(workshop):
                                 workshop)
     assert {"inside(rag_n_01_1,bucket_n_01_1)", "inside(sponge_n_01_1,bucket_n_01_1)"} <= found
     assert "inside(desk_n_01_1,bucket_n_01_1)" not in found
+
+
+def test_a_count_inside_a_list_keeps_the_group_whole(workshop):
+    reader = ClauseReader("Wipe the rag, two mugs and the sponge", workshop)  # "two" counts the mugs
+    tokens, mentions = reader.tokens, reader.mentions
+    group = group_ending(tokens, mentions, mentions[-1])
+    assert group == mentions and len(group) == 3
+    assert group[0].objects == ("rag_n_01_1",) and group[-1].objects == ("sponge_n_01_1",)

@@ -52,13 +52,13 @@ def preferred(tokens: list[Token], mentions: list[Mention]) -> list[Mention]:
 
 
 def group_ending(tokens: list[Token], mentions: list[Mention], last: Mention) -> list[Mention]:
-    """The run of ``mentions`` that ends with ``last`` and is joined by list words only: the
-    things a plural pronoun after them stands for."""
+    """The run of ``mentions`` that ends with ``last`` and is joined by list words (and counts:
+    "the cloth, two bowls and three cups") only: the things a plural pronoun after them stands for."""
     group = [last]
     earlier = [m for m in mentions if m.last < last.first]
     for mention in reversed(earlier):
         gap = tokens[mention.last + 1 : group[0].first]
-        if any(t.text not in _LIST_GAP for t in gap) or oblique(tokens, group[0]):
+        if any(t.text not in _LIST_GAP and not t.text.isdigit() for t in gap) or oblique(tokens, group[0]):
             break
         group.insert(0, mention)
     return group
