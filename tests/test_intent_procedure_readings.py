@@ -151,3 +151,8 @@ def test_a_plural_modifier_names_no_single_object_it_qualifies(domain):
     assert goal_of("Walk to the bench and pick up the oil.", domain) == "holding(mechanic,oil_can)"
     assert all(a.call[1] != ("mechanic", "oil_can") for a in read_procedure(
         "Walk to the bench and pick up the oils.", domain).steps)
+
+
+def test_a_verb_that_says_its_particle_itself_names_the_switching(domain):
+    assert goal_of("Walk over to the lathe and start it.", domain) == "running(lathe)"
+    assert goal_of("Walk to the kettle, start it and later stop it.", domain) is None  # on, then off again

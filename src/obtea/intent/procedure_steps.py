@@ -49,7 +49,11 @@ VERB_SYNONYMS: dict[str, tuple[str, ...]] = {
     "unplug": ("plug",), "chop": ("cut", "slice"), "dice": ("cut", "slice"), "cut": ("slice",),
     "slice": ("cut",), "sip": ("drink",), "release": ("drop",), "drop": ("release",),
     "stand": ("standup",), "fill": ("pour",), "dry": ("wipe",),
+    "start": ("switch", "toggle", "turn"), "stop": ("switch", "toggle", "turn"),
+    "activate": ("switch", "toggle", "turn"), "deactivate": ("switch", "toggle", "turn"),
 }
+#: The particle a verb says by itself ("start the dishwasher" is switching it *on*).
+VERB_PARTICLES: dict[str, str] = {"start": "on", "activate": "on", "stop": "off", "deactivate": "off"}
 #: Words people use for the other words of an action's name ("in" for ``put_inside``).
 PARTICLES: dict[str, frozenset[str]] = {
     "towards": frozenset({"to", "toward", "towards", "over"}),
@@ -351,6 +355,8 @@ class StepReader:
         verb = tokens[first]
         names = self.verbs.get(verb.text) or self.verbs.get(verb.form) or []
         rest = set(words[1:])
+        if verb.text in VERB_PARTICLES:
+            rest.add(VERB_PARTICLES[verb.text])
         if not rest & REFLEXIVES:  # "put it on" the agent ("put_on_character") needs "me", "yourself"
             names = [name for name in names if not set(action_words(name)[1:]) & self.agent_types]
         scored: list[tuple[float, int, str, tuple[str, ...]]] = []
