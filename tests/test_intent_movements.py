@@ -11,8 +11,10 @@ from __future__ import annotations
 import pytest
 
 from intent_support import pddl_domain
+from obtea.intent.analysis import analyse
 from obtea.intent.interpreter import interpret
 from obtea.intent.procedure_simulation import Simulation, pddl_world
+from obtea.intent.procedures import adopt_procedure, read_procedure
 
 DOMAIN = """
 (define (domain pantry)
@@ -52,3 +54,14 @@ def test_taking_things_and_putting_them_away_is_read_as_requests(pantry):
     assert result.goal is not None
     found = {str(literal) for literal in next(iter(result.dnf()))}
     assert found == {f"inside(cup_n_01_{i},bin_n_01_1)" for i in (1, 2, 3)}
+
+
+
+def test_requests_read_in_part_are_kept_when_their_steps_end_in_less(pantry):
+    instruction = "Pick up the cups and drop them inside the bin."
+    reading = analyse(instruction, pantry)
+    reading.complete = False  # as when a place the domain lacks leaves one request open
+    asked = list(reading.candidates)
+    assert read_procedure(instruction, pantry).goal is not None
+    assert not adopt_procedure(reading, pantry)
+    assert reading.candidates == asked

@@ -36,6 +36,7 @@ from dataclasses import dataclass, field
 
 from ..domain.model import Domain
 from ..domain.pddl.replay import Fact
+from ..errors import LimitExceededError
 from ..logic import Atom, Formula, dnf, to_text
 from ..logic.formula import conjunction
 from .procedure_simulation import Applied, Simulation, pddl_world
@@ -124,6 +125,12 @@ def adopt_procedure(reading: Reading, domain: Domain) -> bool:
         # the initial state ("clean the shelves, put the books in the box"): a list of
         # requests, kept as read
         return False
+    if reading.candidates and not extends and not narrated and not procedure.moves \
+            and _size(procedure.goal) < _size(reading.candidates[0]):
+        # requests read in part, with no one telling what they do and no way walked, whose
+        # steps end in less than the requests ask ("put the cups, the bowls and the spoons
+        # from the cupboard near the sink"): the requests are kept as read
+        return False
     reading.candidates = [procedure.goal]
     reading.induced = True  # inferred through the domain's actions, not asked for in so many words
     names = {name.lower(): name for name in (*domain.objects, *domain.predicates)}
@@ -180,6 +187,15 @@ def _extends(goal: Formula, request: Formula) -> bool:
     wanted = dnf(request)
     held = dnf(goal)
     return len(wanted) == 1 and len(held) == 1 and wanted[0] < held[0]
+
+
+def _size(formula: Formula) -> int:
+    """How many literals the first DNF term of ``formula`` has (0 when it is too large to expand)."""
+    try:
+        terms = dnf(formula)
+    except LimitExceededError:
+        return 0
+    return len(terms[0]) if terms else 0
 
 
 def _narrated(instruction: str) -> bool:
