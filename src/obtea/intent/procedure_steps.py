@@ -27,7 +27,7 @@ from functools import lru_cache
 from ..domain.model import Domain
 from .induction import split_name
 from .mentions import Mention, find_mentions
-from .text import SENTENCE_END, Token, tokenize
+from .text import SENTENCE_END, Token, singular, tokenize
 from .wordnet import wordnet
 
 #: Everyday verbs and the first words of action names they may stand for (general English,
@@ -49,7 +49,11 @@ VERB_SYNONYMS: dict[str, tuple[str, ...]] = {
     "unplug": ("plug",), "chop": ("cut", "slice"), "dice": ("cut", "slice"), "cut": ("slice",),
     "slice": ("cut",), "sip": ("drink",), "release": ("drop",), "drop": ("release",),
     "stand": ("standup",), "fill": ("pour",), "dry": ("wipe",),
+    "start": ("switch", "toggle", "turn"), "stop": ("switch", "toggle", "turn"),
+    "activate": ("switch", "toggle", "turn"), "deactivate": ("switch", "toggle", "turn"),
 }
+#: The particle a verb says by itself ("start the dishwasher" is switching it *on*).
+VERB_PARTICLES: dict[str, str] = {"start": "on", "activate": "on", "stop": "off", "deactivate": "off"}
 #: Words people use for the other words of an action's name ("in" for ``put_inside``).
 PARTICLES: dict[str, frozenset[str]] = {
     "towards": frozenset({"to", "toward", "towards", "over"}),
@@ -69,6 +73,11 @@ PARTICLES: dict[str, frozenset[str]] = {
 }
 #: Readings kept per step (action and arguments).
 MAX_OPTIONS = 8
+#: Readings that fit the words this much worse than the best are not kept: "turn on the tap"
+#: is switching it on (or, where it has no switch, nothing), not turning towards it.
+MAX_FIT_GAP = 2.5
+#: Words by which a person names themselves as the object of an action (``put_on_character``).
+REFLEXIVES = frozenset({"me", "myself", "yourself", "himself", "herself", "themselves", "ourselves"})
 PRONOUNS = frozenset({"it", "them", "this", "that", "these", "those", "one"})
 #: Words that name nothing: a step of only these (and particles) names no object of its own.
 FUNCTION_WORDS = frozenset({"the", "a", "an", "my", "your", "his", "her", "our", "their", "some", "down",
@@ -90,6 +99,9 @@ class Step:
     end: int
     text: str
     approach: bool = False  # words naming an object but no action: the agent goes to it
+    placing: bool = False  # a preposition puts the agent in a relation to the object ("relax on the sofa")
+    # readings the words fit far worse, taken only where the others would change nothing
+    fallbacks: tuple[tuple[str, tuple[str | None, ...]], ...] = ()
 
     @property
     def action(self) -> str:
@@ -199,12 +211,23 @@ class StepReader:
         self.schemas = {schema.name: schema for schema in domain.actions}
         self.roles = role_objects(domain)
         self.singletons = agents_by_type(domain)
+        self.agent_types = {word for kind in self.singletons for word in action_words(kind)}
+        first_words: dict[str, list[str]] = {}
+        for name in domain.objects:
+            words = split_name(name).words
+            if len(words) > 1:
+                first_words.setdefault(words[0].lower(), []).append(name)
+        self.first_words = {word: tuple(names) for word, names in first_words.items()}
+        self._kinds: list[Mention] = []
         # the domain as the steps' nouns are matched against it: with WordNet's words for plain names
         self.named = dataclasses.replace(domain, synonyms={**plain_name_synonyms(domain), **domain.synonyms})
 
     def read(self, instruction: str) -> StepReading:
         tokens = tokenize(instruction)
         mentions = find_mentions(tokens, self.named)
+        mentions = [m for m in mentions if not (m.weak and m.plural and m.first == m.last)]  # kinds, below
+        self._kinds = self._plural_kinds(tokens, mentions)
+        mentions = sorted([*mentions, *self._kinds], key=lambda m: m.first)
         inside = {k for m in mentions for k in range(m.first, m.last + 1)}  # "washing machine" names a thing
         starts = [i for i in range(len(tokens)) if i not in inside and self._verb(tokens, i)]
         result = StepReading()
@@ -219,24 +242,49 @@ class StepReader:
             while last > first and tokens[last].text in _SEGMENT_ENDS:  # "..., then" joins, says nothing
                 last -= 1
             words = [t.text for t in tokens[first : last + 1]]
-            named = [(m.first, obj) for m in mentions if first <= m.first and m.last <= last for obj in _objects(m)]
+            inside_step = [m for m in mentions if first <= m.first and m.last <= last]
+            named = [(m.first, obj) for m in inside_step for obj in _objects(m)]
+            group = next((m.objects for m in inside_step if m.plural and m.exact and len(m.objects) > 1
+                          and m in self._kinds), ())
             for k in range(first + 1, last + 1):  # a pronoun stands for the last thing named before it
                 if tokens[k].text in PRONOUNS and (antecedent := self._antecedent(mentions, first)):
                     named.append((k, antecedent))
             objects = [obj for _, obj in sorted(named, key=lambda item: item[0])]
             # a step that names nothing ("and sit down") acts on what the step before named
             bare = all(w in PRONOUNS or w in FUNCTION_WORDS or w in _ALL_PARTICLES for w in words[1:])
-            options = self._step(tokens, first, words, objects, previous if bare else [])
             start, end = tokens[first].start, tokens[last].end
+            # "put all the clothes in the machine": the step once for each of them
+            variants = [[o for o in objects if o not in group or o == one] for one in group] or [objects]
+            readings = [self._step(tokens, first, words, variant, previous if bare else []) for variant in variants]
+            options, fallbacks = readings[0]
             if not options:
                 result.unread.append(instruction[start:end])
                 continue
-            result.steps.append(Step(tuple(options), start, end, instruction[start:end]))
+            for options, fallbacks in readings:
+                if options:
+                    result.steps.append(Step(tuple(options), start, end, instruction[start:end],
+                                             fallbacks=tuple(fallbacks)))
             previous = [o for o in objects if o not in self.singletons.values()] or [
                 a for a in options[0][1] if a is not None and a not in self.singletons.values()] or previous
         result.steps += self._approaches(instruction, tokens, mentions, result.steps)
         result.steps.sort(key=lambda step: step.start)
         return result
+
+    def _plural_kinds(self, tokens: list[Token], mentions: list[Mention]) -> list[Mention]:
+        """Plural words no mention covers that are the first name word of several objects
+        ("the clothes": ``clothes_shirt``, ``clothes_pants``, ...): a mention of all of them."""
+        covered = {k for m in mentions for k in range(m.first, m.last + 1)}
+        found = []
+        for k, token in enumerate(tokens):
+            if k in covered or token.is_punct or singular(token.text) == token.text:
+                continue
+            members = self.first_words.get(token.text) or self.first_words.get(singular(token.text))
+            after = tokens[k + 1] if k + 1 < len(tokens) else None
+            heads = after is None or after.is_punct or after.text in FUNCTION_WORDS or after.text in _ALL_PARTICLES \
+                or self._verb(tokens, k + 1)  # the noun's head ("the clothes in"), not a modifier ("clothes basket")
+            if members and len(members) > 1 and heads:
+                found.append(Mention(k, k, members, plural=True))
+        return found
 
     def _approaches(self, instruction: str, tokens: list[Token], mentions: list[Mention],
                     steps: list[Step]) -> list[Step]:
@@ -258,9 +306,33 @@ class StepReader:
             options = [(name, args) for name in self.movements
                        for args in self._bindings(name, list(_objects(mention)), []) if None not in args]
             options.sort(key=lambda option: -self._fit(option[0], option[1], set()))
-            if options:
+            placing = self._placing(tokens, first, mention)
+            if options or placing:
                 start, end = tokens[first].start, tokens[last].end
-                found.append(Step(tuple(options[:MAX_OPTIONS]), start, end, instruction[start:end], approach=True))
+                found.append(Step(tuple((placing + options)[:MAX_OPTIONS]), start, end, instruction[start:end],
+                                  approach=not placing, placing=bool(placing)))
+        return found
+
+    def _placing(self, tokens: list[Token], first: int, mention: Mention) -> list[tuple[str, tuple[str | None, ...]]]:
+        """For words that name no action but put the agent in a relation to an object by a
+        preposition ("relax *on* the sofa", "wait *in* the hall"), the actions that make
+        that relation (a fact over the agent and the object whose predicate the preposition
+        names: "on" for ``ontop``), bound to the agent and the object."""
+        k = mention.first - 1
+        while k >= first and tokens[k].text in FUNCTION_WORDS:
+            k -= 1
+        if k < first or tokens[k].text not in _ALL_PARTICLES or tokens[k].text in PARTICLES["to"]:
+            return []
+        particle = tokens[k].text
+        objects = list(_objects(mention))[:1]
+        found: list[tuple[str, tuple[str | None, ...]]] = []
+        for name, schema in self.schemas.items():
+            kinds = {p.name: p.type for p in schema.parameters}
+            for atom in schema.add:
+                if (len(atom.args) == 2 and kinds.get(atom.args[0]) in self.singletons
+                        and _names_relation(particle, atom.predicate)):
+                    found += [(name, args) for args in self._bindings(name, objects, []) if None not in args]
+                    break
         return found
 
     def _antecedent(self, mentions: list[Mention], first: int) -> str | None:
@@ -275,19 +347,29 @@ class StepReader:
         return token.text in self.verbs or token.form in self.verbs
 
     def _step(self, tokens: list[Token], first: int, words: list[str], objects: list[str],
-              previous: list[str]) -> list[tuple[str, tuple[str, ...]]]:
+              previous: list[str]) -> tuple[list[tuple[str, tuple[str | None, ...]]],
+                                            list[tuple[str, tuple[str | None, ...]]]]:
         """The actions the step's verb may name with arguments from its objects, best first:
-        the name's other words said, roles filled, objects in the order of mention."""
+        the name's other words said, roles filled, objects in the order of mention; and the
+        readings that fit the words far worse (:data:`MAX_FIT_GAP`), kept apart."""
         verb = tokens[first]
         names = self.verbs.get(verb.text) or self.verbs.get(verb.form) or []
         rest = set(words[1:])
+        if verb.text in VERB_PARTICLES:
+            rest.add(VERB_PARTICLES[verb.text])
+        if not rest & REFLEXIVES:  # "put it on" the agent ("put_on_character") needs "me", "yourself"
+            names = [name for name in names if not set(action_words(name)[1:]) & self.agent_types]
         scored: list[tuple[float, int, str, tuple[str, ...]]] = []
         for rank, name in enumerate(names):
             for order, args in enumerate(dict.fromkeys(self._bindings(name, objects, previous))):
                 score = self._fit(name, args, rest) - 0.25 * rank - 0.5 * order - 1.5 * args.count(None)
                 scored.append((score, len(scored), name, args))
         scored.sort(key=lambda item: (-item[0], item[1]))
-        return [(name, args) for _, _, name, args in scored[:MAX_OPTIONS]]
+        kept = [(name, args) for _, _, name, args in scored[:MAX_OPTIONS]]
+        if scored:  # "turn on the tap": switching it, or nothing; not turning towards it
+            best = scored[0][0]
+            kept = [(name, args) for score, _, name, args in scored if score > best - MAX_FIT_GAP][:MAX_OPTIONS]
+        return kept, [(name, args) for _, _, name, args in scored if (name, args) not in kept][:MAX_OPTIONS]
 
     def _bindings(self, name: str, objects: list[str], previous: list[str]) -> list[tuple[str | None, ...]]:
         """Arguments for ``name``'s parameters: the agent, then the step's objects (in order of
@@ -328,6 +410,11 @@ class StepReader:
             if role in self.roles and arg is not None:
                 score += 2.0 if arg in self.roles[role] else -3.0
         return score
+
+
+def _names_relation(particle: str, predicate: str) -> bool:
+    """Does the preposition name the predicate ("on" names ``ontop``, "in" ``inside``)?"""
+    return any(particle == part or particle in PARTICLES.get(part, frozenset()) for part in action_words(predicate))
 
 
 def _objects(mention: Mention) -> tuple[str, ...]:

@@ -36,11 +36,13 @@ from dataclasses import dataclass, field
 
 from ..domain.model import Domain
 from ..domain.pddl.replay import Fact
+from ..errors import LimitExceededError
 from ..logic import Atom, Formula, dnf, to_text
 from ..logic.formula import conjunction
 from .procedure_simulation import Applied, Simulation, pddl_world
 from .procedure_steps import Step, StepReader
 from .reading import Anchor, Reading
+from .text import SENTENCE_END, tokenize
 
 #: A procedure is read as one when it has at least this many steps.
 MIN_STEPS = 2
@@ -84,7 +86,7 @@ def read_procedure(instruction: str, domain: Domain) -> ProcedureReading | None:
     simulation = Simulation(world, domain)
     reading = StepReader(domain, movements=simulation.movements).read(instruction)
     result = ProcedureReading(moves=reading.moves)
-    for step in reading.steps:
+    for step in _heading_last(instruction, reading.steps):
         result.steps.append(simulation.apply(step))
     for applied in result.steps:
         if applied.how == "relaxed":
@@ -115,12 +117,19 @@ def adopt_procedure(reading: Reading, domain: Domain) -> bool:
     extends = bool(reading.candidates) and _extends(procedure.goal, reading.candidates[0])
     if not procedure.is_procedure and (not procedure.effective_steps or (reading.candidates and not extends)):
         return False  # one step, and the words read as another request: the request stands
-    if (reading.candidates and reading.complete and not extends and not _narrated(reading.instruction)
+    narrated = _narrated(reading.instruction) or _heading(reading.instruction) is not None
+    if (reading.candidates and reading.complete and not extends and not narrated
             and (procedure.mostly_relaxed or not procedure.moves)):
         # requests the analysis reads whole, with no one telling what they do, and either no
         # way walked (no verb of the domain's movements) or steps that mostly cannot run from
         # the initial state ("clean the shelves, put the books in the box"): a list of
         # requests, kept as read
+        return False
+    if reading.candidates and not extends and not narrated and not procedure.moves \
+            and _size(procedure.goal) < _size(reading.candidates[0]):
+        # requests read in part, with no one telling what they do and no way walked, whose
+        # steps end in less than the requests ask ("put the cups, the bowls and the spoons
+        # from the cupboard near the sink"): the requests are kept as read
         return False
     reading.candidates = [procedure.goal]
     reading.induced = True  # inferred through the domain's actions, not asked for in so many words
@@ -139,12 +148,54 @@ def adopt_procedure(reading: Reading, domain: Domain) -> bool:
     return True
 
 
+#: A first sentence of at most this many words, followed by more, is a heading.
+HEADING_WORDS = 5
+
+
+def _heading_last(instruction: str, steps: list[Step]) -> list[Step]:
+    """The steps in the order they are done: a heading's ("Water the plants. I fill the can,
+    walk to the pots and pour.") after the others, since it names what the steps lead to, the
+    activity the procedure ends with (see :func:`_heading`)."""
+    heading_end = _heading(instruction)
+    if heading_end is None:
+        return steps
+    heading = [step for step in steps if step.start < heading_end]
+    rest = [step for step in steps if step.start >= heading_end]
+    return [*rest, *heading] if heading and rest else steps
+
+
+#: Words a heading leaves out: it is written as a title ("Water plants"), not as a request
+#: ("Water the plants, please") nor told by someone ("I water plants").
+_NOT_IN_HEADINGS = _FIRST_PERSON | {"the", "a", "an", "this", "that", "it", "please", "you", "your"}
+
+
+def _heading(instruction: str) -> int | None:
+    """Where the instruction's heading ends (its first sentence written as a title, of at most
+    :data:`HEADING_WORDS` words, with more after it), or ``None``."""
+    tokens = tokenize(instruction)
+    end = next((k for k, token in enumerate(tokens) if token.text in SENTENCE_END), None)
+    if end is None or not 0 < end <= HEADING_WORDS or end == len(tokens) - 1:
+        return None
+    if any(token.text in _NOT_IN_HEADINGS for token in tokens[:end]):
+        return None
+    return tokens[end].start
+
+
 def _extends(goal: Formula, request: Formula) -> bool:
     """Does the end state ask for everything the request asks for (and more: the lamp switched
     on also stays plugged in)?"""
     wanted = dnf(request)
     held = dnf(goal)
     return len(wanted) == 1 and len(held) == 1 and wanted[0] < held[0]
+
+
+def _size(formula: Formula) -> int:
+    """How many literals the first DNF term of ``formula`` has (0 when it is too large to expand)."""
+    try:
+        terms = dnf(formula)
+    except LimitExceededError:
+        return 0
+    return len(terms[0]) if terms else 0
 
 
 def _narrated(instruction: str) -> bool:
