@@ -22,6 +22,7 @@ from dataclasses import replace
 from ..domain.model import Domain
 from .anaphora import SLOT_PRONOUNS, antecedent_objects
 from .clauses import AND
+from .contents import content_mentions
 from .cues import (
     ANAPHORS,
     CANCEL_NEGATION,
@@ -63,6 +64,7 @@ class ClauseReader:
         self.unknowns = [u for u in find_unknowns(self.tokens, domain)
                          if not any(m.first <= u.last and u.first <= m.last for m in self.mentions if m.exact)]
         self.mentions = _resolve_heads(drop_opening_verbs(self.tokens, self.mentions))  # "Vacuum the rugs"
+        self.mentions = content_mentions(self.tokens, self.mentions, domain.init, domain.objects)  # "everything in the box"
         self.in_mention = {i for m in self.mentions for i in range(m.first, m.last + 1)}
         self.wrapped = self._wrapped()
         self.phrases = [p for p in domain_phrases(domain) if p.words]

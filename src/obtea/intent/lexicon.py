@@ -178,7 +178,7 @@ def _derived(domain: Domain, predicate: str, verbs: dict[str, tuple[str, bool, b
         if words == ["on", "top"]:
             positive += [f"{slots[0]} on top of {slots[1]}", f"put|place|set|leave {slots[0]} on top of {slots[1]}"]
         negative += [f"remove {slots[0]} from {slots[1]}", f"take {slots[0]} out of|from|off {slots[1]}",
-                     f"keep {slots[0]} out of|off|away from {slots[1]}"]
+                     f"take {slots[0]} from|off {slots[1]}", f"keep {slots[0]} out of|off|away from {slots[1]}"]
     else:
         positive.append(" ".join([slots[0], said, *slots[1:]]))
         positive.append(" ".join([said, *slots]))
@@ -186,7 +186,7 @@ def _derived(domain: Domain, predicate: str, verbs: dict[str, tuple[str, bool, b
             positive += [f"bring|take|put|carry|move|deliver|place|leave|set {slots[0]} to|in|into|on|at {slots[1]}",
                          f"{slots[0]} end|ends up in|at|on {slots[1]}", f"{slots[0]} belongs in|at|on {slots[1]}"]
             negative += [f"remove {slots[0]} from {slots[1]}", f"take {slots[0]} out of|from|off {slots[1]}",
-                         f"keep {slots[0]} out of|off {slots[1]}"]
+                         f"take {slots[0]} from|off {slots[1]}", f"keep {slots[0]} out of|off {slots[1]}"]
     for schema in domain.actions:
         verb, whole, adds = verbs[schema.name]
         names = [p.name for p in schema.parameters]
