@@ -8,6 +8,8 @@ In order (:data:`PASSES`, run by :func:`obtea.intent.analysis.analyse`):
   stapler into the drawer": every item into the drawer;
 * :func:`~obtea.intent.state_words.name_states` — "clean the dust and the stains off the
   floor": the states the words name, of those the verb reads as;
+* :func:`~obtea.intent.shared_verbs.share_objects_with_next_verb` — "peel and slice the
+  apples": both verbs over the apples;
 * :func:`lend_triggers` — a request word with nothing to act on passes its phrase on;
 * :func:`inherit` — a unit without a phrase continues the request before it ("clean the floor
   and the chairs"), with its negation, or shares the phrase after it ("a coffee and a cake to
@@ -41,6 +43,7 @@ from .instruments import instrument_states
 from .lexicon import Phrase, Word, opposite_state_words
 from .lists import share_list_destination
 from .reading import Unit, Value
+from .shared_verbs import share_objects_with_next_verb
 from .state_words import name_states
 from .text import SENTENCE_END, span_text
 
@@ -428,5 +431,5 @@ def _consumed_pairs(domain: Domain) -> set[tuple[str, str]]:
 
 #: The passes that complete the units, in the order they run.
 PASSES: tuple[Callable[[ClauseReader, list[Unit]], list[Unit]], ...] = (
-    mark_corrections, share_list_destination, name_states, lend_triggers, inherit, align, deliver_to_speaker, share_arguments, repair, remedy_described,
+    mark_corrections, share_list_destination, name_states, share_objects_with_next_verb, lend_triggers, inherit, align, deliver_to_speaker, share_arguments, repair, remedy_described,
     apply_corrections, instrument_states)
