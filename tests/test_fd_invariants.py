@@ -72,3 +72,34 @@ def test_no_tree_branch_needs_two_atoms_of_a_group(source, goal):
         for literals, action in branches:
             true = {lit >> 1 for lit in literals if not lit & 1}
             assert all(len(group & true) <= 1 for group in task.mutex_groups), action.name
+
+
+def _reachable(task, limit=20000):
+    """Every state reachable from the initial one (breadth-first; the examples are small)."""
+    seen, frontier = {task.init}, [task.init]
+    while frontier:
+        state = frontier.pop()
+        for action in task.actions:
+            if action.applicable(state):
+                successor = action.apply(state)
+                if successor not in seen:
+                    seen.add(successor)
+                    frontier.append(successor)
+        assert len(seen) <= limit
+    return seen
+
+
+@needs_fd
+@pytest.mark.parametrize(("domain", "problem"), [("blocksworld", "p02"), ("gripper", "p01"),
+                                                 pytest.param("hospital", "p01", marks=pytest.mark.slow)])
+def test_the_lifted_tasks_groups_hold_in_every_reachable_state_and_keep_the_written_tasks(domain, problem):
+    from obtea.domain.pddl.fd_grounding import translator_ground
+
+    loaded = load_domain(EXAMPLES / domain / "domain.pddl", EXAMPLES / domain / f"{problem}.pddl")
+    task, _, lifted = translator_ground(loaded, invariants=True)
+    assert lifted
+    for state in _reachable(task):
+        assert all(len(group & state) <= 1 for group in lifted)
+    for group in fd_mutex_groups(task):  # what the synthesis on the written ground task proves
+        assert any(group <= other for other in lifted)
+    assert set(lifted) <= set(ground(loaded).mutex_groups)

@@ -92,15 +92,21 @@ def ground_with_report(
     if _use_translator(domain, grounder):
         from .pddl.fd_grounding import translator_ground
 
-        task, _ = translator_ground(domain, init_atoms, formula)
+        # the translator's invariants come from the lifted task it has parsed: the ground
+        # task written back as PDDL would make the synthesis check every ground action
+        task, _, fd_groups = translator_ground(domain, init_atoms, formula,
+                                               invariants=mutexes and domain.infer_mutexes)
         report = _translator_report(domain, task)
     else:
         task, report = _own_ground(domain, init_atoms, formula)
+        fd_groups = None
     if mutexes:
         from .mutex import declared_mutex_groups, infer_mutex_groups
         from .pddl.fd_invariants import fd_mutex_groups
 
-        inferred = _merged(infer_mutex_groups(task), fd_mutex_groups(task)) if domain.infer_mutexes else []
+        if domain.infer_mutexes and fd_groups is None:
+            fd_groups = fd_mutex_groups(task)
+        inferred = _merged(infer_mutex_groups(task), fd_groups) if domain.infer_mutexes else []
         declared = declared_mutex_groups(domain, task, inferred)
         task.mutex_groups = tuple(dict.fromkeys(declared + inferred))
     report.seconds = time.perf_counter() - started

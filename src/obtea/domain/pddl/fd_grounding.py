@@ -31,6 +31,7 @@ from ...errors import DomainError, UnreachableGoalError
 from ...logic import And, Atom, Formula, Not, atoms
 from ...strips import Action, AtomTable, Task, consistent
 from ..model import Domain
+from .fd_invariants import lifted_mutex_groups
 from .fd_translator import explore, name_map, normalized_task
 from .formulas import conjoin, disjoin
 
@@ -40,14 +41,16 @@ MAX_VARIANTS = 4096  # STRIPS actions one ground action may compile into
 Term = frozenset[int]  # a conjunction of signed literals (atom id << 1 | negated)
 
 
-def translator_ground(domain: Domain, init: Iterable[str] | None = None,
-                      goal: Formula | None = None) -> tuple[Task, dict[str, int]]:
+def translator_ground(domain: Domain, init: Iterable[str] | None = None, goal: Formula | None = None,
+                      invariants: bool = False) -> tuple[Task, dict[str, int], list[frozenset[int]]]:
     """The ground task of ``domain`` from the initial state ``init`` (default the domain's)
-    to ``goal`` (atoms of derived predicates replaced by their definitions), and counts of
-    what the translator produced."""
+    to ``goal`` (atoms of derived predicates replaced by their definitions), counts of what
+    the translator produced and, with ``invariants``, the mutex groups the translator's
+    invariant synthesis proves on the lifted task (:func:`.fd_invariants.lifted_mutex_groups`;
+    else ``[]``)."""
     facts = list(domain.init if init is None else init)
     task = normalized_task(domain, facts)
-    _, fluent_atoms, actions, _, axioms, _ = explore(task)
+    _, fluent_atoms, actions, _, axioms, parameters = explore(task)
     changing = {(atom.predicate, tuple(atom.args)) for action in actions
                 for _, atom in (*action.add_effects, *action.del_effects)}
     converter = _Converter(domain, facts, axioms, changing)
@@ -74,7 +77,8 @@ def translator_ground(domain: Domain, init: Iterable[str] | None = None,
     counts = {"translator_atoms": len(fluent_atoms), "translator_actions": len(actions), "axioms": len(axioms)}
     log.info("translator grounding of %s: %d atoms, %d ground actions (%d axioms compiled)", domain.name,
              len(converter.table), len(ground), len(axioms))
-    return result, counts
+    groups = lifted_mutex_groups(result, task, parameters) if invariants and result.init else []
+    return result, counts, groups
 
 
 class _Converter:

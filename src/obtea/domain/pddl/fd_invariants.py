@@ -13,12 +13,19 @@ grounder merges both.
 The translator reads the written task, whose size grows with the ground actions' effects, so
 tasks larger than :data:`MAX_EFFECTS` are skipped (the café's 32,000 effects take seconds and
 give nothing the own analysis misses).
+
+A PDDL domain grounded by the translator (:mod:`.fd_grounding`) needs no written task: its
+lifted, normalised task goes to the invariant finder as the translator's own ``translate``
+gives it, with the action parameters relaxed reachability allows (:func:`lifted_mutex_groups`).
+The synthesis then checks each action schema once instead of each ground action (sokoban p05:
+888 ground actions; 5.5 s of CPU time profiled against a fraction of a second).
 """
 
 from __future__ import annotations
 
 import logging
 from collections import defaultdict
+from typing import Any
 
 from ...strips import Task
 from .fd_translator import normalize_texts, quiet, translator_available
@@ -57,6 +64,26 @@ def fd_mutex_groups(task: Task) -> list[Group]:
     by_predicate: defaultdict[str, list[tuple[tuple[str, ...], int]]] = defaultdict(list)
     for key, atom in names.atoms.items():
         by_predicate[key[0]].append((key[1:], atom))
+    return _instantiated(task, found, by_predicate)
+
+
+def lifted_mutex_groups(task: Task, normalized: Any, reachable_parameters: Any) -> list[Group]:
+    """The translator's mutex groups of the lifted ``normalized`` task (the translator's, with
+    the ``reachable_parameters`` its ``instantiate.explore`` found) as sets of the atom ids of
+    ``task``, its ground task; atoms are matched by name, case-insensitively."""
+    from fast_downward.translate import invariant_finder
+
+    with quiet():
+        found = invariant_finder.get_groups(normalized, reachable_parameters)
+    by_predicate: defaultdict[str, list[tuple[tuple[str, ...], int]]] = defaultdict(list)
+    for atom, name in enumerate(task.atoms.names()):
+        predicate, _, rest = name.partition("(")
+        args = tuple(arg.strip().lower() for arg in rest.rstrip(")").split(",")) if rest else ()
+        by_predicate[predicate.lower()].append((args, atom))
+    return _instantiated(task, found, by_predicate)
+
+
+def _instantiated(task: Task, found: list, by_predicate) -> list[Group]:
     groups = []
     for members in found:
         group = frozenset(atom for pattern in members for atom in _matches(pattern, by_predicate))
