@@ -108,3 +108,13 @@ def test_sigterm_ends_every_worker_and_the_commands_they_run(tmp_path) -> None:
         time.sleep(0.1)
     survivors = {pid: _command(pid) for pid in below if _alive(pid)}
     assert not survivors
+
+
+def test_a_limited_command_reads_the_file_given_as_its_input(tmp_path):
+    from obtea.processes import run_limited
+
+    source = tmp_path / "input.txt"
+    source.write_text("begin_version\n3\n")
+    done = run_limited(["cat"], time_limit=10, stdin=source)
+    assert done.returncode == 0 and done.stdout == "begin_version\n3\n"
+    assert run_limited(["cat"], time_limit=10).stdout == ""

@@ -67,3 +67,22 @@ def test_fast_downward_agrees_with_brute_force_on_random_tasks(seed):
     task = random_task(seed)
     expected = brute_force_cost(task, task.goal)
     assert solve_with_fast_downward(task).cost == expected
+
+
+def test_the_search_binary_and_the_driver_plan_the_same_sas_task(monkeypatch, tmp_path):
+    from obtea.domain.pddl import fast_downward
+    from obtea.logic import dnf
+    from obtea.planning.forward import _single_goal_task
+    from obtea.planning.sas import task_to_sas
+
+    task = ground(load_domain(EXAMPLES / "gripper" / "domain.pddl", EXAMPLES / "gripper" / "p01.pddl"))
+    written, goal = _single_goal_task(task, task.conditions(dnf(task.goal)))
+    sas = tmp_path / "task.sas"
+    sas.write_text(task_to_sas(written, goal))
+    assert fast_downward._search_binary() is not None
+    direct = fast_downward.solve_sas_file(sas, time_limit=60, memory_mb=2048)
+    monkeypatch.setattr(fast_downward, "_search_binary", lambda: None)
+    driven = fast_downward.solve_sas_file(sas, time_limit=60, memory_mb=2048)
+    assert direct.status == driven.status == "SOLVED_OPTIMALLY"
+    assert direct.cost == driven.cost == OPTIMAL[("gripper", "p01")]
+

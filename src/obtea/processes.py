@@ -51,8 +51,9 @@ class LimitedRun:
 
 def run_limited(command: Sequence[str], *, time_limit: float | None, memory_mb: int | None = None,
                 wall_factor: float = 3.0, grace: float = 5.0, cwd: str | None = None,
-                env: dict[str, str] | None = None) -> LimitedRun:
-    """Run ``command`` to its end or its limit; never raises for the command's own failure."""
+                env: dict[str, str] | None = None, stdin: str | os.PathLike | None = None) -> LimitedRun:
+    """Run ``command`` to its end or its limit, reading the file ``stdin`` as its standard
+    input (default none); never raises for the command's own failure."""
 
     def limit_resources() -> None:  # runs in the child before exec
         signal.pthread_sigmask(signal.SIG_UNBLOCK, _STOPPING)  # the command takes them as usual
@@ -64,13 +65,14 @@ def run_limited(command: Sequence[str], *, time_limit: float | None, memory_mb: 
             resource.setrlimit(resource.RLIMIT_AS, _within_hard(resource.RLIMIT_AS, size, size))
 
     deadline = None if time_limit is None else time.monotonic() + wall_factor * time_limit + grace
-    with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
+    with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err, \
+            (open(stdin, "rb") if stdin is not None else open(os.devnull, "rb")) as source:
         started = time.monotonic()
         # Ctrl-C and SIGTERM wait until the command is on record (kill_running, _wait's
         # clean-up): one that came between its start and the record would leave it running.
         mask = signal.pthread_sigmask(signal.SIG_BLOCK, _STOPPING)
         try:
-            process = subprocess.Popen(list(command), stdout=out, stderr=err, stdin=subprocess.DEVNULL,
+            process = subprocess.Popen(list(command), stdout=out, stderr=err, stdin=source,
                                        cwd=cwd, env=env, preexec_fn=limit_resources, start_new_session=True)
         except BaseException:
             signal.pthread_sigmask(signal.SIG_SETMASK, mask)

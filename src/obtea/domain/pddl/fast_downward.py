@@ -24,6 +24,7 @@ import sys
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from ...errors import BackendError
 from ...logic import Formula
@@ -137,13 +138,42 @@ def solve_pddl_files(domain_file: str | Path, problem_file: str | Path, *, time_
 
 def solve_sas_file(sas_file: str | Path, *, time_limit: float | None = 300,
                    memory_mb: int | None = None) -> FastDownwardResult:
-    """Plan optimally on a task in the translator's output format (``.sas``): the driver runs
-    the search alone, A* with LM-cut; the result is that of :func:`solve_pddl_files`, with the
-    plan's steps naming the file's operators."""
-    result = _solve_files([sas_file], SEARCH, time_limit, memory_mb)
+    """Plan optimally on a task in the translator's output format (``.sas``): the search alone,
+    A* with LM-cut; the result is that of :func:`solve_pddl_files`, with the plan's steps naming
+    the file's operators.
+
+    The package's search binary is run directly, reading the file on its standard input as the
+    driver would give it, under the same limits (:func:`~obtea.processes.run_limited`): the
+    driver is a Python process of its own, 0.1 s of CPU time per call on this task's route,
+    a third of Fast Downward's whole time on a small suite instance. Without the binary where
+    the package keeps it, the driver runs it."""
+    binary = _search_binary()
+    if binary is None:
+        result = _solve_files([sas_file], SEARCH, time_limit, memory_mb)
+    else:
+        result = _run_search_binary(binary, Path(sas_file), time_limit, memory_mb)
     if result.status == "UNSUPPORTED":
         result.status = "ERROR"
     return result
+
+
+def _search_binary() -> Path | None:
+    """The search binary the driver runs (``builds/release/bin/downward`` beside it)."""
+    script = _driver_path()
+    binary = None if script is None else script.parent / "builds" / "release" / "bin" / "downward"
+    return binary if binary is not None and binary.is_file() else None
+
+
+def _run_search_binary(binary: Path, sas_file: Path, time_limit: float | None,
+                       memory_mb: int | None) -> FastDownwardResult:
+    from ...processes import run_limited
+
+    with tempfile.TemporaryDirectory(prefix="obtea-fd-") as folder:
+        plan_file = Path(folder, "plan")
+        command = [str(binary), "--search", SEARCH, "--internal-plan-file", str(plan_file)]
+        done = run_limited(command, time_limit=time_limit, memory_mb=memory_mb, cwd=folder, wall_factor=10,
+                           stdin=sas_file)
+        return _outcome(done, plan_file, SEARCH)
 
 
 def _solve_files(inputs: list[str | Path], search: str, time_limit: float | None,
@@ -161,13 +191,18 @@ def _solve_files(inputs: list[str | Path], search: str, time_limit: float | None
         command += [*(str(Path(name).resolve()) for name in inputs), "--search", search]
         done = run_limited(command, time_limit=None if time_limit is None else time_limit + 10, cwd=folder,
                            wall_factor=10)
-        code = done.returncode
-        if code == 0 and plan_file.exists():
-            text = plan_file.read_text()
-            cost = _COST_LINE.search(text)
-            steps = re.findall(r"^\(.+\)\s*$", text, re.MULTILINE)
-            return FastDownwardResult("SOLVED_OPTIMALLY", float(cost.group(1)) if cost else float(len(steps)),
-                                      [s.strip() for s in steps], search=search, seconds=done.cpu_seconds)
+        return _outcome(done, plan_file, search)
+
+
+def _outcome(done: Any, plan_file: Path, search: str) -> FastDownwardResult:
+    """The result of a finished run of the driver or the search binary: its plan file and exit code."""
+    code = done.returncode
+    if code == 0 and plan_file.exists():
+        text = plan_file.read_text()
+        cost = _COST_LINE.search(text)
+        steps = re.findall(r"^\(.+\)\s*$", text, re.MULTILINE)
+        return FastDownwardResult("SOLVED_OPTIMALLY", float(cost.group(1)) if cost else float(len(steps)),
+                                  [s.strip() for s in steps], search=search, seconds=done.cpu_seconds)
     status = ("UNSOLVABLE_PROVEN" if code in _UNSOLVABLE else "TIMEOUT" if code in _OUT_OF_TIME or done.timed_out
               else "OUT_OF_MEMORY" if code in _OUT_OF_MEMORY else "UNSUPPORTED" if code == _UNSUPPORTED else None)
     if status is not None:
