@@ -215,3 +215,23 @@ def test_bench_option_errors(capsys) -> None:
     assert code == 1 and err.startswith("error: --executor dask needs --scheduler ADDRESS")
     code, _, err = run(capsys, "bench", "pddl", str(GRIPPER / "nothing.pddl"))
     assert code == 1 and err == f"error: {GRIPPER / 'nothing.pddl'}: no such file or folder\n"
+
+
+@pytest.mark.slow
+def test_a_guided_budget_reaches_the_worker_and_its_rows_are_kept_apart(capsys, tmp_path) -> None:
+    argv = ["bench", "pddl", str(GRIPPER / "prob01.pddl"), "--search", "guided", "--results",
+            str(tmp_path / "r.jsonl"), "--no-progress", "--json"]
+    rows = {}
+    for budget in (["--extra-conditions", "0", "--extra-time", "none"], ["--extra-conditions", "2/step", "--extra-time", "none"]):
+        code, out, _ = run(capsys, *argv, *budget)
+        (row,) = json.loads(out)["rows"]
+        assert code == 0 and row["valid"] and row["cost"] == 11
+        rows[budget[1]] = row
+    assert rows["0"]["extra_budget"] == "0" and rows["2/step"]["extra_budget"] == "2/step"
+    assert rows["0"]["expanded"] < rows["2/step"]["expanded"]
+    assert len((tmp_path / "r.jsonl").read_text().splitlines()) == 2
+
+
+def test_a_guided_budget_with_another_search_is_refused(capsys) -> None:
+    code, _, err = run(capsys, "bench", "pddl", str(GRIPPER / "prob01.pddl"), "--extra-conditions", "5")
+    assert code != 0 and "--search guided" in err and len(err.strip().splitlines()) == 1

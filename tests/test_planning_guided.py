@@ -3,6 +3,7 @@ that reaches the goal, optimal from every state it covers, with either forward e
 
 from __future__ import annotations
 
+import math
 import os
 import tempfile
 
@@ -15,7 +16,7 @@ from obtea.cli.main import main
 from obtea.errors import ObteaError, UnreachableGoalError
 from obtea.logic import Atom, Literal, Or, dnf_formula
 from obtea.planning import forward, plan
-from obtea.planning.guided import spine
+from obtea.planning.guided import DEFAULT_EXTRA_TIME_SHARE, ExtraBudget, spine
 from obtea.planning.sas import relevant, task_to_sas
 from obtea.strips import Action, AtomTable, Task
 from random_tasks import all_states, brute_force_cost, random_task
@@ -65,8 +66,9 @@ def test_guided_by_fast_downward_executes_the_brute_force_optimum(seed: int) -> 
 
 
 @SOME
-@given(SEEDS, st.sampled_from([0, 3, 1000]))
-def test_the_guided_tree_reaches_the_goal_from_every_state_it_covers(own_astar, seed: int, extra: int) -> None:
+@given(SEEDS, st.sampled_from([0, 3, 1000, ExtraBudget(per_step=2), ExtraBudget(per_step=10, time_share=1.0)]))
+def test_the_guided_tree_reaches_the_goal_from_every_state_it_covers(own_astar, seed: int,
+                                                                     extra: int | ExtraBudget) -> None:
     """From every state one of its conditions covers the tree reaches the goal; from every state
     along the plan it pays the optimum (elsewhere the cheapest route may be one it never grew)."""
     task = random_task(seed)
@@ -114,6 +116,38 @@ def test_the_extra_conditions_bound_what_is_expanded_beyond_the_spine(own_astar)
     spine_length = len(bare.subgoals[0].pairs)
     assert spine_length == bare.stats["forward_length"] == len(bare.plan)
     assert len(wider.subgoals[0].pairs) == spine_length + 3
+
+
+def test_a_budget_per_step_scales_the_extra_conditions_with_the_plan(own_astar) -> None:
+    short, long = _chain(3), _chain(6)
+    for task, steps in ((short, 3), (long, 6)):
+        result = plan(task, search="guided", extra_conditions=ExtraBudget(per_step=0.5))
+        assert result.cost == 2 * steps
+        assert len(result.subgoals[0].pairs) == steps + math.ceil(0.5 * steps)
+        assert result.stats["extra_budget"] == "0.5/step"
+
+
+def test_a_time_share_of_zero_keeps_the_spine_alone(own_astar) -> None:
+    task = _chain(6)
+    result = plan(task, search="guided", extra_conditions=ExtraBudget(per_step=100, time_share=0))
+    assert result.cost == 12 and len(result.subgoals[0].pairs) == 6
+    assert execute(result.tree, task.init).metrics.cost == 12
+
+
+def test_the_budget_is_read_as_the_options_spell_it() -> None:
+    assert ExtraBudget.parse("1000", "none") == ExtraBudget(conditions=1000)
+    assert ExtraBudget.parse("10/step") == ExtraBudget(per_step=10, time_share=DEFAULT_EXTRA_TIME_SHARE)
+    assert ExtraBudget.parse("2.5 / step", "0.5") == ExtraBudget(per_step=2.5, time_share=0.5)
+    for conditions, share in (("ten", "1"), ("1.5", "1"), ("-3", "1"), ("10/step", "fast"), ("10", "-1"),
+                              ("10", "inf")):
+        with pytest.raises(ObteaError, match="--extra-"):
+            ExtraBudget.parse(conditions, share)
+
+
+def test_plan_refuses_a_malformed_budget_in_one_line(capsys) -> None:
+    code = main(["plan", "--problem", "examples/coffee.json", "--search", "guided", "--extra-conditions", "lots"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code != 0 and len(err) == 1 and "--extra-conditions" in err[0] and "'lots'" in err[0]
 
 
 def test_the_spine_skips_steps_the_rest_of_the_plan_does_not_need() -> None:

@@ -42,11 +42,16 @@ class PddlJob:
     memory_mb: int | None = None
     max_conditions: int | None = None
     search: str = "dijkstra"  # obtea's search (planning.SEARCHES)
+    # the guided search's budget, as --extra-conditions and --extra-time spell it (None: the default)
+    extra: tuple[str, str] | None = None
 
     @property
     def key(self) -> tuple:
-        """Rows of obtea's other searches are kept apart from the default's in a results file."""
+        """Rows of obtea's other searches, and of a guided search's other budgets, are kept
+        apart from the default's in a results file."""
         other = (self.search,) if self.solver == "obtea" and self.search != "dijkstra" else ()
+        if other and self.extra is not None:
+            other += self.extra
         return ("pddl", self.solver, self.problem, *other)
 
     def run(self) -> list[Row]:
@@ -63,7 +68,7 @@ class PddlJob:
 
     def _run_obtea(self) -> Row:
         command = [sys.executable, "-m", "obtea.bench.pddl_worker", self.domain, self.problem,
-                   str(self.max_conditions or 0), self.search]
+                   str(self.max_conditions or 0), self.search, *(self.extra or ())]
         done = run_limited(command, time_limit=self.time_limit, memory_mb=self.memory_mb, wall_factor=WALL_FACTOR)
         events = {}
         for line in done.stdout.splitlines():
@@ -82,7 +87,8 @@ class PddlJob:
             row.update(plan_seconds=planned["plan_seconds"], expanded=planned["expanded"],
                        explored=planned["explored"], tree_nodes=planned["tree_nodes"],
                        plan_length=len(planned["plan"]), cost=planned["cost"],
-                       **{key: planned[key] for key in ("forward_planner", "forward_seconds") if key in planned})
+                       **{key: planned[key] for key in ("forward_planner", "forward_seconds", "extra_budget")
+                          if key in planned})
             row.update(self._replay(planned["plan"]))
         elif failed:
             row["error"] = failed["error"]
@@ -135,12 +141,12 @@ class PddlJob:
 
 def pddl_jobs(pairs: Sequence[PddlPair], solvers: Sequence[str], time_limit: float | None,
               memory_mb: int | None, max_conditions: int | None = None,
-              search: str = "dijkstra") -> Iterator[PddlJob]:
+              search: str = "dijkstra", extra: tuple[str, str] | None = None) -> Iterator[PddlJob]:
     """The jobs of every pair and solver, problem by problem (``None``: no such limit)."""
     for pair in pairs:
         for solver in solvers:
             yield PddlJob(solver, None if pair.domain is None else str(pair.domain), str(pair.problem),
-                          time_limit, memory_mb, max_conditions, search)
+                          time_limit, memory_mb, max_conditions, search, extra)
 
 
 def merge(rows: Iterable[Row]) -> list[Row]:

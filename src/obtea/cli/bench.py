@@ -32,6 +32,7 @@ from ..domain.cafe import CAFE_DOMAINS
 from ..errors import ObteaError
 from ..intent.dataset import DIFFICULTIES
 from ..planning import ASSEMBLIES, SEARCHES
+from ..planning.guided import DEFAULT_EXTRA_PER_STEP, DEFAULT_EXTRA_TIME_SHARE, ExtraBudget
 from ..planning.limits import limits_as_default
 from .bench_eai import register as register_eai
 from .common import add_command, add_limit_arguments, apply_limits, check_memory_limit, output_path, print_json
@@ -282,6 +283,11 @@ def _register_pddl(benches: argparse._SubParsersAction) -> None:
     parser.add_argument("--by-domain", action="store_true",
                         help="print one line per domain folder instead of one per problem")
     _add_run_options(parser, plot=False, time_limit=pddl_bench.DEFAULT_TIME_LIMIT)
+    parser.add_argument("--extra-conditions", metavar="N|K/step",
+                        help="--search guided: the budget beyond the optimal plan's conditions, as obtea "
+                             "plan takes it (default: obtea plan's; rows of another budget are kept apart "
+                             "in --results)")
+    parser.add_argument("--extra-time", metavar="S", help="--search guided: as obtea plan takes it (default: its default)")
 
 
 def _pddl(args: argparse.Namespace) -> Bench:
@@ -304,7 +310,14 @@ def _pddl(args: argparse.Namespace) -> Bench:
     solvers = (["obtea"] if not args.check_only else []) + ([args.check] if args.check else [])
     seconds = args.time_limit or None
     memory = None if args.memory_limit is None else int(args.memory_limit)
-    jobs = pddl_bench.pddl_jobs(pairs, solvers, seconds, memory, args.max_conditions or None, args.search)
+    extra = None
+    if args.extra_conditions is not None or args.extra_time is not None:
+        if args.search != "guided":
+            raise ObteaError("--extra-conditions and --extra-time apply to --search guided only")
+        extra = (args.extra_conditions or f"{DEFAULT_EXTRA_PER_STEP}/step",
+                 args.extra_time or f"{DEFAULT_EXTRA_TIME_SHARE:g}")
+        ExtraBudget.parse(*extra)  # refused here, not once per problem
+    jobs = pddl_bench.pddl_jobs(pairs, solvers, seconds, memory, args.max_conditions or None, args.search, extra)
     root = _common_folder(args.paths)
     table = pddl_bench.domain_table if args.by_domain else pddl_bench.table
 

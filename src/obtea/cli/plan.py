@@ -11,7 +11,7 @@ from ..bt.export import write_tree
 from ..domain.pddl.plan_file import write_ipc_plan
 from ..errors import LimitExceededError, ObteaError, UnreachableGoalError
 from ..planning import ALGORITHMS, ASSEMBLIES, SEARCHES, PlanResult, plan
-from ..planning.guided import DEFAULT_EXTRA_CONDITIONS
+from ..planning.guided import DEFAULT_EXTRA_PER_STEP, DEFAULT_EXTRA_TIME_SHARE, ExtraBudget
 from .common import (
     add_command,
     add_limit_arguments,
@@ -71,13 +71,26 @@ def add_planner_arguments(parser: argparse.ArgumentParser) -> None:
                              "plan from Fast Downward, or obtea's forward A* without it: same plan "
                              "cost, the plan's conditions plus --extra-conditions around them); "
                              "OBTEA only")
-    parser.add_argument("--extra-conditions", type=int, metavar="N", default=DEFAULT_EXTRA_CONDITIONS,
-                        help="guided search: conditions expanded beyond the optimal plan's, each on a "
-                             f"plan from the initial state as cheap as the optimum (default "
-                             f"{DEFAULT_EXTRA_CONDITIONS:,})")
+    add_extra_arguments(parser)
     parser.add_argument("--assembly", choices=ASSEMBLIES, default="cost",
                         help="cost: sub-trees of a multi-term goal by ascending cost (default); "
                              "reference: in the paper's code's order (first reachable term runs)")
+
+
+def add_extra_arguments(parser: argparse.ArgumentParser) -> None:
+    """The guided search's budget beyond the optimal plan's conditions."""
+    parser.add_argument("--extra-conditions", metavar="N|K/step", default=f"{DEFAULT_EXTRA_PER_STEP}/step",
+                        help="guided search: conditions expanded beyond the optimal plan's, each on a "
+                             "plan from the initial state as cheap as the optimum: at most N, or K per "
+                             f"step of the plan (default {DEFAULT_EXTRA_PER_STEP}/step)")
+    parser.add_argument("--extra-time", metavar="S", default=f"{DEFAULT_EXTRA_TIME_SHARE:g}",
+                        help="guided search: the extra conditions stop after S times the forward plan's "
+                             f"time ('none': no time bound; default {DEFAULT_EXTRA_TIME_SHARE:g})")
+
+
+def extra_budget_of(args: argparse.Namespace) -> ExtraBudget:
+    """The budget ``--extra-conditions`` and ``--extra-time`` give."""
+    return ExtraBudget.parse(args.extra_conditions, args.extra_time)
 
 
 def run_planner(task, args: argparse.Namespace) -> PlanResult:
@@ -92,7 +105,7 @@ def run_planner(task, args: argparse.Namespace) -> PlanResult:
         limits=apply_limits(args),
         assembly=args.assembly,
         search=args.search,
-        extra_conditions=args.extra_conditions,
+        extra_conditions=extra_budget_of(args),
     )
 
 

@@ -12,7 +12,10 @@ would not be optimal). A plan step that achieves nothing the rest of the plan ne
 Around the spine, the search goes on as OBTEA's A* (``g + h`` with h_max from the initial
 state, lazy regression, subset pruning) seeded with the spine's conditions, keeping only
 conditions with ``g + h <= C*`` — those that can lie on an optimal plan from the initial state —
-and stopping after ``extra`` more expanded conditions (:data:`DEFAULT_EXTRA_CONDITIONS`). Every
+and stopping once the :class:`ExtraBudget` is spent: by default
+:data:`DEFAULT_EXTRA_PER_STEP` more expanded conditions per spine condition, and no longer than
+:data:`DEFAULT_EXTRA_TIME_SHARE` times the forward plan's time (docs/PDDL_BENCHMARKS.md, "The
+budget of extra conditions", has the measurements behind both). Every
 pair is still a regression of a pair expanded before it, at its cost, so from every state a
 condition covers the tree reaches the goal, paying that condition's cost; unlike the full
 search's tree it is not always the cheapest route from there (the cheaper one may run through
@@ -25,6 +28,9 @@ from __future__ import annotations
 import heapq
 import itertools
 import math
+import re
+import time
+from dataclasses import dataclass
 
 from ..bt import Condition as ConditionNode
 from ..errors import ObteaError
@@ -37,8 +43,70 @@ from .search import SubgoalSearch
 from .search import regressed as _regressed
 from .subset_index import SubsetIndex
 
-#: Conditions expanded beyond the spine, by default.
-DEFAULT_EXTRA_CONDITIONS = 1000
+#: Conditions expanded beyond the spine, by default, per condition of the spine.
+DEFAULT_EXTRA_PER_STEP = 5
+#: The extra conditions stop, by default, once they have taken this share of the forward plan's time.
+DEFAULT_EXTRA_TIME_SHARE = 2.0
+
+
+@dataclass(frozen=True)
+class ExtraBudget:
+    """How far the guided search goes beyond the spine: at most ``conditions`` expanded
+    conditions, or ``per_step`` per spine condition (one of the two, ``None`` both: no count
+    bound), and for no longer than ``time_share`` times the forward plan's time (``None``: no
+    time bound). The count bound is deterministic; the time bound is not (it follows the
+    machine's speed), and keeps the extras from outgrowing the search that found the plan."""
+
+    conditions: int | None = None
+    per_step: float | None = None
+    time_share: float | None = None
+
+    def __post_init__(self) -> None:
+        for name in ("conditions", "per_step", "time_share"):
+            value = getattr(self, name)
+            if value is not None and not value >= 0:
+                raise ObteaError(f"the guided search's extra-condition budget needs {name} of 0 or more, not {value}")
+        if self.conditions is not None and self.per_step is not None:
+            raise ObteaError("the guided search's extra-condition budget is a count or a count per step, not both")
+
+    @classmethod
+    def parse(cls, conditions: str, time_share: str = f"{DEFAULT_EXTRA_TIME_SHARE:g}") -> ExtraBudget:
+        """The budget ``--extra-conditions`` (``N``: at most N conditions; ``K/step``: K per spine
+        condition) and ``--extra-time`` (a share of the forward plan's time, or ``none``) give."""
+        match = re.fullmatch(r"\s*(\d+(?:\.\d*)?)\s*(/\s*step)?\s*", conditions)
+        if match is None or (match.group(2) is None and not match.group(1).isdigit()):
+            raise ObteaError(f"--extra-conditions takes N (a count) or K/step (a count per plan step), "
+                             f"not {conditions!r}")
+        share: float | None = None
+        if time_share.strip().lower() != "none":
+            try:
+                share = float(time_share)
+            except ValueError:
+                share = -1.0
+            if not 0 <= share < math.inf:
+                raise ObteaError(f"--extra-time takes a share of 0 or more, or 'none', not {time_share!r}")
+        if match.group(2):
+            return cls(per_step=float(match.group(1)), time_share=share)
+        return cls(conditions=int(match.group(1)), time_share=share)
+
+    def limit(self, spine_length: int) -> float:
+        """The most extra conditions for a spine of ``spine_length`` conditions."""
+        if self.conditions is not None:
+            return self.conditions
+        if self.per_step is not None:
+            return math.ceil(self.per_step * spine_length)
+        return math.inf
+
+    def describe(self) -> str:
+        """The budget as ``--extra-conditions`` and ``--extra-time`` spell it."""
+        count = (f"{self.conditions}" if self.conditions is not None
+                 else f"{self.per_step:g}/step" if self.per_step is not None else "unbounded")
+        return count + ("" if self.time_share is None else f", {self.time_share:g}x the forward plan's time")
+
+
+#: The default budget: :data:`DEFAULT_EXTRA_PER_STEP` per spine condition, within
+#: :data:`DEFAULT_EXTRA_TIME_SHARE` times the forward plan's time.
+DEFAULT_EXTRA_BUDGET = ExtraBudget(per_step=DEFAULT_EXTRA_PER_STEP, time_share=DEFAULT_EXTRA_TIME_SHARE)
 
 
 def spine(goal: Condition, plan: list[Action], init) -> list[tuple[float, Condition, Action]]:
@@ -65,9 +133,10 @@ def spine(goal: Condition, plan: list[Action], init) -> list[tuple[float, Condit
 
 def plan_subgoal(task: Task, goal: Condition, plan: list[Action], heuristic: HMax,
                  mutex: MutexIndex | None = None, budget: Budget | None = None,
-                 extra: int = DEFAULT_EXTRA_CONDITIONS) -> SubgoalSearch:
-    """OBTEA's tree for ``goal`` along the optimal ``plan`` (which reaches ``goal``), plus up to
-    ``extra`` conditions with ``g + h <= C*``; see the module docstring."""
+                 extra: ExtraBudget = DEFAULT_EXTRA_BUDGET, plan_seconds: float = 0.0) -> SubgoalSearch:
+    """OBTEA's tree for ``goal`` along the optimal ``plan`` (which reaches ``goal`` and took
+    ``plan_seconds`` to find), plus the conditions with ``g + h <= C*`` that the ``extra``
+    budget allows; see the module docstring."""
     init = task.init
     if condition_holds(goal, init):
         return SubgoalSearch(goal, 0.0, ConditionNode(goal))
@@ -94,7 +163,9 @@ def plan_subgoal(task: Task, goal: Condition, plan: list[Action], heuristic: HMa
         _queue_achievers(frontier, counter, _Achievers(condition, g, heuristic(condition), by_cost))
     explored = len(core)
     added = 0
-    while frontier and added < extra and frontier[0][0] <= slack:
+    most = extra.limit(len(core))
+    stop_at = math.inf if extra.time_share is None else time.perf_counter() + extra.time_share * plan_seconds
+    while frontier and added < most and frontier[0][0] <= slack and time.perf_counter() < stop_at:
         _, _, _, _, cost, item = heapq.heappop(frontier)
         if budget is not None:
             budget.check(len(best))

@@ -31,7 +31,7 @@ from ..strips import Task, condition_holds
 from . import bt_expansion, guided, obtea
 from .compaction import compact
 from .forward import optimal_plan
-from .guided import DEFAULT_EXTRA_CONDITIONS
+from .guided import DEFAULT_EXTRA_BUDGET, ExtraBudget
 from .heuristic import h2_of, hmax_of, relaxation_of
 from .limits import SearchLimits, default_limits
 from .mutex import MutexIndex
@@ -100,7 +100,7 @@ def plan(
     limits: SearchLimits | None = None,
     assembly: str = "cost",
     search: str = "dijkstra",
-    extra_conditions: int = DEFAULT_EXTRA_CONDITIONS,
+    extra_conditions: ExtraBudget | int = DEFAULT_EXTRA_BUDGET,
 ) -> PlanResult:
     """Plan ``goal`` (default: the task's goal) from ``task.init``.
 
@@ -120,7 +120,8 @@ def plan(
 
     ``search="guided"`` first finds an optimal forward plan (:mod:`.forward`: Fast Downward, or
     obtea's forward A*), then grows the tree of the DNF term that plan reaches along it, with
-    up to ``extra_conditions`` conditions around it (:mod:`.guided`); the other terms are not
+    the conditions around it that ``extra_conditions`` allows (:class:`.guided.ExtraBudget`; an
+    int N: at most N, with no time bound) (:mod:`.guided`); the other terms are not
     planned (the plan is the cheapest over all of them). BT Expansion takes no search order.
     """
     if algorithm not in ALGORITHMS:
@@ -132,8 +133,10 @@ def plan(
     if algorithm == "bt-expansion" and search != "dijkstra":
         raise ObteaError(f"--search {search} applies to OBTEA only: BT Expansion grows its tree breadth-first "
                          "and takes no search order")
-    if extra_conditions < 0:
-        raise ObteaError(f"the extra conditions of a guided search must be 0 or more, not {extra_conditions}")
+    if not isinstance(extra_conditions, ExtraBudget):
+        if extra_conditions < 0:
+            raise ObteaError(f"the extra conditions of a guided search must be 0 or more, not {extra_conditions}")
+        extra_conditions = ExtraBudget(conditions=extra_conditions)
     formula = task.goal if goal is None else goal
     if formula is None:
         raise ObteaError(f"{task.name}: there is no goal to plan for; give one (--goal FORMULA)")
@@ -216,7 +219,7 @@ def plan(
     )
 
 
-def _guided(task: Task, conditions: list, mutex: MutexIndex | None, budget, extra: int,
+def _guided(task: Task, conditions: list, mutex: MutexIndex | None, budget, extra: ExtraBudget,
             stats: dict[str, Any]) -> list[SubgoalSearch]:
     """The guided search's one sub-goal search: the term the optimal forward plan reaches,
     grown along that plan (no term is reachable: an empty list). ``stats`` gets the forward
@@ -234,11 +237,12 @@ def _guided(task: Task, conditions: list, mutex: MutexIndex | None, budget, extr
     if not reached:
         raise ObteaError("the forward plan does not reach the goal")
     stats.update(forward_planner=forward.engine, forward_cost=forward.cost, forward_seconds=forward.seconds,
-                 forward_length=len(forward.actions))
+                 forward_length=len(forward.actions), extra_budget=extra.describe())
     if len(conditions) > 1:
         log.info("guided search: the optimal plan reaches %d of %d DNF terms; the tree is grown for the first",
                  len(reached), len(conditions))
-    return [guided.plan_subgoal(task, reached[0], forward.actions, hmax_of(task), mutex, budget, extra)]
+    return [guided.plan_subgoal(task, reached[0], forward.actions, hmax_of(task), mutex, budget, extra,
+                                forward.seconds)]
 
 
 def _index(task: Task, algorithm: str, search: str) -> None:
