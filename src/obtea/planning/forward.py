@@ -2,9 +2,10 @@
 
 Two engines give it:
 
-* **Fast Downward** (``up-fast-downward``, the package obtea cross-checks its costs with), run
-  through its own driver on the ground task written in its translator's output format
-  (:mod:`.sas`; the search alone runs, the task being ground already): A* with LM-cut,
+* **Fast Downward** (``up-fast-downward``, the package obtea cross-checks its costs with), its
+  search binary run on the ground task written in its translator's output format (:mod:`.sas`;
+  the search alone runs, the task being ground already; the driver only where the binary is not
+  where the package keeps it, :func:`~obtea.domain.pddl.fast_downward.solve_sas_file`): A* with LM-cut,
   optimal. The task's actions are written under their index (``a0``, ``a1``, …), so every
   step of Fast Downward's plan names exactly one ground action of the task, conditional-effect
   variants included; a goal of several DNF terms becomes one goal atom that a zero-cost action per term
