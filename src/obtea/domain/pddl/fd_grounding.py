@@ -30,6 +30,7 @@ from typing import Any
 from ...errors import DomainError, UnreachableGoalError
 from ...logic import And, Atom, Formula, Not, atoms
 from ...strips import Action, AtomTable, Task, consistent
+from ...subset_index import SubsetIndex
 from ..model import Domain
 from .fd_invariants import lifted_mutex_groups
 from .fd_translator import explore, name_map, normalized_task
@@ -275,10 +276,22 @@ class _Converter:
 
 
 def _minimal(terms: list[Term]) -> list[Term]:
-    """Distinct terms, without those that contain another term (they add nothing)."""
-    unique = sorted(set(terms), key=len)
+    """Distinct terms, without those that contain another term (they add nothing).
+
+    Only a shorter term can absorb one (distinct terms of one length never contain each
+    other), so the terms are taken length by length, each checked against the shorter ones
+    kept, which live in a set-trie (:class:`~obtea.subset_index.SubsetIndex`). A scan of every
+    kept term for every term was quadratic: on BEHAVIOR's cleaning_cupboards, whose negated
+    existential splits into thousands of terms of one length per action, it took 58 of the
+    114 s of its grounding."""
     kept: list[Term] = []
-    for term in unique:
-        if not any(other <= term for other in kept):
-            kept.append(term)
+    shorter = SubsetIndex()
+    by_length: dict[int, list[Term]] = {}
+    for term in set(terms):
+        by_length.setdefault(len(term), []).append(term)
+    for length in sorted(by_length):
+        group = [t for t in by_length[length] if not kept or not shorter.has_subset_of(t)]
+        for term in group:
+            shorter.add(term)
+        kept.extend(group)
     return kept
