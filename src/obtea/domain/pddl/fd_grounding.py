@@ -32,6 +32,7 @@ from ...logic import And, Atom, Formula, Not, atoms
 from ...strips import Action, AtomTable, Task, consistent
 from ...subset_index import SubsetIndex
 from ..model import Domain
+from .exclusive import ExclusionProver
 from .fd_invariants import lifted_mutex_groups
 from .fd_translator import explore, name_map, normalized_task
 from .formulas import conjoin, disjoin
@@ -54,7 +55,8 @@ def translator_ground(domain: Domain, init: Iterable[str] | None = None, goal: F
     _, fluent_atoms, actions, _, axioms, parameters = explore(task)
     changing = {(atom.predicate, tuple(atom.args)) for action in actions
                 for _, atom in (*action.add_effects, *action.del_effects)}
-    converter = _Converter(domain, facts, axioms, changing)
+    initially_true = [(a.predicate, tuple(a.args)) for a in task.init if hasattr(a, "predicate") and not a.negated]
+    converter = _Converter(domain, facts, axioms, changing, ExclusionProver(actions, initially_true))
     ground: list[Action] = []
     seen: set[tuple] = set()
     for fd_action in sorted(actions, key=lambda a: a.name):
@@ -85,8 +87,10 @@ def translator_ground(domain: Domain, init: Iterable[str] | None = None, goal: F
 class _Converter:
     """Maps the translator's lower-case ground objects back to obtea's names and ids."""
 
-    def __init__(self, domain: Domain, init: Sequence[str], axioms: Sequence[Any], changing: set[tuple]):
+    def __init__(self, domain: Domain, init: Sequence[str], axioms: Sequence[Any], changing: set[tuple],
+                 exclusion: ExclusionProver | None = None):
         self.domain = domain
+        self.exclusion = exclusion  # proves at-most-one groups (:mod:`.exclusive`)
         self.changing = changing  # atoms some ground action adds or deletes
         self.names = name_map(domain)
         self.schemas = {schema.name.lower(): schema for schema in domain.actions}
@@ -190,10 +194,14 @@ class _Converter:
             if not literal.negated:
                 result = [term for body in bodies for term in self.conjunction(body, what)]
             else:  # not (b1 or b2 ...) = (not b1) and (not b2) ...
+                group = self.exclusive_group(bodies)
                 result = [frozenset()]
                 for body in bodies:
-                    negated = [t for lit in body for t in self.conjunction([lit.negate()], what)]
-                    result = self.product(result, negated, what)
+                    if group is None:
+                        negated = [t for lit in body for t in self.conjunction([lit.negate()], what)]
+                    else:
+                        negated = self.disjoint_negation(body, group, what)
+                    result = self.product(result, negated, what, self.positive_ids(group))
                     if not result:
                         break
         finally:
@@ -202,11 +210,53 @@ class _Converter:
         self.cache[key] = result
         return result
 
-    def product(self, left: list[Term], right: list[Term], what: str) -> list[Term]:
+    def exclusive_group(self, bodies: Sequence[Sequence[Any]]) -> frozenset | None:
+        """A proven at-most-one group holding the one changing positive atom of each body (two
+        bodies or more), or None (:mod:`.exclusive`)."""
+        if self.exclusion is None or len(bodies) < 2:
+            return None
+        candidate = set()
+        for body in bodies:
+            positive = [lit for lit in body if not lit.negated and not self.is_derived(lit)
+                        and self.key(lit) in self.changing]
+            if len(positive) != 1:
+                return None
+            candidate.add(self.key(positive[0]))
+        group = self.exclusion.group(candidate) if len(candidate) > 1 else None
+        if group is not None:
+            log.debug("at most one of %d atoms holds (%s, ...): a negated existential splits per atom",
+                      len(group), self.atom_name_of(next(iter(sorted(candidate)))))
+        return group
+
+    def atom_name_of(self, key: tuple) -> str:
+        predicate, args = key
+        return f"{self.names.get(predicate, predicate)}({','.join(self.names.get(a, a) for a in args)})"
+
+    def disjoint_negation(self, body: Sequence[Any], group: frozenset, what: str) -> list[Term]:
+        """not (p and rest) as the disjoint (not p) or (p and not rest), p the body's atom of
+        ``group``: the cases that hold two atoms of the group can then be dropped."""
+        (atom,) = [lit for lit in body if not lit.negated and not self.is_derived(lit)
+                   and self.key(lit) in self.changing and self.key(lit) in group]
+        rest = [lit for lit in body if lit is not atom]
+        terms = list(self.conjunction([atom.negate()], what))
+        for lit in rest:
+            terms += self.conjunction([atom, lit.negate()], what)
+        return _minimal(terms)
+
+    def positive_ids(self, group: frozenset | None) -> frozenset[int]:
+        """The positive literals of a group's atoms that are in the table."""
+        if group is None:
+            return frozenset()
+        return frozenset(self.ids[key] << 1 for key in group if key in self.ids)
+
+    def product(self, left: list[Term], right: list[Term], what: str,
+                exclusive: frozenset[int] = frozenset()) -> list[Term]:
+        """The conjunction of two DNFs; a term holding two literals of ``exclusive`` (a proven
+        at-most-one group) is dropped, as no reachable state satisfies it."""
         if len(left) * len(right) > MAX_VARIANTS * 8:
             self.too_big(what, len(left) * len(right))
         terms = [a | b for a in left for b in right]
-        terms = _minimal([t for t in terms if consistent(t)])
+        terms = _minimal([t for t in terms if consistent(t) and len(t & exclusive) <= 1])
         if len(terms) > MAX_VARIANTS:
             self.too_big(what, len(terms))
         return terms
@@ -229,7 +279,8 @@ class _Converter:
         # conditions on atoms that no action changes are decided here (they keep their initial value)
         effects = [(self.settle(cond), atom, True) for cond, atom in fd_action.add_effects]
         effects += [(self.settle(cond), atom, False) for cond, atom in fd_action.del_effects]
-        effects = [effect for effect in effects if effect[0] is not None]
+        effects = [(_without_own_literal(cond, atom, add), atom, add) for cond, atom, add in effects
+                   if cond is not None]
         plain = [(atom, add) for cond, atom, add in effects if not cond]
         conditions = list(dict.fromkeys(cond for cond, _, _ in effects if cond))
         # one case per consistent choice of active conditions, built condition by condition
@@ -273,6 +324,16 @@ class _Converter:
             log.warning("cost of %s(%s): obtea %s, Fast Downward's translator %s", schema.name, ",".join(args),
                         value, translator_cost)
         return int(value) if float(value).is_integer() else value
+
+
+def _without_own_literal(condition: tuple, atom: Any, add: bool) -> tuple:
+    """An effect condition without the literal that only says the effect changes something:
+    ``when p (not p)`` deletes p exactly as ``(not p)`` does (a false atom stays false), and
+    ``when (not p) p`` adds it as ``p`` does. BEHAVIOR's ``navigate_to`` puts every other object
+    out of reach that way; kept as conditions, its 9 other objects made 2^9 actions per target."""
+    return tuple(lit for lit in condition
+                 if not (lit.predicate == atom.predicate and tuple(lit.args) == tuple(atom.args)
+                         and lit.negated == add))
 
 
 def _minimal(terms: list[Term]) -> list[Term]:
