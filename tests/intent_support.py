@@ -7,7 +7,8 @@ from pathlib import Path
 from obtea.domain import load_domain
 from obtea.domain.model import Domain, Parameter, Predicate
 from obtea.intent.analysis import analyse
-from obtea.logic import dnf
+from obtea.intent.procedures import read_procedure
+from obtea.logic import dnf, to_text
 
 
 def pddl_domain(folder: Path, domain_text: str, problem_text: str) -> Domain:
@@ -22,6 +23,12 @@ def first_term_literals(instruction: str, domain: Domain) -> set[str]:
     reading = analyse(instruction, domain)
     assert reading.candidates, f"no reading for {instruction!r}"
     return {str(literal) for literal in next(iter(dnf(reading.candidates[0])))}
+
+
+def procedure_goal(text: str, domain: Domain) -> str | None:
+    """The goal a described procedure ends in, as text, or ``None`` when it gives none."""
+    procedure = read_procedure(text, domain)
+    return None if procedure is None or procedure.goal is None else to_text(procedure.goal)
 
 
 def small_cafe() -> Domain:

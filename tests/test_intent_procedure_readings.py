@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from obtea.domain import load_domain
+from intent_support import pddl_domain, procedure_goal
 from obtea.intent.procedures import read_procedure
 from obtea.logic import to_text
 
@@ -62,14 +62,7 @@ PROBLEM = """(define (problem shift) (:domain workshop)
 
 @pytest.fixture
 def domain(tmp_path: Path):
-    (tmp_path / "domain.pddl").write_text(DOMAIN)
-    (tmp_path / "p.pddl").write_text(PROBLEM)
-    return load_domain(tmp_path / "domain.pddl", tmp_path / "p.pddl")
-
-
-def goal_of(text: str, domain) -> str | None:
-    procedure = read_procedure(text, domain)
-    return None if procedure is None or procedure.goal is None else to_text(procedure.goal)
+    return pddl_domain(tmp_path, DOMAIN, PROBLEM)
 
 
 def test_a_step_whose_words_name_an_impossible_action_is_not_read_as_another(domain):
@@ -77,15 +70,15 @@ def test_a_step_whose_words_name_an_impossible_action_is_not_read_as_another(dom
     procedure = read_procedure("Walk over to the radio and turn it on.", domain)
     assert [a.how for a in procedure.steps] == ["applied", "skipped"]
     assert to_text(procedure.goal) == "near(mechanic,radio)"
-    assert goal_of("Walk over to the lathe and turn it on.", domain) == "running(lathe)"
+    assert procedure_goal("Walk over to the lathe and turn it on.", domain) == "running(lathe)"
 
 
 def test_an_action_on_the_agent_itself_needs_words_for_the_agent(domain):
-    assert goal_of("Pick up the goggles, walk to the bench and put the goggles on it.", domain) == (
+    assert procedure_goal("Pick up the goggles, walk to the bench and put the goggles on it.", domain) == (
         "resting_on(goggles,bench)")
     procedure = read_procedure("Pick up the goggles and put them on.", domain)
     assert all(a.call[0] != "put_on_worker" for a in procedure.steps)
-    assert goal_of("Pick up the goggles and put them on myself.", domain) == "worn(goggles,mechanic)"
+    assert procedure_goal("Pick up the goggles and put them on myself.", domain) == "worn(goggles,mechanic)"
 
 
 def test_a_mode_an_object_lacks_set_for_a_later_activity_is_a_means(domain):
@@ -94,7 +87,7 @@ def test_a_mode_an_object_lacks_set_for_a_later_activity_is_a_means(domain):
     assert procedure.steps[1].how == "relaxed" and procedure.steps[1].stateless
     assert to_text(procedure.goal) == "holding(mechanic,manual)"
     # the toolbox is shut: opening it is a change the words ask for
-    assert goal_of("Walk to the toolbox and open it.", domain) == "open(toolbox)"
+    assert procedure_goal("Walk to the toolbox and open it.", domain) == "open(toolbox)"
 
 
 def test_a_mode_set_and_undone_on_an_object_that_had_none_is_no_end(domain):
@@ -102,19 +95,19 @@ def test_a_mode_set_and_undone_on_an_object_that_had_none_is_no_end(domain):
     procedure = read_procedure("Walk to the kettle, switch it on and then switch it off again.", domain)
     assert [a.how for a in procedure.steps] == ["applied", "relaxed", "applied"]
     assert procedure.goal is None  # walking there served the switching
-    assert goal_of("Walk to the lathe, switch it on and then switch it off again.", domain) is None
-    assert goal_of("Walk to the kettle and switch it on.", domain) == "running(kettle)"
+    assert procedure_goal("Walk to the lathe, switch it on and then switch it off again.", domain) is None
+    assert procedure_goal("Walk to the kettle and switch it on.", domain) == "running(kettle)"
 
 
 def test_a_placing_that_changes_nothing_is_read_as_the_one_that_does(domain):
     # the goggles are in the crate already: putting them "in" it again can only mean on it
-    assert goal_of("Pick up the goggles and put them in the crate.", domain) == "resting_on(goggles,crate)"
-    assert goal_of("Pick up the manual and put it in the crate.", domain) == "within(manual,crate)"
+    assert procedure_goal("Pick up the goggles and put them in the crate.", domain) == "resting_on(goggles,crate)"
+    assert procedure_goal("Pick up the manual and put it in the crate.", domain) == "within(manual,crate)"
 
 
 def test_of_the_facts_one_action_makes_on_the_same_objects_its_name_says_which_is_the_point(domain):
     # put_on makes the manual rest on the bench and stand beside it: "on" is what it is for
-    assert goal_of("Pick up the manual, walk to the bench and put the manual on it.", domain) == (
+    assert procedure_goal("Pick up the manual, walk to the bench and put the manual on it.", domain) == (
         "resting_on(manual,bench)")
 
 
@@ -148,11 +141,11 @@ def test_a_plural_naming_several_objects_by_their_first_name_word_is_a_step_for_
 
 def test_a_plural_modifier_names_no_single_object_it_qualifies(domain):
     # "the oil" may be the oil can; "the oils" are things of a kind, not the can
-    assert goal_of("Walk to the bench and pick up the oil.", domain) == "holding(mechanic,oil_can)"
+    assert procedure_goal("Walk to the bench and pick up the oil.", domain) == "holding(mechanic,oil_can)"
     assert all(a.call[1] != ("mechanic", "oil_can") for a in read_procedure(
         "Walk to the bench and pick up the oils.", domain).steps)
 
 
 def test_a_verb_that_says_its_particle_itself_names_the_switching(domain):
-    assert goal_of("Walk over to the lathe and start it.", domain) == "running(lathe)"
-    assert goal_of("Walk to the kettle, start it and later stop it.", domain) is None  # on, then off again
+    assert procedure_goal("Walk over to the lathe and start it.", domain) == "running(lathe)"
+    assert procedure_goal("Walk to the kettle, start it and later stop it.", domain) is None  # on, then off again

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from obtea.domain import load_domain
+from intent_support import pddl_domain, procedure_goal
 from obtea.intent.interpreter import interpret
 from obtea.intent.procedure_steps import StepReader, plain_name_synonyms
 from obtea.intent.procedures import read_procedure
@@ -51,14 +51,7 @@ PROBLEM = """(define (problem morning) (:domain greenhouse)
 
 @pytest.fixture
 def domain(tmp_path: Path):
-    (tmp_path / "domain.pddl").write_text(DOMAIN)
-    (tmp_path / "p.pddl").write_text(PROBLEM)
-    return load_domain(tmp_path / "domain.pddl", tmp_path / "p.pddl")
-
-
-def goal_of(text: str, domain) -> str | None:
-    procedure = read_procedure(text, domain)
-    return None if procedure is None or procedure.goal is None else to_text(procedure.goal)
+    return pddl_domain(tmp_path, DOMAIN, PROBLEM)
 
 
 def test_steps_map_verbs_and_their_everyday_synonyms_to_actions(domain):
@@ -82,7 +75,7 @@ def test_a_plain_object_name_is_found_by_its_wordnet_synonyms(domain):
 
 def test_the_goal_is_the_end_state_not_the_means(domain):
     # walking to the lamp serves switching it on; the lamp stays plugged in; the agent ends seated
-    assert goal_of("I walk to the lamp and switch it on, then I walk to the bench and sit on it.", domain) == (
+    assert procedure_goal("I walk to the lamp and switch it on, then I walk to the bench and sit on it.", domain) == (
         "lit(lamp) & plugged(lamp) & seated(gardener) & seated_on(gardener,bench)")
 
 
@@ -116,7 +109,7 @@ def test_a_step_impossible_for_its_object_is_skipped_and_reported(domain):
 
 
 def test_only_walking_gives_the_last_place_reached(domain):
-    assert goal_of("Go into the potting room, then go to the fern.", domain) == "near(gardener,fern)"
+    assert procedure_goal("Go into the potting room, then go to the fern.", domain) == "near(gardener,fern)"
 
 
 def test_a_repeated_step_is_done_once(domain):
@@ -158,7 +151,7 @@ def test_a_posture_taken_before_acting_on_other_things_is_a_means(domain):
     procedure = read_procedure("I sit down on the bench and then switch on the lamp.", domain)
     assert procedure.steps[1].how == "relaxed"  # seated, and this domain has no standing up
     assert to_text(procedure.goal) == "lit(lamp)"
-    assert goal_of("I switch on the lamp and then sit down on the bench.", domain) == (
+    assert procedure_goal("I switch on the lamp and then sit down on the bench.", domain) == (
         "lit(lamp) & plugged(lamp) & seated(gardener) & seated_on(gardener,bench)")
 
 
@@ -170,7 +163,7 @@ def test_a_step_whose_objects_the_domain_lacks_is_reported(domain):
 
 def test_a_heading_names_the_activity_the_steps_lead_to(domain):
     # without the heading, sitting on the bench is where the steps end
-    assert goal_of("Grab the seed catalog, walk to the bench and sit on it.", domain) == (
+    assert procedure_goal("Grab the seed catalog, walk to the bench and sit on it.", domain) == (
         "holding(gardener,seed_catalog) & seated(gardener) & seated_on(gardener,bench)")
     # under a heading, the heading's activity comes last: sitting down is done in order to read
     procedure = read_procedure("Read catalog. Grab the seed catalog, walk to the bench and sit on it.", domain)
@@ -200,5 +193,5 @@ def test_a_preposition_puts_the_agent_where_no_verb_of_the_domain_says_how(domai
     assert procedure.steps[1].call == ("sit", ("gardener", "couch"))
     assert to_text(procedure.goal) == "seated(gardener) & seated_on(gardener,couch)"
     # without a preposition naming a relation, the words are done at the object: go to it
-    assert goal_of("Go into the potting room. Admire the fern.", domain) == "near(gardener,fern)"
+    assert procedure_goal("Go into the potting room. Admire the fern.", domain) == "near(gardener,fern)"
 
