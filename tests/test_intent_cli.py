@@ -155,12 +155,16 @@ def test_the_embedded_model_gives_a_valid_goal(capsys):
 
 @pytest.mark.slow
 def test_the_embedded_model_ranks_an_ambiguous_reading(capsys):
-    """The default pipeline asks the real model to choose between the two lights."""
-    code, out, _ = run(capsys, "interpret", "Please switch on the light", "--json")
+    """The default pipeline asks the real model to choose between the two stations; "the light"
+    to switch on needs no model, since the tube light is on already in the café's initial state."""
+    code, out, _ = run(capsys, "interpret", "Please put the chips at the station", "--json")
     data = json.loads(out)
     assert code == 0 and data["source"] == "ranked"
-    assert data["goal"] in ("Active(TubeLight)", "Active(HallLight)")
+    assert data["goal"] in ("On(Chips,WaterStation)", "On(Chips,CoffeeStation)")
     assert 0.0 < data["confidence"] <= 0.9 and data["warnings"][0].startswith("2 readings")
+    code, out, _ = run(capsys, "interpret", "Please switch on the light", "--json")
+    data = json.loads(out)
+    assert code == 0 and data["source"] == "structure" and data["goal"] == "Active(HallLight)"
 
 
 def test_bench_intent_ablation_runs_one_setting_per_pipeline():
