@@ -7,16 +7,18 @@ the docs and this table cannot drift apart unnoticed. Re-running shows the drift
 * costs and condition ticks are deterministic: ``ok`` or ``DIFFERS`` (a difference means
   the planner changed, and the docs need the new figure);
 * planning times depend on the machine and on its load: each is printed as the median and
-  the range over ``--repeat`` runs, beside the documented time, with the ratio of the median
-  to it. The load average (``os.getloadavg``) is printed before and after each setting;
-  documented times are meant to come from three runs on an idle machine.
+  the range over ``--repeat`` runs, beside the documented median and range, with the ratio of
+  the medians and ``inside`` or ``OUTSIDE`` the documented range. The load average
+  (``os.getloadavg``) is printed before and after each run; documented times come from runs
+  on an idle machine.
 
 Each setting runs in this one process, one goal after the other, as ``obtea bench`` does with
 ``--jobs 1``. Run it under ``nice`` on a shared machine::
 
-    nice -n 10 .venv/bin/python benchmarks/headline.py                    # about 1 min per repeat
+    nice -n 10 .venv/bin/python benchmarks/headline.py                    # about 5 min per repeat
     nice -n 10 .venv/bin/python benchmarks/headline.py --repeat 3         # idle re-run of the times
     nice -n 10 .venv/bin/python benchmarks/headline.py --only cafe-10     # 10 lists, fixed café: ~12 min
+    nice -n 10 .venv/bin/python benchmarks/headline.py --only cafe-human --only cafe-1-astar  # 1-3 min each
 """
 
 from __future__ import annotations
@@ -127,7 +129,7 @@ DOCUMENTED: tuple[Figure, ...] = (
     *_times("random-3-20", _BENCH, "obtea", {"3": (0.29, 0.29, 0.30, "0.29 ms (0.29–0.30)")}),
     *_times("random-3-20", _BENCH, "bt-expansion", {"3": (0.37, 0.34, 0.41, "0.37 ms (0.34–0.41)")}),
     # scaling, schemas series: 30,000 relevant ground actions
-    *_times("scaling-30000", _README, "obtea", {"30000": (16, 11, 18, "16 ms (11–18 ms")}),
+    *_times("scaling-30000", _README, "obtea", {"30000": (16, 11, 18, "16 ms (11–18 ms over three runs")}),
     *_times("scaling-30000", _README, "bt-expansion", {"30000": (72, 49, 79, "72 ms (49–79 ms)")}),
 )
 
