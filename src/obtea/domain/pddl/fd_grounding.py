@@ -217,8 +217,7 @@ class _Converter:
             return None
         candidate = set()
         for body in bodies:
-            positive = [lit for lit in body if not lit.negated and not self.is_derived(lit)
-                        and self.key(lit) in self.changing]
+            positive = self.changing_positives(body)
             if len(positive) != 1:
                 return None
             candidate.add(self.key(positive[0]))
@@ -228,6 +227,10 @@ class _Converter:
                       len(group), self.atom_name_of(next(iter(sorted(candidate)))))
         return group
 
+    def changing_positives(self, body: Sequence[Any]) -> list[Any]:
+        """The body's positive literals of atoms some ground action changes (not derived)."""
+        return [lit for lit in body if not lit.negated and not self.is_derived(lit) and self.key(lit) in self.changing]
+
     def atom_name_of(self, key: tuple) -> str:
         predicate, args = key
         return f"{self.names.get(predicate, predicate)}({','.join(self.names.get(a, a) for a in args)})"
@@ -235,8 +238,7 @@ class _Converter:
     def disjoint_negation(self, body: Sequence[Any], group: frozenset, what: str) -> list[Term]:
         """not (p and rest) as the disjoint (not p) or (p and not rest), p the body's atom of
         ``group``: the cases that hold two atoms of the group can then be dropped."""
-        (atom,) = [lit for lit in body if not lit.negated and not self.is_derived(lit)
-                   and self.key(lit) in self.changing and self.key(lit) in group]
+        (atom,) = [lit for lit in self.changing_positives(body) if self.key(lit) in group]
         rest = [lit for lit in body if lit is not atom]
         terms = list(self.conjunction([atom.negate()], what))
         for lit in rest:
