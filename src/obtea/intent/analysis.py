@@ -146,6 +146,8 @@ def combine(units: list[Unit], formulas: list[Formula]) -> Formula | None:
         join = unit.join
         if unit.inherited and unit.negated and join == OR:
             join = AND  # "not on the bar or bar 2": on neither
+        if unit.open_series and not unit.inherited:
+            join = AND  # "clean A, put B in C or on D, and ...": the "or" is inside one request
         whole = unit.strong and unit.phrase is not None and not unit.inherited and not unit.phrase.bare
         sentences.setdefault(unit.sentence, []).append(Part(formula, join, unit.marker, unit.strong, whole))
     return join_all(And, [join_sentence(parts) for parts in sentences.values()])

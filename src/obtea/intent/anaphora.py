@@ -32,6 +32,10 @@ _SKIPPED = (DETERMINERS | EVERY | QUANTIFIER_GAP) - PREPOSITIONS
 _PARTITIVE = EVERY | {"none", "some", "any", "most", "one", "two", "three", "few", "several", "many", "rest"}
 #: Words that may stand between two mentions of one group ("the cups, the bowls and all plates").
 _LIST_GAP = {",", "and", "or", "nor", "neither", "either", "&", "also", "as", "well"} | DETERMINERS | EVERY | QUANTIFIER_GAP
+#: The words that separate the members of a list.
+_JOINERS = {",", "and", "or", "&"}
+#: The most words of a list member that names nothing ("electric kettles").
+_MEMBER_WORDS = 3
 
 
 def oblique(tokens: list[Token], mention: Mention) -> bool:
@@ -53,12 +57,14 @@ def preferred(tokens: list[Token], mentions: list[Mention]) -> list[Mention]:
 
 def group_ending(tokens: list[Token], mentions: list[Mention], last: Mention) -> list[Mention]:
     """The run of ``mentions`` that ends with ``last`` and is joined by list words (and counts:
-    "the cloth, two bowls and three cups") only: the things a plural pronoun after them stands for."""
+    "the cloth, two bowls and three cups") only: the things a plural pronoun after them stands for.
+    A member naming nothing the problem has stays part of the list ("the pans, kettles and
+    teapots" where no kettle is there)."""
     group = [last]
     earlier = [m for m in mentions if m.last < last.first]
     for mention in reversed(earlier):
         gap = tokens[mention.last + 1 : group[0].first]
-        if any(t.text not in _LIST_GAP and not t.text.isdigit() for t in gap) or oblique(tokens, group[0]):
+        if not _list_gap([t.text for t in gap]) or oblique(tokens, group[0]):
             break
         group.insert(0, mention)
     return group
@@ -89,3 +95,22 @@ def antecedent_objects(tokens: list[Token], mentions: list[Mention], position: i
         if len(objects) > 1:
             return objects
     return fitting(group_ending(tokens, earlier, earlier[-1]))
+
+
+def _list_gap(words: list[str]) -> bool:
+    """Do ``words``, between two mentions, only join them into one list? Besides list words and
+    counts, a short run of words between two joiners is a member of the list that names no
+    object (", kettles,")."""
+    index = 0
+    while index < len(words):
+        if words[index] in _LIST_GAP or words[index].isdigit():
+            index += 1
+            continue
+        end = index
+        while end < len(words) and words[end] not in _LIST_GAP and words[end].isalpha():
+            end += 1
+        bounded = index > 0 and words[index - 1] in _JOINERS and end < len(words) and words[end] in _JOINERS
+        if not bounded or end - index > _MEMBER_WORDS:
+            return False
+        index = end
+    return True

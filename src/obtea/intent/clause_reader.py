@@ -51,6 +51,9 @@ from .text import SENTENCE_END, span_text, tokenize
 
 MAX_GAP = 3  # tokens a phrase may skip between two of its elements
 
+#: Words that join the nouns of one list, over which a leading "all" carries.
+_LIST_JOINERS = {",", "and"}
+
 
 class ClauseReader:
     """The shared state of one instruction's reading, and the reader of its single clauses."""
@@ -66,6 +69,9 @@ class ClauseReader:
         self.mentions = _resolve_heads(drop_opening_verbs(self.tokens, self.mentions))  # "Vacuum the rugs"
         self.mentions = content_mentions(self.tokens, self.mentions, domain.init, domain.objects)  # "everything in the box"
         self.in_mention = {i for m in self.mentions for i in range(m.first, m.last + 1)}
+        #: The words of the domain's one-argument predicates ("sliced", "stained"): adjectives.
+        self.state_words = {word for p in domain.predicates.values() if len(p.parameters) == 1
+                            for word in split_name(p.name).words}
         self.wrapped = self._wrapped()
         self.phrases = [p for p in domain_phrases(domain) if p.words]
         self.reading = Reading(instruction)
@@ -316,7 +322,7 @@ class ClauseReader:
         slots = sum(isinstance(e, Slot) for e in elements)
         if all(self.tokens[j].text in WEAK_WORDS for j in cue) and len(bound) + supplied < slots:
             return None  # "the chips are tasty" is no "{item} are on {place}"
-        if phrase.derived and phrase.bare and elements[0].parameter not in bound:
+        if phrase.derived and phrase.bare and elements[0].parameter not in bound and not supplied:
             return None  # "stains off the floor": a state word with nothing before it is a noun
         return bound, cue
 
@@ -436,11 +442,20 @@ class ClauseReader:
 
     def quantified(self, position: int) -> bool:
         """Does a word meaning "all of them" come before the noun at ``position``, over
-        determiners and "of" ("all the fruit", "each of my jars")?"""
+        determiners, "of" and the domain's state words ("all the fruit", "each of my jars",
+        "all sliced tomato"), or before the first noun
+        of the list it ends ("all pasta and sauce", "all the cups, bowls and plates")?"""
         before = position - 1
-        while before >= 0 and self.tokens[before].text in QUANTIFIER_GAP:
+        while before >= 0 and (self.tokens[before].text in QUANTIFIER_GAP or self.tokens[before].text in self.state_words):
+            before -= 1  # "all the sliced tomatoes"
+        if before >= 0 and self.tokens[before].text in EVERY:
+            return True
+        if before < 0 or self.tokens[before].text not in _LIST_JOINERS:
+            return False
+        while before >= 0 and self.tokens[before].text in _LIST_JOINERS:
             before -= 1
-        return before >= 0 and self.tokens[before].text in EVERY
+        previous = next((m for m in self.mentions if m.last == before and not m.weak), None)
+        return previous is not None and self.quantified(previous.first)
 
     def settle(self, unit: Unit) -> None:
         """Under a negating word "the light" means any light: "without turning on the light"."""

@@ -49,7 +49,10 @@ class Clause:
     """Tokens ``first``..``last`` between connectives: ``join`` to the clause before
     (``None`` first in a sentence), ``marker`` "either"/"neither" when one opens a group here,
     ``negated_by_connective`` after "without", ``sentence`` its number, ``strong`` when its
-    connective came after a comma or is "otherwise"/"or else", ``excepted`` after "except"."""
+    connective came after a comma or is "otherwise"/"or else", ``excepted`` after "except",
+    ``open_series`` when its join is a bare comma's that took an "or" from later in the
+    sentence although another comma follows that "or" ("A, B or C, D": the "or" may join only
+    B and C)."""
 
     first: int
     last: int
@@ -59,6 +62,7 @@ class Clause:
     sentence: int = 0
     strong: bool = False
     excepted: bool = False
+    open_series: bool = False
 
 
 @dataclass(frozen=True)
@@ -146,8 +150,13 @@ def cut_clauses(tokens: Sequence[Token], skip: Container[int], make: Callable[..
     close(len(tokens) - 1)
     for index, clause in enumerate(clauses):  # a bare comma joins like the next connective
         if clause.join == COMMA:
-            later = (c.join for c in clauses[index + 1 :] if c.sentence == clause.sentence)
-            clause.join = next((j for j in later if j not in (None, COMMA)), AND)
+            later = [c for c in clauses[index + 1 :] if c.sentence == clause.sentence]
+            connective = next((k for k, c in enumerate(later) if c.join not in (None, COMMA)), None)
+            if clause.marker is not None:  # ", either A or B": the "or" is the group's own
+                connective = None
+            clause.join = AND if connective is None else later[connective].join
+            clause.open_series = connective is not None and later[connective].join == OR and any(
+                c.join == COMMA or c.strong for c in later[connective + 1 :])
     return clauses
 
 

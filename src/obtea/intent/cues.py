@@ -22,6 +22,10 @@ PAST = {"dropped", "left", "spilled", "spilt", "forgot", "lost", "broke", "made"
 OPENERS = {"oh", "so", "well", "hey", "hi", "hello", "um", "and", "ok", "okay", "also", "by"}
 #: Prepositions before a place ("to the patio": a place the domain may not have).
 PLACE_PREPOSITIONS = {"to", "at", "on", "onto", "into", "in", "inside"}
+#: Prepositions that open a second place for the things of the request before ("put the
+#: sandals next to the shelf and on the floor").
+PLACE_OPENERS = PLACE_PREPOSITIONS | {"under", "underneath", "beneath", "next", "beside", "near", "behind",
+                                      "above", "over", "atop"}
 #: Quantifiers before a singular noun that mean all its objects.
 EVERY = {"every", "each", "all", "both"}
 #: Words that may stand between such a quantifier and its noun ("all of the", "each of my").

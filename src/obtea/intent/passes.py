@@ -36,8 +36,8 @@ from collections.abc import Callable
 
 from ..domain.model import Domain
 from .clause_reader import ClauseReader
-from .clauses import AND, NOR, OR, merge_join
-from .cues import ALTERNATIVES, BARE_REQUEST_WORDS, CORRECTIONS, DETERMINERS, REMEDIES, REMEDY_OBJECTS
+from .clauses import AND, COMMA, NOR, OR, merge_join
+from .cues import ALTERNATIVES, BARE_REQUEST_WORDS, CORRECTIONS, DETERMINERS, PLACE_OPENERS, REMEDIES, REMEDY_OBJECTS
 from .induction import split_name
 from .instruments import instrument_states
 from .lexicon import Phrase, Word, opposite_state_words
@@ -110,7 +110,10 @@ def lend_triggers(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
             following.cue = set(unit.cue)
             reader.adopt(following, unit.phrase, following.negated or unit.negated)
         if following is not None:  # keep the connective and group marker of the dropped unit
-            following.join = following.join if unit.join is None else merge_join(unit.join, following.join)
+            if unit.join is not None and (unit.phrase is not None or following.join in (None, COMMA)):
+                # a clause naming nothing known ("or on top of the shelf" with no shelf)
+                # leaves the next request its own connective
+                following.join = merge_join(unit.join, following.join)
             following.marker = following.marker or unit.marker
             following.strong = following.strong or unit.strong
     return kept
@@ -133,7 +136,9 @@ def inherit(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
                 f"{unit.rejected.predicate}, which does not apply to {names}")
             reader.reading.complete = False
         elif unit.phrase is None and reader.real_mentions(unit):
-            if previous is not None and unit.rejected is None and reader.fits(unit, previous.predicate):
+            if reader.tokens[unit.first].text in PLACE_OPENERS and elliptic_relation(reader, unit, previous):
+                pass  # "... next to the shelf and on the floor": a second place for the same things
+            elif previous is not None and unit.rejected is None and reader.fits(unit, previous.predicate):
                 unit.inherited = True
                 if unit.excepted:  # "switch the lights off, except the tube light"
                     listed = {o for v in previous.values.values() for o in v.objects}
@@ -183,8 +188,9 @@ def align(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
     for unit, following in itertools.pairwise(units):
         if (unit.phrase is None or unit.inherited or following.sentence != unit.sentence
                 or following.join not in (AND, OR) or following.predicate in (None, unit.predicate)
-                or not (following.inherited or following.phrase is not None and following.phrase.bare)):
-            continue
+                or not (following.inherited or following.phrase is not None and following.phrase.bare)
+                or len(reader.param_domains[unit.predicate]) > 1 and reader.complete(unit)):
+            continue  # a relation whose place is named stays ("next to the shelf and on the floor")
         for phrase, bound, cue in unit.options:
             if phrase.predicate == following.predicate and cue & unit.cue and not phrase.bare:
                 unit.bound, unit.cue = dict(bound), set(cue)
@@ -215,18 +221,24 @@ def elliptic_relation(reader: ClauseReader, unit: Unit, previous: Unit | None) -
     if previous is None or previous.sentence != unit.sentence:
         return False
     before = {o for v in previous.values.values() for o in v.objects}
+    matches = []
     for phrase in reader.phrases:
         domains = reader.param_domains[phrase.predicate]
         if not phrase.bare or len(domains) != 2 or not before & domains[0]:
             continue
         found = reader.match(phrase, unit, supplied=1)
-        if found is None or 1 not in found[0] or 0 in found[0]:
-            continue
-        unit.bound, unit.cue = {1: found[0][1]}, found[1]
-        reader.adopt(unit, phrase, unit.negated)
-        unit.values[0] = Value(tuple(o for o in before if o in domains[0]), "and", None)
-        return True
-    return False
+        if found is not None and 1 in found[0] and 0 not in found[0]:
+            matches.append((phrase, found))
+    if not matches:
+        return False
+    # the relation made for the place named ("on the floor": on the floor, not on top of it)
+    phrase, found = min(matches, key=lambda match: len(reader.param_domains[match[0].predicate][1]))
+    domains = reader.param_domains[phrase.predicate]
+    unit.bound, unit.cue = {1: found[0][1]}, found[1]
+    reader.adopt(unit, phrase, unit.negated)
+    unit.values[0] = Value(tuple(o for o in previous.values[0].objects if o in domains[0])
+                           if 0 in previous.values else tuple(sorted(o for o in before if o in domains[0])), "and", None)
+    return True
 
 
 def by_types(reader: ClauseReader, unit: Unit) -> None:
