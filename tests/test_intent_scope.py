@@ -19,7 +19,7 @@ DOMAIN = """
 (define (domain scullery)
   (:requirements :strips :typing :negative-preconditions)
   (:types cup_n_01 spoon_n_01 plate_n_04 bowl_n_01 sink_n_01 countertop_n_01 cabinet_n_01 - object)
-  (:predicates (inside ?a - object ?b - object) (ontop ?a - object ?b - object)
+  (:predicates (inside ?a - object ?b - object) (ontop ?a - object ?b - object) (under ?a - object ?b - object)
                (nextto ?a - object ?b - object) (stained ?o - object) (holding ?o - object))
   (:action grasp :parameters (?o - object) :precondition (not (holding ?o)) :effect (holding ?o))
   (:action place_inside :parameters (?o - object ?c - object)
@@ -28,6 +28,8 @@ DOMAIN = """
      :precondition (holding ?o) :effect (and (ontop ?o ?s) (not (holding ?o))))
   (:action place_nextto :parameters (?o - object ?s - object)
      :precondition (holding ?o) :effect (and (nextto ?o ?s) (not (holding ?o))))
+  (:action place_under :parameters (?o - object ?s - object)
+     :precondition (holding ?o) :effect (and (under ?o ?s) (not (holding ?o))))
   (:action clean_stained :parameters (?o - object) :precondition (stained ?o) :effect (not (stained ?o))))
 """
 
@@ -89,3 +91,27 @@ def test_a_second_place_after_and_is_for_the_same_things(scullery):
 def test_an_either_group_after_a_comma_joins_the_request_before(scullery):
     found = terms("Put the bowl in the sink, and along with it, either the plate or a cup.", scullery)
     assert found and all("inside(bowl_n_01_1,sink_n_01_1)" in term for term in found)
+
+
+@pytest.mark.parametrize(("instruction", "first"), [
+    ("Set the bowl beside or on the countertop.", "nextto"),
+    ("Please set the bowl either under or on the countertop.", "under"),
+])
+def test_two_prepositions_share_one_place_as_alternatives(scullery, instruction, first):
+    found = terms(instruction, scullery)
+    assert sorted(map(sorted, found)) == sorted([[f"{first}(bowl_n_01_1,countertop_n_01_1)"],
+                                                 ["ontop(bowl_n_01_1,countertop_n_01_1)"]])
+
+
+def test_an_either_place_inside_a_list_of_requests_stays_in_its_request(scullery):
+    found = terms("Put the cups in the sink, set the bowl either beside or on the countertop, "
+                  "and put the plate in the cabinet.", scullery)
+    assert len(found) == 2
+    for term in found:
+        assert {"inside(plate_n_04_1,cabinet_n_01_1)", *(f"inside({o},sink_n_01_1)" for o in CUPS)} <= term
+
+
+def test_no_thing_is_placed_relative_to_itself(scullery):
+    reading = analyse("Scrub the sink and the bowl, and put the plate under the sink.", scullery)
+    literals = {str(literal) for term in dnf(reading.candidates[0]) for literal in term}
+    assert "under(sink_n_01_1,sink_n_01_1)" not in literals and "nextto(sink_n_01_1,sink_n_01_1)" not in literals

@@ -35,10 +35,12 @@ from ..logic import And, Atom, Formula, Not, Or, to_text
 from .change import prefer_changes
 from .clause_reader import ClauseReader
 from .clauses import AND, OR, Part, cut_clauses, join_all, join_sentence, merge_join
+from .cues import PLACE_OPENERS
 from .distribution import assignment, counted, distinct_counts
 from .passes import PASSES, drop_contradicted, drop_steps
 from .reading import Anchor, Reading, Unit
 from .reports import report_ungrounded, report_unused
+from .text import span_text
 
 MAX_CANDIDATES = 12
 
@@ -82,7 +84,7 @@ def analyse(instruction: str, domain: Domain) -> Reading:
 def _read_units(reader: ClauseReader) -> list[Unit]:
     """The instruction's clauses, each read alone; "I am at table 3" is read first (requests
     without a place go there), conditions and reports drop out (their connective passes on)."""
-    raw_units = cut_clauses(reader.tokens, reader.in_mention, Unit)
+    raw_units = cut_clauses(reader.tokens, reader.in_mention, Unit, PLACE_OPENERS)
     for unit in raw_units:
         unit.mentions = [m for m in reader.mentions if unit.first <= m.first and m.last <= unit.last
                          and m.first not in reader.instruments]  # "use the rag to ...": a means
@@ -116,9 +118,16 @@ def unit_formulas(reader: ClauseReader, unit: Unit) -> list[Formula]:
             options.append([((o,), "one") for o in value.objects])
         else:
             options.append([(counted(value), value.mode)])
-    return [literals(reader, unit, list(itertools.product(*(objects for objects, _ in choice))),
-                     {mode for objects, mode in choice if len(objects) > 1}, anchor)
-            for choice in itertools.product(*options)]
+    formulas = []
+    for choice in itertools.product(*options):
+        # an object is not related to itself ("polish the table ... and put the rag under the table")
+        combos = [args for args in itertools.product(*(objects for objects, _ in choice)) if len(set(args)) == len(args)]
+        if combos:
+            formulas.append(literals(reader, unit, combos, {mode for objects, mode in choice if len(objects) > 1}, anchor))
+    if not formulas:
+        reader.reading.warnings.append(
+            f"'{span_text(reader.text, reader.tokens, unit.first, unit.last)}' would relate a thing to itself; left out")
+    return formulas
 
 def literals(reader: ClauseReader, unit: Unit, combos: list[tuple[str, ...]], modes: set[str],
              anchor: Anchor) -> Formula:

@@ -283,7 +283,7 @@ class ClauseReader:
         def step(index: int, pos: int, first: bool, bound: dict, cue: set) -> None:
             nonlocal best
             if index == len(elements):
-                key = (len(bound), -max(cue, default=0))
+                key = (len(bound), len(cue), -max(cue, default=0))
                 if best is None or key > best[0]:
                     best = (key, dict(bound), set(cue))
                 return

@@ -101,9 +101,12 @@ def _connective_at(tokens: Sequence[Token], i: int) -> tuple[int, str] | None:
     return None
 
 
-def cut_clauses(tokens: Sequence[Token], skip: Container[int], make: Callable[..., Clause] = Clause) -> list:
+def cut_clauses(tokens: Sequence[Token], skip: Container[int], make: Callable[..., Clause] = Clause,
+                prepositions: Container[str] = ()) -> list:
     """The clauses of ``tokens`` (``skip``: positions inside object names, never cut there),
-    built with ``make(first, last, join, marker, negated, sentence)``."""
+    built with ``make(first, last, join, marker, negated, sentence)``. An "either" before one
+    of ``prepositions`` opens no group of requests: in "set the lamp either beside or under
+    the desk" the alternatives are places of one request."""
     clauses: list[Clause] = []
     state = {"start": 0, "join": None, "marker": None, "negate": False, "strong": False, "comma": False,
              "except": False}
@@ -128,6 +131,8 @@ def cut_clauses(tokens: Sequence[Token], skip: Container[int], make: Callable[..
             i += 1
             continue
         matched = _connective_at(tokens, i)
+        if matched is not None and matched[1] == EITHER and i + 1 < len(tokens) and tokens[i + 1].text in prepositions:
+            matched = None
         if matched is None:
             state["comma"] = False
             i += 1

@@ -189,8 +189,10 @@ def align(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
         if (unit.phrase is None or unit.inherited or following.sentence != unit.sentence
                 or following.join not in (AND, OR) or following.predicate in (None, unit.predicate)
                 or not (following.inherited or following.phrase is not None and following.phrase.bare)
-                or len(reader.param_domains[unit.predicate]) > 1 and reader.complete(unit)):
-            continue  # a relation whose place is named stays ("next to the shelf and on the floor")
+                or len(reader.param_domains[unit.predicate]) > 1 and (reader.complete(unit) or _stranded(reader, unit))):
+            # a relation whose place is named, or whose preposition ends it, stays
+            # ("next to the shelf and on the floor", "beside or under the desk")
+            continue
         for phrase, bound, cue in unit.options:
             if phrase.predicate == following.predicate and cue & unit.cue and not phrase.bare:
                 unit.bound, unit.cue = dict(bound), set(cue)
@@ -299,11 +301,31 @@ def share_arguments(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
             if param in unit.values:
                 continue
             value = _neighbour_value(reader, units, index, param)
+            if value is None and index + 1 < len(units) and _stranded(reader, unit):
+                value = _stranded_place(reader, unit, units[index + 1], param)
             if value is None and context is not None and context in reader.param_domains[unit.predicate][param]:
                 value = Value((context,))
             if value is not None:
                 unit.values[param] = value
     return units
+
+
+def _stranded(reader: ClauseReader, unit: Unit) -> bool:
+    """Does the unit end in a preposition whose place the next clause names ("beside or under
+    the desk")?"""
+    return reader.tokens[unit.last].text in PLACE_OPENERS | {"of"} and unit.last not in reader.in_mention
+
+
+def _stranded_place(reader: ClauseReader, unit: Unit, following: Unit, param: int) -> Value | None:
+    """"set the lamp beside or under the desk": a request ending in its preposition shares
+    the place of the next clause, which names it after a preposition of its own."""
+    if (following.sentence != unit.sentence or following.predicate is None or param not in following.values
+            or len(reader.param_domains[following.predicate]) != len(reader.param_domains[unit.predicate])):
+        return None
+    value = following.values[param]
+    allowed = reader.param_domains[unit.predicate][param]
+    objects = tuple(o for o in value.objects if o in allowed)
+    return Value(objects, value.mode if len(objects) > 1 else "one", value.mention) if objects else None
 
 
 def _neighbour_value(reader: ClauseReader, units: list[Unit], index: int, param: int,
