@@ -46,7 +46,7 @@ from .subset_index import SubsetIndex
 #: Conditions expanded beyond the spine, by default, per condition of the spine.
 DEFAULT_EXTRA_PER_STEP = 5
 #: The extra conditions stop, by default, once they have taken this share of the forward plan's time.
-DEFAULT_EXTRA_TIME_SHARE = 2.0
+DEFAULT_EXTRA_TIME_SHARE = 1.0
 
 
 @dataclass(frozen=True)
