@@ -1,7 +1,8 @@
 """How far a word's reach goes in a list of requests: "all" over every noun of its list and
 over the state words before a noun, a plural pronoun over a list member the problem lacks,
-an "or" inside one request of a comma series, and a second place for the same things
-("next to the sink and on the counter").
+an "or" inside one request of a comma series, a second place for the same things ("next to
+the sink and on the counter"), two prepositions before one place, and a plural place ("into
+the buckets": each thing into one of them).
 
 The domain (a scullery with WordNet-style object names) and the sentences are written for
 these tests; none comes from a benchmark.
@@ -18,7 +19,7 @@ from obtea.logic import dnf
 DOMAIN = """
 (define (domain scullery)
   (:requirements :strips :typing :negative-preconditions)
-  (:types cup_n_01 spoon_n_01 plate_n_04 bowl_n_01 sink_n_01 countertop_n_01 cabinet_n_01 - object)
+  (:types cup_n_01 spoon_n_01 plate_n_04 bowl_n_01 sink_n_01 countertop_n_01 cabinet_n_01 bucket_n_01 - object)
   (:predicates (inside ?a - object ?b - object) (ontop ?a - object ?b - object) (under ?a - object ?b - object)
                (nextto ?a - object ?b - object) (stained ?o - object) (holding ?o - object))
   (:action grasp :parameters (?o - object) :precondition (not (holding ?o)) :effect (holding ?o))
@@ -37,7 +38,8 @@ PROBLEM = """
 (define (problem scullery-1) (:domain scullery)
   (:objects cup_n_01_1 cup_n_01_2 - cup_n_01 spoon_n_01_1 spoon_n_01_2 spoon_n_01_3 - spoon_n_01
             plate_n_04_1 - plate_n_04 bowl_n_01_1 - bowl_n_01 sink_n_01_1 - sink_n_01
-            countertop_n_01_1 - countertop_n_01 cabinet_n_01_1 - cabinet_n_01)
+            countertop_n_01_1 - countertop_n_01 cabinet_n_01_1 - cabinet_n_01
+            bucket_n_01_1 bucket_n_01_2 - bucket_n_01)
   (:init (stained cup_n_01_1) (stained cup_n_01_2) (stained plate_n_04_1))
   (:goal (and (inside cup_n_01_1 sink_n_01_1))))
 """
@@ -115,3 +117,14 @@ def test_no_thing_is_placed_relative_to_itself(scullery):
     reading = analyse("Scrub the sink and the bowl, and put the plate under the sink.", scullery)
     literals = {str(literal) for term in dnf(reading.candidates[0]) for literal in term}
     assert "under(sink_n_01_1,sink_n_01_1)" not in literals and "nextto(sink_n_01_1,sink_n_01_1)" not in literals
+
+
+def test_things_put_into_a_plural_place_go_one_into_each_in_turn(scullery):
+    [term] = terms("Drop the spoons into the buckets.", scullery)
+    assert term == {"inside(spoon_n_01_1,bucket_n_01_1)", "inside(spoon_n_01_2,bucket_n_01_2)",
+                    "inside(spoon_n_01_3,bucket_n_01_1)"}
+
+
+def test_taking_things_out_of_a_plural_place_takes_them_out_of_every_one(scullery):
+    [term] = terms("Take the spoons out of the buckets.", scullery)
+    assert term == {f"~inside({spoon},{bucket})" for spoon in SPOONS for bucket in ("bucket_n_01_1", "bucket_n_01_2")}

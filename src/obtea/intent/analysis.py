@@ -32,13 +32,14 @@ import itertools
 
 from ..domain.model import Domain
 from ..logic import And, Atom, Formula, Not, Or, to_text
+from .anaphora import oblique
 from .change import prefer_changes
 from .clause_reader import ClauseReader
 from .clauses import AND, OR, Part, cut_clauses, join_all, join_sentence, merge_join
 from .cues import PLACE_OPENERS
-from .distribution import assignment, counted, distinct_counts
+from .distribution import assignment, counted, distinct_counts, spread_over_places
 from .passes import PASSES, drop_contradicted, drop_steps
-from .reading import Anchor, Reading, Unit
+from .reading import Anchor, Reading, Unit, Value
 from .reports import report_ungrounded, report_unused
 from .text import span_text
 
@@ -110,7 +111,9 @@ def unit_formulas(reader: ClauseReader, unit: Unit) -> list[Formula]:
     anchor = reader.anchor(unit.first, unit.last)
     values = [unit.values[index] for index in range(len(domains))]
     distributed = assignment(values)  # "one seedling in each pot": a pot each, not every pairing
-    if distributed is not None:
+    if distributed is None and len(values) > 1 and not unit.negative:  # "the cups into the buckets": a bucket each
+        distributed = spread_over_places(values, _plural_place(reader, values[-1]))
+    if distributed:
         return [literals(reader, unit, distributed, {"and"}, anchor)]
     options: list[list[tuple[tuple[str, ...], str]]] = []
     for value in values:
@@ -128,6 +131,14 @@ def unit_formulas(reader: ClauseReader, unit: Unit) -> list[Formula]:
         reader.reading.warnings.append(
             f"'{span_text(reader.text, reader.tokens, unit.first, unit.last)}' would relate a thing to itself; left out")
     return formulas
+
+
+def _plural_place(reader: ClauseReader, value: Value) -> bool:
+    """Is ``value`` a plural noun after a preposition ("into the buckets")?"""
+    mention = value.mention
+    return (mention is not None and mention.plural and not mention.exact and oblique(reader.tokens, mention)
+            and not reader.quantified(mention.first))
+
 
 def literals(reader: ClauseReader, unit: Unit, combos: list[tuple[str, ...]], modes: set[str],
              anchor: Anchor) -> Formula:

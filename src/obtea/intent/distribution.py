@@ -92,6 +92,23 @@ def assignment(values: Sequence[Value]) -> list[tuple[str, ...]] | None:
     return None
 
 
+def spread_over_places(values: Sequence[Value], place_named_plural: bool) -> list[tuple[str, ...]] | None:
+    """"The cups into the buckets", "the pears beside the plates": a plural place (the last
+    parameter, ``place_named_plural``: named by a plural noun after its preposition, with no
+    count or quantifier) takes each thing to one of its objects, in turn, not every thing to
+    every one of them. None where the words ask for no such spread."""
+    if len(values) < 2 or not place_named_plural:
+        return None
+    things, places = values[0], values[-1]
+    if (places.mode != "and" or len(places.objects) < 2 or places.count or places.quantifier
+            or things.mode not in ("and", "one") or any(len(v.objects) != 1 for v in values[1:-1])):
+        return None
+    middle = tuple(v.objects[0] for v in values[1:-1])
+    pool = [o for o in places.objects if o not in things.objects] or list(places.objects)
+    return [(thing, *middle, pool[index % len(pool)]) for index, thing in enumerate(things.objects)
+            if thing != pool[index % len(pool)]]
+
+
 def counted(value: Value) -> tuple[str, ...]:
     """The objects a counted value asks for where nothing distributes it: the first ``count``."""
     return value.objects[: value.count] if value.count else value.objects
