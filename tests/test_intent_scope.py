@@ -1,8 +1,8 @@
 """How far a word's reach goes in a list of requests: "all" over every noun of its list and
 over the state words before a noun, a plural pronoun over a list member the problem lacks,
 an "or" inside one request of a comma series, a second place for the same things ("next to
-the sink and on the counter"), two prepositions before one place, and a plural place ("into
-the buckets": each thing into one of them).
+the sink and on the counter"), two prepositions before one place, a plural place ("into
+the buckets": each thing into one of them) and a verb of filling ("load the cabinet with ...").
 
 The domain (a scullery with WordNet-style object names) and the sentences are written for
 these tests; none comes from a benchmark.
@@ -128,3 +128,12 @@ def test_things_put_into_a_plural_place_go_one_into_each_in_turn(scullery):
 def test_taking_things_out_of_a_plural_place_takes_them_out_of_every_one(scullery):
     [term] = terms("Take the spoons out of the buckets.", scullery)
     assert term == {f"~inside({spoon},{bucket})" for spoon in SPOONS for bucket in ("bucket_n_01_1", "bucket_n_01_2")}
+
+
+@pytest.mark.parametrize("instruction", [
+    "Load the cabinet with the bowl, a goblet, and the plate.",
+    "Please pack the cabinet with the bowl and the plate.",
+])
+def test_a_verb_of_filling_puts_the_things_after_with_into_its_object(scullery, instruction):
+    [term] = terms(instruction, scullery)
+    assert term == {"inside(bowl_n_01_1,cabinet_n_01_1)", "inside(plate_n_04_1,cabinet_n_01_1)"}

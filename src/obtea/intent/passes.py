@@ -38,6 +38,7 @@ from ..domain.model import Domain
 from .clause_reader import ClauseReader
 from .clauses import AND, COMMA, NOR, OR, merge_join
 from .cues import ALTERNATIVES, BARE_REQUEST_WORDS, CORRECTIONS, DETERMINERS, PLACE_OPENERS, REMEDIES, REMEDY_OBJECTS
+from .filling import fill_with
 from .induction import split_name
 from .instruments import instrument_states
 from .lexicon import Phrase, Word, opposite_state_words
@@ -465,5 +466,5 @@ def _consumed_pairs(domain: Domain) -> set[tuple[str, str]]:
 
 #: The passes that complete the units, in the order they run.
 PASSES: tuple[Callable[[ClauseReader, list[Unit]], list[Unit]], ...] = (
-    mark_corrections, share_list_destination, name_states, share_objects_with_next_verb, lend_triggers, inherit, align, deliver_to_speaker, share_arguments, repair, remedy_described,
+    mark_corrections, fill_with, share_list_destination, name_states, share_objects_with_next_verb, lend_triggers, inherit, align, deliver_to_speaker, share_arguments, repair, remedy_described,
     apply_corrections, instrument_states)
