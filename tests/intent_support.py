@@ -11,6 +11,16 @@ from obtea.intent.procedures import read_procedure
 from obtea.logic import dnf, to_text
 
 
+def placing_actions(*relations: str) -> str:
+    """PDDL actions for a test domain: ``grasp``, and ``place_R`` for each two-place relation
+    ``R`` (the held thing ends in relation ``R`` to the other argument and is let go)."""
+    actions = ["  (:action grasp :parameters (?o - object) :precondition (not (holding ?o)) :effect (holding ?o))"]
+    for relation in relations:
+        actions.append(f"  (:action place_{relation} :parameters (?o - object ?p - object)\n"
+                       f"     :precondition (holding ?o) :effect (and ({relation} ?o ?p) (not (holding ?o))))")
+    return "\n".join(actions)
+
+
 def pddl_domain(folder: Path, domain_text: str, problem_text: str) -> Domain:
     """A PDDL domain and problem written for a test, loaded as obtea loads them."""
     (folder / "domain.pddl").write_text(domain_text)

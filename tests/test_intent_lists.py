@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import pytest
 
-from intent_support import first_term_literals, pddl_domain
+from intent_support import first_term_literals, pddl_domain, placing_actions
 
 DOMAIN = """
 (define (domain study)
@@ -17,16 +17,7 @@ DOMAIN = """
   (:types pen_n_01 ruler_n_01 stapler_n_01 drawer_n_01 desk_n_01 floor_n_01 lamp_n_01 - object)
   (:predicates (inside ?a - object ?b - object) (ontop ?a - object ?b - object)
                (nextto ?a - object ?b - object) (onfloor ?a - object ?floor1 - object) (holding ?o - object))
-  (:action grasp :parameters (?o - object) :precondition (not (holding ?o)) :effect (holding ?o))
-  (:action place_inside :parameters (?o - object ?c - object)
-     :precondition (holding ?o) :effect (and (inside ?o ?c) (not (holding ?o))))
-  (:action place_ontop :parameters (?o - object ?s - object)
-     :precondition (holding ?o) :effect (and (ontop ?o ?s) (not (holding ?o))))
-  (:action place_nextto :parameters (?o - object ?s - object)
-     :precondition (holding ?o) :effect (and (nextto ?o ?s) (not (holding ?o))))
-  (:action place_onfloor :parameters (?o - object ?f - object)
-     :precondition (holding ?o) :effect (and (onfloor ?o ?f) (not (holding ?o)))))
-"""
+""" + placing_actions("inside", "ontop", "nextto", "onfloor") + ")\n"
 
 PROBLEM = """
 (define (problem study-1) (:domain study)

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import pytest
 
-from intent_support import pddl_domain
+from intent_support import pddl_domain, placing_actions
 from obtea.intent.analysis import analyse
 from obtea.logic import dnf
 
@@ -22,15 +22,7 @@ DOMAIN = """
   (:types cup_n_01 spoon_n_01 plate_n_04 bowl_n_01 sink_n_01 countertop_n_01 cabinet_n_01 bucket_n_01 - object)
   (:predicates (inside ?a - object ?b - object) (ontop ?a - object ?b - object) (under ?a - object ?b - object)
                (nextto ?a - object ?b - object) (stained ?o - object) (holding ?o - object))
-  (:action grasp :parameters (?o - object) :precondition (not (holding ?o)) :effect (holding ?o))
-  (:action place_inside :parameters (?o - object ?c - object)
-     :precondition (holding ?o) :effect (and (inside ?o ?c) (not (holding ?o))))
-  (:action place_ontop :parameters (?o - object ?s - object)
-     :precondition (holding ?o) :effect (and (ontop ?o ?s) (not (holding ?o))))
-  (:action place_nextto :parameters (?o - object ?s - object)
-     :precondition (holding ?o) :effect (and (nextto ?o ?s) (not (holding ?o))))
-  (:action place_under :parameters (?o - object ?s - object)
-     :precondition (holding ?o) :effect (and (under ?o ?s) (not (holding ?o))))
+""" + placing_actions("inside", "ontop", "nextto", "under") + """
   (:action clean_stained :parameters (?o - object) :precondition (stained ?o) :effect (not (stained ?o))))
 """
 
@@ -75,15 +67,6 @@ def test_a_plural_pronoun_covers_a_list_whose_middle_names_nothing(scullery):
     assert {f"inside({o},cabinet_n_01_1)" for o in (*CUPS, "plate_n_04_1")} <= term
 
 
-def test_an_or_inside_one_request_of_a_comma_series_stays_there(scullery):
-    found = terms("Put the bowl in the sink, set the plate on the countertop or in the cabinet, "
-                  "and put the cups next to the sink.", scullery)
-    assert len(found) == 2
-    for term in found:
-        assert {"inside(bowl_n_01_1,sink_n_01_1)", *(f"nextto({o},sink_n_01_1)" for o in CUPS)} <= term
-    assert {"ontop(plate_n_04_1,countertop_n_01_1)" in t for t in found} == {True, False}
-
-
 def test_a_second_place_after_and_is_for_the_same_things(scullery):
     [term] = terms("Put the cups next to the sink and on the countertop.", scullery)
     assert term == {f"{relation}({o},{place})" for o in CUPS
@@ -105,12 +88,19 @@ def test_two_prepositions_share_one_place_as_alternatives(scullery, instruction,
                                                  ["ontop(bowl_n_01_1,countertop_n_01_1)"]])
 
 
-def test_an_either_place_inside_a_list_of_requests_stays_in_its_request(scullery):
-    found = terms("Put the cups in the sink, set the bowl either beside or on the countertop, "
-                  "and put the plate in the cabinet.", scullery)
+@pytest.mark.parametrize(("instruction", "kept", "alternative"), [
+    ("Put the bowl in the sink, set the plate on the countertop or in the cabinet, and put the cups next to the sink.",
+     {"inside(bowl_n_01_1,sink_n_01_1)", *(f"nextto({o},sink_n_01_1)" for o in CUPS)},
+     "ontop(plate_n_04_1,countertop_n_01_1)"),
+    ("Put the cups in the sink, set the bowl either beside or on the countertop, and put the plate in the cabinet.",
+     {"inside(plate_n_04_1,cabinet_n_01_1)", *(f"inside({o},sink_n_01_1)" for o in CUPS)},
+     "ontop(bowl_n_01_1,countertop_n_01_1)"),
+])
+def test_an_or_inside_one_request_of_a_list_stays_in_that_request(scullery, instruction, kept, alternative):
+    found = terms(instruction, scullery)
     assert len(found) == 2
-    for term in found:
-        assert {"inside(plate_n_04_1,cabinet_n_01_1)", *(f"inside({o},sink_n_01_1)" for o in CUPS)} <= term
+    assert all(kept <= term for term in found)
+    assert {alternative in term for term in found} == {True, False}
 
 
 def test_no_thing_is_placed_relative_to_itself(scullery):
