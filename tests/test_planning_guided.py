@@ -217,3 +217,33 @@ def test_fast_downward_is_given_only_the_part_of_the_task_relevant_to_the_goal()
     assert atoms == [0, 1] and chosen == [0, 1]
     text = task_to_sas(task, frozenset({1 << 1}))
     assert "a2" not in text.split() and "a3" not in text.split() and "Atom light" not in text
+
+
+def test_fast_downward_is_not_given_atoms_the_goal_does_not_depend_on() -> None:
+    # "noise" is read by "jingle", a relevant action (it needs the key and gives it again) that
+    # changes nothing the door needs; a variable for noise would split every state in two
+    # (the translator leaves such atoms out, and the actions that change only them)
+    table = AtomTable(["key", "door", "noise", "echo"])
+    actions = [Action("take-key", [], [0, 2], [], 1), Action("open", [0 << 1], [1], [0], 1),
+               Action("jingle", [0 << 1, 2 << 1], [0, 3], [], 1)]
+    task = Task(table, actions, frozenset(), Atom("door"))
+    atoms, chosen = relevant(task, frozenset({1 << 1}))
+    assert atoms == [0, 1, 2] and chosen == [0, 1, 2]
+    words = task_to_sas(task, frozenset({1 << 1})).split()
+    assert words.count("begin_variable") == 2 and "noise" not in words and "echo" not in words
+    assert "a0" in words and "a1" in words and "a2" not in words
+
+
+@needs_fast_downward
+def test_fast_downward_keeps_the_atoms_an_action_towards_the_goal_reads(monkeypatch) -> None:
+    # "noise" only matters through "force", which needs it: the pruned task keeps it, and
+    # the plan through it is the full task's optimum
+    table = AtomTable(["key", "door", "noise", "echo"])
+    actions = [Action("take-key", [], [0, 2, 3], [], 1), Action("open", [0 << 1], [1], [0], 3),
+               Action("force", [2 << 1], [1], [2], 1)]
+    task = Task(table, actions, frozenset(), Atom("door"))
+    assert "echo" not in task_to_sas(task, frozenset({1 << 1}))
+    monkeypatch.setenv(forward.ENGINE_VARIABLE, "fast-downward")
+    result = plan(task, search="guided")
+    assert result.cost == 2 == brute_force_cost(task, task.goal)
+    assert result.plan == ["take-key", "force"]
