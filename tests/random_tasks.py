@@ -79,3 +79,47 @@ def all_states(task: Task) -> list[State]:
         frozenset(a for a, bit in zip(atoms, bits) if bit)
         for bits in itertools.product((0, 1), repeat=len(task.atoms))
     ]
+
+
+def random_grouped_task(seed: int, groups: int = 3, free: int = 2, actions: int = 12) -> Task:
+    """A task whose atoms are mostly values of a few mutex groups (a robot's place, what a
+    hand holds), each group an invariant by construction, and its groups: an action moves a
+    group from one atom to another (from any, deleting them all), or empties it; it may need
+    atoms of other groups and free atoms, positive or negative (a negative one on a group's
+    atom keeps the group from being one multi-valued variable). The goal is a formula."""
+    rng = random.Random(seed)
+    members = [[f"g{g}v{v}" for v in range(rng.randint(2, 4))] for g in range(groups)]
+    names = [name for group in members for name in group] + [f"f{i}" for i in range(free)]
+    table = AtomTable(names)
+    ids = [[table.intern(name) for name in group] for group in members]
+    free_ids = [table.intern(f"f{i}") for i in range(free)]
+    result: list[Action] = []
+    for k in range(actions):
+        moved = rng.randrange(groups)
+        pre: dict[int, bool] = {}
+        source = rng.choice([None, *ids[moved]])
+        if source is not None:
+            pre[source] = True
+        if rng.random() < 0.8:
+            target = rng.choice(ids[moved])
+            add = {target}
+            delete = {source} - add if source is not None else set(ids[moved]) - add
+        else:
+            add, delete = set(), {source} if source is not None else set(ids[moved])
+        for other in rng.sample(range(groups), rng.randint(0, 2)):
+            if other != moved:
+                pre[rng.choice(ids[other])] = rng.random() < 0.85
+        for atom in rng.sample(free_ids, rng.randint(0, len(free_ids))):
+            choice = rng.random()
+            if choice < 0.4:
+                pre[atom] = choice < 0.25
+            elif choice < 0.7:
+                add.add(atom)
+            else:
+                delete.add(atom)
+        signed = [(a << 1) | (0 if positive else 1) for a, positive in pre.items()]
+        result.append(Action(f"a{k}", signed, add, delete - add, rng.choice([0, 1, 1, 2, 3, 5])))
+    init = frozenset([rng.choice(group) for group in ids if rng.random() < 0.85]
+                     + [atom for atom in free_ids if rng.random() < 0.4])
+    goal = random_formula(rng, names)
+    return Task(table, result, init, goal, tuple(frozenset(group) for group in ids))

@@ -19,7 +19,7 @@ from obtea.planning import forward, plan
 from obtea.planning.guided import DEFAULT_EXTRA_TIME_SHARE, ExtraBudget, spine
 from obtea.planning.sas import relevant, task_to_sas
 from obtea.strips import Action, AtomTable, Task
-from random_tasks import all_states, brute_force_cost, random_task
+from random_tasks import all_states, brute_force_cost, random_grouped_task, random_task
 
 SEEDS = st.integers(min_value=0, max_value=2**32 - 1)
 SOME = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
@@ -247,3 +247,51 @@ def test_fast_downward_keeps_the_atoms_an_action_towards_the_goal_reads(monkeypa
     result = plan(task, search="guided")
     assert result.cost == 2 == brute_force_cost(task, task.goal)
     assert result.plan == ["take-key", "force"]
+
+
+@pytest.mark.slow
+@needs_fast_downward
+@FEW
+@given(SEEDS)
+def test_fast_downward_on_mutex_groups_as_variables_plans_the_brute_force_optimum(seed: int) -> None:
+    _check_optimal(random_grouped_task(seed), "fast-downward")
+
+
+def test_a_mutex_group_becomes_one_variable_of_the_task_fast_downward_gets() -> None:
+    table = AtomTable(["at-a", "at-b", "at-c", "lit"])
+    actions = [Action("go-ab", [0 << 1], [1], [0], 1), Action("go-bc", [1 << 1], [2], [1], 1),
+               Action("light", [2 << 1], [3], [], 1)]
+    task = Task(table, actions, frozenset({0}), Atom("lit"), (frozenset({0, 1, 2}),))
+    text = task_to_sas(task, frozenset({3 << 1}), groups=task.mutex_groups)
+    lines = text.splitlines()
+    assert lines.count("begin_variable") == 2
+    place = lines.index("Atom at-a")
+    assert lines[place - 1] == "3" and lines[place:place + 3] == ["Atom at-a", "Atom at-b", "Atom at-c"]
+    assert "<none of those>" not in lines  # the robot is always somewhere
+    go_ab = lines.index("a0")  # one effect: the place from a to b
+    assert lines[go_ab + 1:go_ab + 4] == ["0", "1", "0 0 0 1"]
+
+
+def test_a_mutex_group_stays_binary_where_a_variable_cannot_say_what_the_actions_do() -> None:
+    # "reset" empties the group without knowing which atom held: a conditional effect
+    table = AtomTable(["at-a", "at-b", "lit"])
+    actions = [Action("go-ab", [0 << 1], [1], [0], 1), Action("light", [1 << 1], [2], [], 1),
+               Action("reset", [], [], [0, 1], 1), Action("start", [(0 << 1) | 1, (1 << 1) | 1], [0], [], 1)]
+    task = Task(table, actions, frozenset({0}), Atom("lit"), (frozenset({0, 1}),))
+    lines = task_to_sas(task, frozenset({2 << 1}), groups=task.mutex_groups).splitlines()
+    assert "<none of those>" not in lines and "NegatedAtom at-a" in lines and "NegatedAtom at-b" in lines
+
+
+@needs_fast_downward
+def test_an_action_that_empties_a_mutex_group_leaves_none_of_its_atoms_true(monkeypatch) -> None:
+    # after "jump" the robot is nowhere: "collect" needs it back at a, through dear "return"
+    table = AtomTable(["at-a", "at-b", "ticket", "coin"])
+    actions = [Action("jump", [0 << 1], [2], [0], 1), Action("return", [], [0], [1], 5),
+               Action("collect", [0 << 1, 2 << 1], [3], [], 1), Action("walk", [0 << 1], [1], [0], 1),
+               Action("collect-at-b", [1 << 1, 2 << 1], [3], [], 10)]
+    task = Task(table, actions, frozenset({0}), Atom("coin"), (frozenset({0, 1}),))
+    assert "<none of those>" in task_to_sas(task, frozenset({3 << 1}), groups=task.mutex_groups).splitlines()
+    monkeypatch.setenv(forward.ENGINE_VARIABLE, "fast-downward")
+    result = plan(task, search="guided")
+    assert result.cost == 7 == brute_force_cost(task, task.goal)
+    assert result.plan == ["jump", "return", "collect"]

@@ -31,6 +31,7 @@ import os
 import resource
 import tempfile
 import time
+from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -62,10 +63,11 @@ class ForwardPlan:
 
 
 def optimal_plan(task: Task, terms: list[Condition], budget: Budget | None = None,
-                 engine: str | None = None) -> ForwardPlan | None:
+                 engine: str | None = None, mutex_groups: Iterable[frozenset[int]] = ()) -> ForwardPlan | None:
     """An optimal plan from ``task.init`` to a state satisfying one of ``terms``, or ``None``
     when none can be reached. ``engine`` (default: :data:`ENGINE_VARIABLE`, else ``auto``) is
-    one of :data:`ENGINES`."""
+    one of :data:`ENGINES`. ``mutex_groups``, invariants of the task, may become Fast
+    Downward's multi-valued variables (:func:`~obtea.planning.sas.task_to_sas`)."""
     engine = engine or os.environ.get(ENGINE_VARIABLE) or "auto"
     if engine not in ENGINES:
         raise ObteaError(f"unknown forward planner {engine!r} ({ENGINE_VARIABLE}); expected one of "
@@ -79,7 +81,7 @@ def optimal_plan(task: Task, terms: list[Condition], budget: Budget | None = Non
         if engine == "fast-downward" and scale is None:
             raise BackendError("Fast Downward needs integer costs, and these are not decimals of up to 6 places")
         if available and scale is not None:
-            actions = fast_downward_plan(task, terms, scale, budget)
+            actions = fast_downward_plan(task, terms, scale, budget, mutex_groups)
             return _plan(task, actions, "fast-downward", started)
         log.info("forward plan by obtea's A*: %s", "Fast Downward is not installed" if not available
                  else "the costs cannot be scaled to integers")
@@ -108,9 +110,10 @@ def _cost_scale(task: Task) -> int | None:
     return None
 
 
-def fast_downward_plan(task: Task, terms: list[Condition], scale: int = 1,
-                       budget: Budget | None = None) -> list[Action] | None:
-    """Fast Downward's optimal plan as the task's actions (``None``: proven unreachable).
+def fast_downward_plan(task: Task, terms: list[Condition], scale: int = 1, budget: Budget | None = None,
+                       mutex_groups: Iterable[frozenset[int]] = ()) -> list[Action] | None:
+    """Fast Downward's optimal plan as the task's actions (``None``: proven unreachable), on
+    the task written with ``mutex_groups`` (invariants of it) as multi-valued variables.
 
     Raises :class:`~obtea.errors.LimitExceededError` when it runs out of time or memory and
     :class:`~obtea.errors.BackendError` when it fails otherwise.
@@ -121,7 +124,7 @@ def fast_downward_plan(task: Task, terms: list[Condition], scale: int = 1,
     time_limit, memory_mb = _limits_left(budget)
     with tempfile.TemporaryDirectory(prefix="obtea-guide-") as folder:
         sas_file = Path(folder, "task.sas")
-        sas_file.write_text(task_to_sas(written, goal, scale))
+        sas_file.write_text(task_to_sas(written, goal, scale, mutex_groups))
         result = solve_sas_file(sas_file, time_limit=time_limit, memory_mb=memory_mb)
     if result.status == "UNSOLVABLE_PROVEN":
         return None

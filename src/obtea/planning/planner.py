@@ -224,7 +224,8 @@ def _guided(task: Task, conditions: list, mutex: MutexIndex | None, budget, extr
     """The guided search's one sub-goal search: the term the optimal forward plan reaches,
     grown along that plan (no term is reachable: an empty list). ``stats`` gets the forward
     plan's engine, cost and seconds."""
-    forward = optimal_plan(task, conditions, budget)
+    # the groups the search trusts (none with use_mutexes off) are the forward plan's too
+    forward = optimal_plan(task, conditions, budget, mutex_groups=task.mutex_groups if mutex is not None else ())
     if forward is None:
         return []
     state = task.init

@@ -2,25 +2,33 @@
 
 Fast Downward's driver takes such a file in place of PDDL and runs its search alone, without
 the translator: the task is ground already, and re-translating it written as PDDL (thousands
-of parameterless actions) costs more than searching it. Each atom is a binary variable
-(value 0: the atom holds, 1: it does not), each action an operator named ``a<index>``, whose
-preconditions on atoms it does not change are prevail conditions (an action that changes no
-atom is left out); there are no mutex groups or axioms.
+of parameterless actions) costs more than searching it. Each action is an operator named
+``a<index>``, whose preconditions on variables it does not change are prevail conditions (an
+action that changes nothing is left out); there are no axioms.
 
-Only the part of the task that can matter to the goal is written, pruned the way Fast
-Downward's translator prunes its own output: first the actions relevant to the goal
-(:func:`relevant`), then the atoms outside the goal's causal ancestry (:func:`necessary`),
-with the effects on them. An atom that no precondition leading to the goal reads would
-otherwise split every state the search meets into copies that differ only in it: on rovers
-p05, four times the states the translator's task has.
+The variables are the translator's (:func:`variables`): each mutex group given becomes one
+variable whose value is the group's atom that holds (or none of them), when the actions can
+be written that way; every other atom is a binary variable (value 0: the atom holds, 1: it
+does not). With fewer variables and facts, each state costs the search and LM-cut less: on
+elevators p05 (85 atoms in 11 groups), a quarter less time per state.
+
+Only the part of the task that can matter to the goal is written, pruned the way the
+translator prunes its own output: first the actions relevant to the goal (:func:`relevant`),
+then the atoms outside the goal's causal ancestry (:func:`necessary`), with the effects on
+them. An atom that no precondition leading to the goal reads would otherwise split every
+state the search meets into copies that differ only in it: on rovers p05, four times the
+states the translator's task has.
 Costs are multiplied by ``scale`` and must then be integers.
 """
 
 from __future__ import annotations
 
+import heapq
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 from ..strips import Condition, Task
+from .causal_order import causal_order
 
 
 def relevant(task: Task, goal: Condition) -> tuple[list[int], list[int]]:
@@ -81,45 +89,178 @@ def necessary(operators: list[_Operator], goal: Condition) -> set[int]:
     return found
 
 
-def task_to_sas(task: Task, goal: Condition, scale: int = 1) -> str:
+@dataclass(frozen=True)
+class Variable:
+    """A variable of the written task: its atoms, value ``i`` meaning that ``atoms[i]`` holds;
+    ``none`` (the value after them) that none of them does, when that can happen. A single
+    atom is a binary variable, whose second value is the atom's negation."""
+
+    atoms: tuple[int, ...]
+    none: bool = True
+
+    @property
+    def binary(self) -> bool:
+        return len(self.atoms) == 1
+
+    @property
+    def size(self) -> int:
+        return len(self.atoms) + self.none
+
+
+def _encodable(group: set[int], operators: list[_Operator], goal: Condition, init) -> bool:
+    """True when ``group`` (a mutex group: at most one of its atoms holds in any reachable
+    state) can be one variable: no precondition or goal needs one of its atoms false, no
+    action needs two or adds two of them, and an action that makes one false without making
+    another true requires one of them (without, the variable's new value would depend on the
+    state: a conditional effect, which LM-cut does not take). Nor may the goal or the
+    initial state hold two of them."""
+    in_goal = [lit & 1 for lit in goal if lit >> 1 in group]
+    if any(in_goal) or len(in_goal) > 1 or sum(atom in init for atom in group) > 1:
+        return False
+    for operator in operators:
+        required = [atom for atom in operator.required if atom in group]
+        if len(required) > 1 or any(operator.required[atom] for atom in required):
+            return False
+        added = [atom for atom, value in operator.changed.items() if value == 0 and atom in group]
+        if len(added) > 1:
+            return False
+        if not added and not required and any(atom in group for atom in operator.changed):
+            return False
+    return True
+
+
+def _can_empty(group: set[int], operators: list[_Operator]) -> bool:
+    """True when an operator makes an atom of ``group`` false without making another true."""
+    for operator in operators:
+        touched = [value for atom, value in operator.changed.items() if atom in group]
+        if touched and 0 not in touched:
+            return True
+    return False
+
+
+def variables(atoms: list[int], groups: Iterable[frozenset[int]], operators: list[_Operator],
+              goal: Condition, init) -> list[Variable]:
+    """The written task's variables over ``atoms``: the translator's greedy choice, the group
+    with the most atoms not yet in a variable first (the first given among equals), each
+    group that can be one variable (:func:`_encodable`) taken, and each atom left over a
+    binary variable."""
+    left = set(atoms)
+    touching: dict[int, list[_Operator]] = {}
+    for operator in operators:
+        for atom in {*operator.required, *operator.changed}:
+            touching.setdefault(atom, []).append(operator)
+    pending = [set(group) & left for group in groups]
+    heap = [(-len(group), number) for number, group in enumerate(pending) if len(group) > 1]
+    heapq.heapify(heap)
+    chosen: list[Variable] = []
+    while heap:
+        size, number = heapq.heappop(heap)
+        group = pending[number] = pending[number] & left
+        if len(group) != -size:  # atoms of it went to a larger group since
+            if len(group) > 1:
+                heapq.heappush(heap, (-len(group), number))
+            continue
+        near = list({op.index: op for atom in group for op in touching.get(atom, ())}.values())
+        if not _encodable(group, near, goal, init):
+            continue
+        members = tuple(sorted(group))
+        chosen.append(Variable(members, none=_can_empty(group, near) or not any(atom in init for atom in members)))
+        left -= group
+    chosen += [Variable((atom,)) for atom in sorted(left)]
+    return sorted(chosen, key=lambda variable: variable.atoms[0])
+
+
+def _conditions_and_effects(operator: _Operator, where: dict[int, tuple[int, int]],
+                            written: list[Variable]) -> tuple[dict[int, int], dict[int, int]]:
+    """The operator's required values and new values, by variable number."""
+    required: dict[int, int] = {}
+    for atom, value in operator.required.items():
+        number, position = where[atom]
+        required[number] = position + value  # a binary variable's value 1 is the atom's negation
+    changed: dict[int, int] = {}
+    for atom, value in operator.changed.items():
+        if atom not in where:
+            continue
+        number, position = where[atom]
+        variable = written[number]
+        if value == 0:
+            changed[number] = position  # over a deleted atom's "none"
+        elif variable.binary:
+            changed[number] = 1
+        elif required.get(number) == position:
+            # none of the group's atoms holds any more, unless the operator adds another one
+            changed.setdefault(number, len(variable.atoms))
+        # else: the atom is false already (the operator requires another atom of its group)
+    return required, {number: value for number, value in changed.items() if required.get(number) != value}
+
+
+def _positions(written: list[Variable]) -> dict[int, tuple[int, int]]:
+    """Each written atom's variable number and value."""
+    return {atom: (number, position) for number, variable in enumerate(written)
+            for position, atom in enumerate(variable.atoms)}
+
+
+def _in_causal_order(written: list[Variable], operators: list[_Operator], goal: Condition,
+                     names: list[str]) -> list[Variable]:
+    """The variables as the translator orders them (:mod:`.causal_order`), a group's atoms by
+    name."""
+    written = [variable if variable.binary else Variable(tuple(sorted(variable.atoms, key=names.__getitem__)),
+                                                         variable.none) for variable in written]
+    where = _positions(written)
+    arcs = []
+    for operator in operators:
+        required, changed = _conditions_and_effects(operator, where, written)
+        arcs.append((required, changed))
+    order = causal_order(len(written), arcs, {where[lit >> 1][0] for lit in goal})
+    return [written[number] for number in order]
+
+
+def task_to_sas(task: Task, goal: Condition, scale: int = 1, groups: Iterable[frozenset[int]] = ()) -> str:
     """The SAS+ text of the part of ``task`` that can matter to ``goal`` (a condition over the
     task's atoms): operator ``a<i>`` is the task's action ``i``, with its effects on the
-    atoms written (those :func:`necessary` keeps)."""
+    atoms written (those :func:`necessary` keeps). ``groups`` are mutex groups, of which at most
+    one atom holds in any reachable state, that may become variables: pass only groups that
+    are invariants of the task (an atom written as the value of a wrong one would be assumed
+    false whenever another of the group's atoms is made true)."""
     candidates, chosen = relevant(task, goal)
     candidate_set = set(candidates)
     operators = [op for op in (_operator(task, index, candidate_set) for index in chosen) if op.changed]
     kept = necessary(operators, goal)
-    atoms = [atom for atom in candidates if atom in kept]
-    variable = {atom: number for number, atom in enumerate(atoms)}
+    operators = [op for op in operators if any(atom in kept for atom in op.changed)]
     names = task.atoms.names()
-    lines = ["begin_version", "3", "end_version", "begin_metric", "1", "end_metric", str(len(atoms))]
-    for atom in atoms:
-        text = names[atom].replace("\n", " ")
-        lines += ["begin_variable", f"var{variable[atom]}", "-1", "2", f"Atom {text}", f"NegatedAtom {text}",
-                  "end_variable"]
-    lines.append("0")  # mutex groups
+    written = _in_causal_order(variables([atom for atom in candidates if atom in kept], groups, operators, goal,
+                                         task.init), operators, goal, names)
+    where = _positions(written)
+    lines = ["begin_version", "3", "end_version", "begin_metric", "1", "end_metric", str(len(written))]
+    for number, variable in enumerate(written):
+        texts = [names[atom].replace("\n", " ") for atom in variable.atoms]
+        values = [f"Atom {text}" for text in texts]
+        if variable.none:
+            values.append(f"NegatedAtom {texts[0]}" if variable.binary else "<none of those>")
+        lines += ["begin_variable", f"var{number}", "-1", str(variable.size), *values, "end_variable"]
+    lines.append("0")  # mutex groups: the search does not use them
     lines.append("begin_state")
-    lines += ["0" if atom in task.init else "1" for atom in atoms]
+    for variable in written:
+        holding = [position for position, atom in enumerate(variable.atoms) if atom in task.init]
+        lines.append(str(holding[0] if holding else len(variable.atoms)))
     lines.append("end_state")
-    lines += ["begin_goal", str(len(goal)), *(f"{variable[lit >> 1]} {lit & 1}" for lit in sorted(goal)),
-              "end_goal"]
-    written: list[str] = []
+    targets = sorted((where[lit >> 1][0], where[lit >> 1][1] + (lit & 1)) for lit in goal)
+    lines += ["begin_goal", str(len(targets)), *(f"{number} {value}" for number, value in targets), "end_goal"]
+    text: list[str] = []
     count = 0
-    for operator in operators:
-        changed = {variable[atom]: value for atom, value in operator.changed.items() if atom in variable}
+    for operator in sorted(operators, key=lambda op: task.actions[op.index].name):  # the translator's order
+        required, changed = _conditions_and_effects(operator, where, written)
         if not changed:
-            continue  # changes only atoms the goal does not depend on: on no optimal plan
-        # every atom the operator requires is an ancestor of the atoms it changes: written
-        required = {variable[atom]: value for atom, value in operator.required.items()}
-        prevail = sorted((var, value) for var, value in required.items() if var not in changed)
+            continue  # changes only atoms the goal does not depend on, or none: on no optimal plan
+        prevail = sorted((number, value) for number, value in required.items() if number not in changed)
         action = task.actions[operator.index]
         cost = action.cost * scale
         if abs(cost - round(cost)) > 1e-9:
             raise ValueError(f"action {action.name} costs {action.cost}: not an integer once scaled by {scale}")
         count += 1
-        written += ["begin_operator", f"a{operator.index}", str(len(prevail)),
-                    *(f"{v} {value}" for v, value in prevail), str(len(changed)),
-                    *(f"0 {var} {required.get(var, -1)} {value}" for var, value in sorted(changed.items())),
-                    str(round(cost)), "end_operator"]
-    lines += [str(count), *written, "0"]  # no axioms
+        text += ["begin_operator", f"a{operator.index}", str(len(prevail)),
+                 *(f"{number} {value}" for number, value in prevail), str(len(changed)),
+                 *(f"0 {number} {required.get(number, -1)} {value}" for number, value in sorted(changed.items())),
+                 str(round(cost)), "end_operator"]
+    lines += [str(count), *text, "0"]  # no axioms
     return "\n".join(lines) + "\n"
