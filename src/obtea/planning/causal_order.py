@@ -15,6 +15,7 @@ state and twice the states expanded).
 from __future__ import annotations
 
 import heapq
+import itertools
 from collections.abc import Iterable, Sequence
 
 #: The weight that keeps a goal variable behind the others of its component.
@@ -40,8 +41,9 @@ def causal_order(count: int, operators: Iterable[tuple[Iterable[int], Iterable[i
 
 
 def _components(weights: Sequence[dict[int, int]]) -> list[list[int]]:
-    """The strongly connected components, in topological order (Tarjan's algorithm, iterative;
-    each component's variables ascending)."""
+    """The strongly connected components, in topological order (Tarjan's algorithm, iterative,
+    from the variables in ascending order; each component's variables in the order the
+    search met them)."""
     count = len(weights)
     index = [-1] * count
     low = [0] * count
@@ -85,31 +87,40 @@ def _components(weights: Sequence[dict[int, int]]) -> list[list[int]]:
                     component.append(member)
                     if member == node:
                         break
-                found.append(sorted(component))
+                component.reverse()  # in the order the search met them
+                found.append(component)
     found.reverse()  # Tarjan finds a component after all those it reaches
     return found
 
 
 def _greedy_dag(component: list[int], weights: Sequence[dict[int, int]], goal: set[int]) -> list[int]:
-    """The component's variables, each next one the least depended on by those not yet placed."""
+    """The component's variables, each next one the least depended on by those not yet placed;
+    ties go to the variable queued first at that weight (the component's own order first), and
+    an arc into a goal variable counts twice, plus :data:`_GOAL_WEIGHT` that stays (the
+    translator's weights)."""
     members = set(component)
+
+    def arc_weight(target: int, weight: int) -> int:
+        return 2 * weight if target in goal else weight
+
     incoming = dict.fromkeys(component, 0)
     for source in component:
         for target, weight in weights[source].items():
             if target in members:
-                incoming[target] += weight + (_GOAL_WEIGHT if target in goal else 0)
-    heap = [(incoming[node], node) for node in component]
+                incoming[target] += arc_weight(target, weight) + (_GOAL_WEIGHT if target in goal else 0)
+    queued = itertools.count()
+    heap = [(incoming[node], next(queued), node) for node in component]
     heapq.heapify(heap)
     placed: set[int] = set()
     order: list[int] = []
     while heap:
-        weight, node = heapq.heappop(heap)
+        weight, _, node = heapq.heappop(heap)
         if node in placed or weight != incoming[node]:
             continue  # an entry left behind when the node's weight fell
         placed.add(node)
         order.append(node)
-        for target, arc in weights[node].items():
+        for target, arc in sorted(weights[node].items()):
             if target in members and target not in placed:
-                incoming[target] -= arc
-                heapq.heappush(heap, (incoming[target], target))
+                incoming[target] -= arc_weight(target, arc)
+                heapq.heappush(heap, (incoming[target], next(queued), target))
     return order

@@ -143,16 +143,17 @@ def fast_downward_plan(task: Task, terms: list[Condition], scale: int = 1, budge
 
 
 def _single_goal_task(task: Task, terms: list[Condition]) -> tuple[Task, Condition]:
-    """The task with its actions named by index and, for several terms, a goal atom that a
-    zero-cost action per term makes true; and the goal to write."""
-    actions = [Action(f"a{i}", a.pre, a.add, a.delete, a.cost) for i, a in enumerate(task.actions)]
+    """The task and, for several terms, a goal atom that a zero-cost action per term (after
+    the task's actions) makes true; and the goal to write. The written operators are named by
+    action index (:func:`~obtea.planning.sas.task_to_sas`); the actions keep their names, by
+    which the operators are ordered."""
     if len(terms) == 1:
-        return Task(AtomTable(task.atoms.names()), actions, task.init, name=task.name), terms[0]
+        return task, terms[0]
     names = list(task.atoms.names())
     goal_atom = len(names)
     table = AtomTable([*names, _GOAL_ATOM])
-    base = len(actions)
-    actions += [Action(f"a{base + i}", term, [goal_atom], [], 0.0) for i, term in enumerate(terms)]
+    actions = [*task.actions, *(Action(f"{_GOAL_ATOM}_{i}", term, [goal_atom], [], 0.0)
+                                for i, term in enumerate(terms))]
     return Task(table, actions, task.init, name=task.name), frozenset({goal_atom << 1})
 
 

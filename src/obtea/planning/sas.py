@@ -202,10 +202,14 @@ def _positions(written: list[Variable]) -> dict[int, tuple[int, int]]:
 
 def _in_causal_order(written: list[Variable], operators: list[_Operator], goal: Condition,
                      names: list[str]) -> list[Variable]:
-    """The variables as the translator orders them (:mod:`.causal_order`), a group's atoms by
-    name."""
-    written = [variable if variable.binary else Variable(tuple(sorted(variable.atoms, key=names.__getitem__)),
-                                                         variable.none) for variable in written]
+    """The variables as the translator orders them: first numbered by their atoms' names (a
+    group's atoms sorted by name, in lower case as the translator reads them), then ordered
+    along the causal graph (:mod:`.causal_order`, whose ties follow that numbering)."""
+    def key(atom: int) -> str:
+        return names[atom].lower()
+
+    written = sorted((Variable(tuple(sorted(variable.atoms, key=key)), variable.none) for variable in written),
+                     key=lambda variable: [key(atom) for atom in variable.atoms])
     where = _positions(written)
     arcs = []
     for operator in operators:
@@ -248,7 +252,7 @@ def task_to_sas(task: Task, goal: Condition, scale: int = 1, groups: Iterable[fr
     lines += ["begin_goal", str(len(targets)), *(f"{number} {value}" for number, value in targets), "end_goal"]
     text: list[str] = []
     count = 0
-    for operator in sorted(operators, key=lambda op: task.actions[op.index].name):  # the translator's order
+    for operator in sorted(operators, key=lambda op: task.actions[op.index].name.lower()):  # the translator's order
         required, changed = _conditions_and_effects(operator, where, written)
         if not changed:
             continue  # changes only atoms the goal does not depend on, or none: on no optimal plan
