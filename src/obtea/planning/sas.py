@@ -75,17 +75,22 @@ def necessary(operators: list[_Operator], goal: Condition) -> set[int]:
     requires is a parent of every other atom it changes (Fast Downward's translator keeps
     these variables only). The value of any other atom never decides whether an operator
     that leads to the goal applies, so the effects on it can be left out of the task."""
-    parents: dict[int, set[int]] = {}
+    changing: dict[int, list[_Operator]] = {}
     for operator in operators:
         for target in operator.changed:
-            parents.setdefault(target, set()).update(atom for atom in operator.required if atom != target)
+            changing.setdefault(target, []).append(operator)
     found = {lit >> 1 for lit in goal}
     stack = list(found)
+    seen: set[int] = set()  # operators whose required atoms are found already
     while stack:
-        for parent in parents.get(stack.pop(), ()):
-            if parent not in found:
-                found.add(parent)
-                stack.append(parent)
+        for operator in changing.get(stack.pop(), ()):
+            if operator.index in seen:
+                continue
+            seen.add(operator.index)
+            for parent in operator.required:
+                if parent not in found:
+                    found.add(parent)
+                    stack.append(parent)
     return found
 
 
