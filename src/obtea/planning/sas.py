@@ -10,7 +10,9 @@ The variables are the translator's (:func:`variables`): each mutex group given b
 variable whose value is the group's atom that holds (or none of them), when the actions can
 be written that way; every other atom is a binary variable (value 0: the atom holds, 1: it
 does not). With fewer variables and facts, each state costs the search and LM-cut less: on
-elevators p05 (85 atoms in 11 groups), a quarter less time per state.
+elevators p05 (85 atoms in 11 groups), a quarter less time per state. The variables and the
+operators come in the translator's order too (:func:`_in_causal_order`): LM-cut's ties, and
+so its values, follow it.
 
 Only the part of the task that can matter to the goal is written, pruned the way the
 translator prunes its own output: first the actions relevant to the goal (:func:`relevant`),
@@ -62,6 +64,7 @@ class _Operator:
 
 
 def _operator(task: Task, index: int, atoms: set[int]) -> _Operator:
+    """Action ``index`` as an operator over ``atoms`` (its effects on other atoms left out)."""
     action = task.actions[index]
     required = {lit >> 1: lit & 1 for lit in action.pre}
     effects = {atom: 0 for atom in action.add if atom in atoms}
@@ -260,7 +263,7 @@ def task_to_sas(task: Task, goal: Condition, scale: int = 1, groups: Iterable[fr
     for operator in sorted(operators, key=lambda op: task.actions[op.index].name.lower()):  # the translator's order
         required, changed = _conditions_and_effects(operator, where, written)
         if not changed:
-            continue  # changes only atoms the goal does not depend on, or none: on no optimal plan
+            continue  # deletes only atoms its group's required atom rules out already: changes nothing
         prevail = sorted((number, value) for number, value in required.items() if number not in changed)
         action = task.actions[operator.index]
         cost = action.cost * scale
