@@ -4,6 +4,8 @@
 In order (:data:`PASSES`, run by :func:`obtea.intent.analysis.analyse`):
 
 * :func:`mark_corrections` — "or rather" marks a correction, "Otherwise, ..." an alternative;
+* :func:`~obtea.intent.filling.fill_with` — "pack the bag with the socks and a book": the
+  things after "with" into the bag;
 * :func:`~obtea.intent.lists.share_list_destination` — "put the pens, the rulers and the
   stapler into the drawer": every item into the drawer;
 * :func:`~obtea.intent.state_words.name_states` — "clean the dust and the stains off the
@@ -12,12 +14,12 @@ In order (:data:`PASSES`, run by :func:`obtea.intent.analysis.analyse`):
   apples": both verbs over the apples;
 * :func:`lend_triggers` — a request word with nothing to act on passes its phrase on;
 * :func:`inherit` — a unit without a phrase continues the request before it ("clean the floor
-  and the chairs"), with its negation, or shares the phrase after it ("a coffee and a cake to
-  table two");
+  and the chairs"), with its negation, names a second place for its things ("next to the
+  shelf and on the floor"), or shares the phrase after it ("a coffee and a cake to table two");
 * :func:`align` — a verb read one way alone joins the request the next unit completes;
 * :func:`deliver_to_speaker` — "I'm at table 3. A water, please.": the thing to the speaker;
 * :func:`share_arguments` — a parameter a unit leaves open is shared with its neighbours
-  ("a milk or a yogurt at the bar"), or set by "I am at table 3";
+  ("a milk or a yogurt at the bar", "beside or under the desk"), or set by "I am at table 3";
 * :func:`repair` — an incomplete request takes a neighbour's predicate its mentions complete;
 * :func:`remedy_described` — "the AC is on; please fix that" asks for the opposite state;
 * :func:`apply_corrections` — a correction replaces the request it corrects;
