@@ -86,7 +86,8 @@ def random_grouped_task(seed: int, groups: int = 3, free: int = 2, actions: int 
     hand holds), each group an invariant by construction, and its groups: an action moves a
     group from one atom to another (from any, deleting them all), or empties it; it may need
     atoms of other groups and free atoms, positive or negative (a negative one on a group's
-    atom keeps the group from being one multi-valued variable). The goal is a formula."""
+    atom keeps the group from being one multi-valued variable); now and then one needs two
+    atoms of one group, and applies in no reachable state. The goal is a formula."""
     rng = random.Random(seed)
     members = [[f"g{g}v{v}" for v in range(rng.randint(2, 4))] for g in range(groups)]
     names = [name for group in members for name in group] + [f"f{i}" for i in range(free)]
@@ -109,6 +110,9 @@ def random_grouped_task(seed: int, groups: int = 3, free: int = 2, actions: int 
         for other in rng.sample(range(groups), rng.randint(0, 2)):
             if other != moved:
                 pre[rng.choice(ids[other])] = rng.random() < 0.85
+        if rng.random() < 0.15:
+            for atom in rng.sample(rng.choice(ids), 2):
+                pre[atom] = True
         for atom in rng.sample(free_ids, rng.randint(0, len(free_ids))):
             choice = rng.random()
             if choice < 0.4:

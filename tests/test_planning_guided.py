@@ -295,3 +295,50 @@ def test_an_action_that_empties_a_mutex_group_leaves_none_of_its_atoms_true(monk
     result = plan(task, search="guided")
     assert result.cost == 7 == brute_force_cost(task, task.goal)
     assert result.plan == ["jump", "return", "collect"]
+
+
+def test_an_action_needing_two_atoms_of_a_mutex_group_is_not_given_to_fast_downward() -> None:
+    # "teleport" needs the robot at a and at b: no reachable state has both, so it is left out,
+    # and so is "charge", which only "teleport" needed ("power" matters to nothing else)
+    table = AtomTable(["at-a", "at-b", "lit", "power"])
+    actions = [Action("go-ab", [0 << 1], [1], [0], 1), Action("light", [1 << 1], [2], [], 5),
+               Action("teleport", [0 << 1, 1 << 1, 3 << 1], [2], [], 1), Action("charge", [], [3], [], 1)]
+    task = Task(table, actions, frozenset({0}), Atom("lit"), (frozenset({0, 1}),))
+    words = task_to_sas(task, frozenset({2 << 1}), groups=task.mutex_groups).split()
+    assert "a0" in words and "a1" in words and "a2" not in words and "a3" not in words
+    assert "power" not in words
+    # without the group the action may apply as far as the written task knows: it stays
+    assert "a2" in task_to_sas(task, frozenset({2 << 1})).split()
+
+
+def _operator_names(sas_text: str) -> list[str]:
+    lines = sas_text.splitlines()
+    return [lines[i + 1] for i, line in enumerate(lines) if line == "begin_operator"]
+
+
+@needs_fast_downward
+def test_the_written_hanoi_task_has_the_operators_of_fast_downwards_translator(tmp_path) -> None:
+    # hanoi's static facts let a disc go onto itself: the translator's relaxed reachability keeps
+    # move(d1,d1,d2), which needs clear(d1) and on(d1,d1), two atoms of one mutex group
+    import subprocess
+    import sys
+
+    from obtea.domain import ground, load_domain
+    from obtea.domain.pddl import fast_downward
+    from obtea.logic import dnf
+
+    folder = os.path.join(os.path.dirname(__file__), "data", "pddl", "ipc", "hanoi")
+    domain, problem = os.path.join(folder, "domain.pddl"), os.path.join(folder, "pfile3.pddl")
+    task = ground(load_domain(domain, problem))
+    names = task.atoms.names()
+    self_moves = [a for a in task.actions if a.name.startswith("move(d1,d1,")]
+    assert self_moves and all({"clear(d1)", "on(d1,d1)"} <= {names[lit >> 1] for lit in a.pre} for a in self_moves)
+    written, goal = forward._single_goal_task(task, task.conditions(dnf(task.goal)))
+    ours = [written.actions[int(name[1:])].name for name in _operator_names(
+        task_to_sas(written, goal, groups=task.mutex_groups))]
+    subprocess.run([sys.executable, str(fast_downward._driver_path()), "--sas-file", "output.sas", "--translate",
+                    domain, problem], cwd=tmp_path, check=True, capture_output=True)
+    theirs = [f"{words[0]}({','.join(words[1:])})" for words in
+              (name.split() for name in _operator_names((tmp_path / "output.sas").read_text()))]
+    assert ours == theirs  # the same operators, in the same order
+    assert not any(name.split("(")[1].split(",")[0] == name.split(",")[1] for name in ours)

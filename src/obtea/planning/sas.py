@@ -15,37 +15,52 @@ operators come in the translator's order too (:func:`_in_causal_order`): LM-cut'
 so its values, follow it.
 
 Only the part of the task that can matter to the goal is written, pruned the way the
-translator prunes its own output: first the actions relevant to the goal (:func:`relevant`),
-then the atoms outside the goal's causal ancestry (:func:`necessary`), with the effects on
-them. An atom that no precondition leading to the goal reads would otherwise split every
+translator prunes its own output: first the actions whose precondition needs two atoms of one
+mutex group (:func:`applicable_somewhere`; they apply in no reachable state), then the actions
+irrelevant to the goal (:func:`relevant`), then the atoms outside the goal's causal ancestry
+(:func:`necessary`), with the effects on them. An atom that no precondition leading to the goal reads would otherwise split every
 state the search meets into copies that differ only in it: on rovers p05, four times the
-states the translator's task has.
+states the translator's task has. On hanoi, the dropped actions move a disc from itself
+(``move(d1,d1,d2)`` needs ``clear(d1)`` and ``on(d1,d1)``, which the invariant ``clear(d1)`` or
+one disc on d1 excludes): 60 of the 558 operators of pfile9, all of them relaxed reachable, so
+LM-cut explored them in every state.
 Costs are multiplied by ``scale`` and must then be integers.
 """
 
 from __future__ import annotations
 
 import heapq
-from collections.abc import Iterable
+from collections.abc import Collection, Iterable
 from dataclasses import dataclass
 
 from ..strips import Condition, Task
 from .causal_order import causal_order
+from .mutex import MutexIndex
 
 
-def relevant(task: Task, goal: Condition) -> tuple[list[int], list[int]]:
+def applicable_somewhere(task: Task, groups: Iterable[frozenset[int]]) -> set[int]:
+    """The indices of the actions whose precondition needs no two atoms of one of ``groups``
+    (mutex groups: at most one of a group's atoms holds in any reachable state). Any other
+    action applies in no reachable state, so no plan from the initial state takes it; Fast
+    Downward's translator drops these operators too."""
+    mutex = MutexIndex(groups)
+    return {index for index, action in enumerate(task.actions) if not mutex.violated(action.pre)}
+
+
+def relevant(task: Task, goal: Condition, among: Collection[int] | None = None) -> tuple[list[int], list[int]]:
     """The atoms and actions (indices, ascending) that can matter to reaching ``goal``: the
     achievers of a relevant literal are relevant, and so are their preconditions, from the
     goal's literals on (Fast Downward's translator prunes the same way). An action that
     achieves no relevant literal is on no optimal plan, and an atom no relevant literal
-    names changes nothing a relevant action needs."""
+    names changes nothing a relevant action needs. ``among``: the actions that may be chosen
+    (default all)."""
     achievers = task.achievers()
     literals = set(goal)
     queue = list(goal)
     chosen: set[int] = set()
     while queue:
         for index in achievers.get(queue.pop(), ()):
-            if index not in chosen:
+            if index not in chosen and (among is None or index in among):
                 chosen.add(index)
                 fresh = task.actions[index].pre - literals
                 literals |= fresh
@@ -233,8 +248,10 @@ def task_to_sas(task: Task, goal: Condition, scale: int = 1, groups: Iterable[fr
     atoms written (those :func:`necessary` keeps). ``groups`` are mutex groups, of which at most
     one atom holds in any reachable state, that may become variables: pass only groups that
     are invariants of the task (an atom written as the value of a wrong one would be assumed
-    false whenever another of the group's atoms is made true)."""
-    candidates, chosen = relevant(task, goal)
+    false whenever another of the group's atoms is made true, and an action needing two atoms
+    of a wrong one would be left out)."""
+    groups = list(groups)
+    candidates, chosen = relevant(task, goal, applicable_somewhere(task, groups))
     candidate_set = set(candidates)
     operators = [op for op in (_operator(task, index, candidate_set) for index in chosen) if op.changed]
     kept = necessary(operators, goal)
