@@ -15,7 +15,7 @@ from obtea.bt import execute
 from obtea.cli.main import main
 from obtea.errors import ObteaError, UnreachableGoalError
 from obtea.logic import Atom, Literal, Or, dnf_formula
-from obtea.planning import forward, plan
+from obtea.planning import forward, guided, plan
 from obtea.planning.guided import DEFAULT_EXTRA_TIME_SHARE, ExtraBudget, spine
 from obtea.planning.sas import relevant, task_to_sas
 from obtea.strips import Action, AtomTable, Task
@@ -132,6 +132,17 @@ def test_a_time_share_of_zero_keeps_the_spine_alone(own_astar) -> None:
     result = plan(task, search="guided", extra_conditions=ExtraBudget(per_step=100, time_share=0))
     assert result.cost == 12 and len(result.subgoals[0].pairs) == 6
     assert execute(result.tree, task.init).metrics.cost == 12
+
+
+def test_a_plan_found_near_the_time_limit_keeps_the_spine_alone(own_astar, monkeypatch) -> None:
+    """The extras take at most half of what the limits leave: with nothing left, none."""
+    monkeypatch.setattr(guided, "time_left", lambda budget: 0.0)
+    task = _chain(6)
+    result = plan(task, search="guided", extra_conditions=ExtraBudget(per_step=100, time_share=None))
+    assert result.cost == 12 and len(result.subgoals[0].pairs) == 6
+    monkeypatch.setattr(guided, "time_left", lambda budget: 1000.0)
+    assert len(plan(task, search="guided", extra_conditions=ExtraBudget(per_step=100, time_share=None))
+               .subgoals[0].pairs) > 6
 
 
 def test_the_budget_is_read_as_the_options_spell_it() -> None:

@@ -157,9 +157,9 @@ def _single_goal_task(task: Task, terms: list[Condition]) -> tuple[Task, Conditi
     return Task(table, actions, task.init, name=task.name), frozenset({goal_atom << 1})
 
 
-def _limits_left(budget: Budget | None) -> tuple[float | None, int | None]:
-    """The time Fast Downward may take (the least of the planning call's wall time left and this
-    process's CPU time left) and its memory (this process's address-space limit), in MB."""
+def time_left(budget: Budget | None) -> float | None:
+    """Seconds left to plan: the least of the planning call's wall time left and this process's
+    CPU time left (its children's included); None without a limit."""
     candidates = []
     if budget is not None and budget.deadline is not None:
         candidates.append(budget.deadline - time.monotonic())
@@ -168,12 +168,16 @@ def _limits_left(budget: Budget | None) -> tuple[float | None, int | None]:
         # the limit is this process's; the children it ran count against the same budget
         used = [resource.getrusage(who) for who in (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN)]
         candidates.append(soft_cpu - sum(u.ru_utime + u.ru_stime for u in used))
-    time_limit = None
-    if candidates:
-        time_limit = min(candidates)
-        if time_limit < 1:
-            raise LimitExceededError("planning stopped: no time is left for the forward plan that guides "
-                                     "the expansion (raise it with --time-limit)")
+    return min(candidates) if candidates else None
+
+
+def _limits_left(budget: Budget | None) -> tuple[float | None, int | None]:
+    """The time Fast Downward may take (:func:`time_left`) and its memory (this process's
+    address-space limit), in MB."""
+    time_limit = time_left(budget)
+    if time_limit is not None and time_limit < 1:
+        raise LimitExceededError("planning stopped: no time is left for the forward plan that guides "
+                                 "the expansion (raise it with --time-limit)")
     soft_as, _ = resource.getrlimit(resource.RLIMIT_AS)
     memory_mb = None if soft_as == resource.RLIM_INFINITY else soft_as // (1024 * 1024)
     return time_limit, memory_mb

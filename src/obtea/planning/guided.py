@@ -15,7 +15,9 @@ conditions with ``g + h <= C*`` — those that can lie on an optimal plan from t
 and stopping once the :class:`ExtraBudget` is spent: by default
 :data:`DEFAULT_EXTRA_PER_STEP` more expanded conditions per spine condition, and no longer than
 :data:`DEFAULT_EXTRA_TIME_SHARE` times the forward plan's time (docs/PDDL_BENCHMARKS.md, "The
-budget of extra conditions", has the measurements behind both). Every
+budget of extra conditions", has the measurements behind both); under a time limit, never
+longer than :data:`LIMIT_SHARE` of the time it leaves, so that a plan found close to the limit
+still becomes a tree. Every
 pair is still a regression of a pair expanded before it, at its cost, so from every state a
 condition covers the tree reaches the goal, paying that condition's cost; unlike the full
 search's tree it is not always the cheapest route from there (the cheaper one may run through
@@ -35,6 +37,7 @@ from dataclasses import dataclass
 from ..bt import Condition as ConditionNode
 from ..errors import ObteaError
 from ..strips import Action, Condition, Task, condition_holds
+from .forward import time_left
 from .heuristic import HMax
 from .limits import Budget
 from .mutex import MutexIndex
@@ -47,6 +50,9 @@ from .subset_index import SubsetIndex
 DEFAULT_EXTRA_PER_STEP = 5
 #: The extra conditions stop, by default, once they have taken this share of the forward plan's time.
 DEFAULT_EXTRA_TIME_SHARE = 1.0
+#: The share of the time the limits leave after the spine (``--time-limit``, the process's CPU
+#: time) that the extra conditions may take, whatever the budget: the rest builds the tree.
+LIMIT_SHARE = 0.5
 
 
 @dataclass(frozen=True)
@@ -165,6 +171,9 @@ def plan_subgoal(task: Task, goal: Condition, plan: list[Action], heuristic: HMa
     added = 0
     most = extra.limit(len(core))
     stop_at = math.inf if extra.time_share is None else time.perf_counter() + extra.time_share * plan_seconds
+    left = time_left(budget)
+    if left is not None:  # the tree and what follows it get the other half of what the limits leave
+        stop_at = min(stop_at, time.perf_counter() + left * LIMIT_SHARE)
     while frontier and added < most and frontier[0][0] <= slack and time.perf_counter() < stop_at:
         _, _, _, _, cost, item = heapq.heappop(frontier)
         if budget is not None:
