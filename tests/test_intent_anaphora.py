@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import pytest
 
-from intent_support import first_term_literals, pddl_domain
+from intent_support import first_term_literals, pddl_domain, placing_actions
 from obtea.intent.anaphora import group_ending
 from obtea.intent.clause_reader import ClauseReader
 
@@ -20,13 +20,7 @@ DOMAIN = """
   (:predicates (inside ?a - object ?b - object) (ontop ?a - object ?b - object)
                (under ?a - object ?b - object) (toggled_on ?o - object) (dusty ?o - object)
                (holding ?o - object))
-  (:action grasp :parameters (?o - object) :precondition (not (holding ?o)) :effect (holding ?o))
-  (:action place_inside :parameters (?o - object ?c - object)
-     :precondition (holding ?o) :effect (and (inside ?o ?c) (not (holding ?o))))
-  (:action place_ontop :parameters (?o - object ?s - object)
-     :precondition (holding ?o) :effect (and (ontop ?o ?s) (not (holding ?o))))
-  (:action place_under :parameters (?o - object ?s - object)
-     :precondition (holding ?o) :effect (and (under ?o ?s) (not (holding ?o))))
+""" + placing_actions("inside", "ontop", "under") + """
   (:action toggle_on :parameters (?o - object) :precondition (not (toggled_on ?o)) :effect (toggled_on ?o))
   (:action clean :parameters (?o - object) :precondition (dusty ?o) :effect (not (dusty ?o))))
 """

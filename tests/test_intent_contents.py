@@ -9,17 +9,14 @@ from __future__ import annotations
 
 import pytest
 
-from intent_support import first_term_literals, pddl_domain
+from intent_support import first_term_literals, pddl_domain, placing_actions
 
 DOMAIN = """
 (define (domain porch)
   (:requirements :strips :typing :negative-preconditions)
   (:types crate_n_01 boot_n_01 glove_n_01 bench_n_01 - object)
   (:predicates (inside ?a - object ?b - object) (ontop ?a - object ?b - object) (holding ?o - object))
-  (:action grasp :parameters (?o - object) :precondition (not (holding ?o)) :effect (holding ?o))
-  (:action place_ontop :parameters (?o - object ?s - object)
-     :precondition (holding ?o) :effect (and (ontop ?o ?s) (not (holding ?o)))))
-"""
+""" + placing_actions("ontop") + ")\n"
 
 PROBLEM = """
 (define (problem porch-1) (:domain porch)
