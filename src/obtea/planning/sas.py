@@ -224,22 +224,24 @@ def _positions(written: list[Variable]) -> dict[int, tuple[int, int]]:
 
 
 def _in_causal_order(written: list[Variable], operators: list[_Operator], goal: Condition,
-                     names: list[str]) -> list[Variable]:
+                     names: list[str]) -> tuple[list[Variable], list[tuple[dict[int, int], dict[int, int]]]]:
     """The variables as the translator orders them: first numbered by their atoms' names (a
     group's atoms sorted by name, in lower case as the translator reads them), then ordered
-    along the causal graph (:mod:`.causal_order`, whose ties follow that numbering)."""
+    along the causal graph (:mod:`.causal_order`, whose ties follow that numbering); and each
+    operator's required and new values (:func:`_conditions_and_effects`) by the variables'
+    numbers in that order."""
     def key(atom: int) -> str:
         return names[atom].lower()
 
     written = sorted((Variable(tuple(sorted(variable.atoms, key=key)), variable.none) for variable in written),
                      key=lambda variable: [key(atom) for atom in variable.atoms])
     where = _positions(written)
-    arcs = []
-    for operator in operators:
-        required, changed = _conditions_and_effects(operator, where, written)
-        arcs.append((required, changed))
+    arcs = [_conditions_and_effects(operator, where, written) for operator in operators]
     order = causal_order(len(written), arcs, {where[lit >> 1][0] for lit in goal})
-    return [written[number] for number in order]
+    renumber = {old: new for new, old in enumerate(order)}
+    arcs = [({renumber[n]: v for n, v in required.items()}, {renumber[n]: v for n, v in changed.items()})
+            for required, changed in arcs]
+    return [written[number] for number in order], arcs
 
 
 def task_to_sas(task: Task, goal: Condition, scale: int = 1, groups: Iterable[frozenset[int]] = ()) -> str:
@@ -257,8 +259,8 @@ def task_to_sas(task: Task, goal: Condition, scale: int = 1, groups: Iterable[fr
     kept = necessary(operators, goal)
     operators = [op for op in operators if any(atom in kept for atom in op.changed)]
     names = task.atoms.names()
-    written = _in_causal_order(variables([atom for atom in candidates if atom in kept], groups, operators, goal,
-                                         task.init), operators, goal, names)
+    written, arcs = _in_causal_order(variables([atom for atom in candidates if atom in kept], groups, operators,
+                                               goal, task.init), operators, goal, names)
     where = _positions(written)
     lines = ["begin_version", "3", "end_version", "begin_metric", "1", "end_metric", str(len(written))]
     for number, variable in enumerate(written):
@@ -277,8 +279,8 @@ def task_to_sas(task: Task, goal: Condition, scale: int = 1, groups: Iterable[fr
     lines += ["begin_goal", str(len(targets)), *(f"{number} {value}" for number, value in targets), "end_goal"]
     text: list[str] = []
     count = 0
-    for operator in sorted(operators, key=lambda op: task.actions[op.index].name.lower()):  # the translator's order
-        required, changed = _conditions_and_effects(operator, where, written)
+    in_order = sorted(zip(operators, arcs, strict=True), key=lambda pair: task.actions[pair[0].index].name.lower())
+    for operator, (required, changed) in in_order:  # the translator's order
         if not changed:
             continue  # deletes only atoms its group's required atom rules out already: changes nothing
         prevail = sorted((number, value) for number, value in required.items() if number not in changed)
