@@ -35,7 +35,7 @@ _LIST_GAP = {",", "and", "or", "nor", "neither", "either", "&", "also", "as", "w
 #: The words that separate the members of a list.
 _JOINERS = {",", "and", "or", "&"}
 #: The most words of a list member that names nothing ("electric kettles").
-_MEMBER_WORDS = 3
+MEMBER_WORDS = 3
 
 
 def oblique(tokens: list[Token], mention: Mention) -> bool:
@@ -110,7 +110,7 @@ def _list_gap(words: list[str]) -> bool:
         while end < len(words) and words[end] not in _LIST_GAP and words[end].isalpha():
             end += 1
         bounded = index > 0 and words[index - 1] in _JOINERS and end < len(words) and words[end] in _JOINERS
-        if not bounded or end - index > _MEMBER_WORDS:
+        if not bounded or end - index > MEMBER_WORDS:
             return False
         index = end
     return True

@@ -105,8 +105,8 @@ def spread_over_places(values: Sequence[Value], place_named_plural: bool) -> lis
         return None
     middle = tuple(v.objects[0] for v in values[1:-1])
     pool = [o for o in places.objects if o not in things.objects] or list(places.objects)
-    return [(thing, *middle, pool[index % len(pool)]) for index, thing in enumerate(things.objects)
-            if thing != pool[index % len(pool)]]
+    turns = ((thing, pool[index % len(pool)]) for index, thing in enumerate(things.objects))
+    return [(thing, *middle, place) for thing, place in turns if thing != place]
 
 
 def counted(value: Value) -> tuple[str, ...]:

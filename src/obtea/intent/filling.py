@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from functools import lru_cache
 
+from .anaphora import MEMBER_WORDS
 from .clause_reader import ClauseReader
 from .clauses import AND, COMMA
 from .cues import DETERMINERS
@@ -24,8 +25,8 @@ from .wordnet import wordnet
 _FILL_SENSES = (("fill", 1),)
 #: Levels below a sense of filling at which a verb still fills ("load" -> "fill").
 _LEVELS = 2
-#: The most words of a list member that names nothing ("an electric kettle").
-_MEMBER_WORDS = 3
+#: Words that may come before the verb ("please pack ...").
+_BEFORE_VERB = {"please", "now", "then", "also", "just"}
 
 
 def fill_with(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
@@ -63,7 +64,7 @@ def _frame(reader: ClauseReader, unit: Unit) -> tuple[str | None, list]:
     if unit.phrase is not None and not unit.phrase.derived:
         return None, []
     verb = unit.first
-    while verb <= unit.last and tokens[verb].text in {"please", "now", "then", "also", "just"}:
+    while verb <= unit.last and tokens[verb].text in _BEFORE_VERB:
         verb += 1
     if verb > unit.last or verb in reader.in_mention or not _fills(tokens[verb].text):
         return None, []
@@ -85,7 +86,7 @@ def _continues_list(reader: ClauseReader, unit: Unit, following: Unit) -> bool:
     words = range(following.first, following.last + 1)
     if reader.real_mentions(following):
         return all(reader.tokens[i].text in DETERMINERS or i in reader.in_mention for i in words)
-    return len(words) <= _MEMBER_WORDS and all(reader.tokens[i].text.isalpha() for i in words)
+    return len(words) <= MEMBER_WORDS and all(reader.tokens[i].text.isalpha() for i in words)
 
 
 def _containment(reader: ClauseReader) -> Phrase | None:

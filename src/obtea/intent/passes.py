@@ -313,10 +313,14 @@ def share_arguments(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
     return units
 
 
+#: Words that end a request whose place the next clause names ("next to or on", "on top of or in").
+_STRANDED = PLACE_OPENERS | {"of"}
+
+
 def _stranded(reader: ClauseReader, unit: Unit) -> bool:
     """Does the unit end in a preposition whose place the next clause names ("beside or under
     the desk")?"""
-    return reader.tokens[unit.last].text in PLACE_OPENERS | {"of"} and unit.last not in reader.in_mention
+    return reader.tokens[unit.last].text in _STRANDED and unit.last not in reader.in_mention
 
 
 def _stranded_place(reader: ClauseReader, unit: Unit, following: Unit, param: int) -> Value | None:
