@@ -45,7 +45,8 @@ from .grammar import goal_parameter_types, goal_predicates
 from .imperatives import drop_opening_verbs
 from .induction import split_name
 from .lexicon import Phrase, Slot, Word, domain_phrases
-from .mentions import Mention, find_mentions, find_unknowns
+from .locators import located_mentions
+from .mentions import Mention, find_absent_kinds, find_mentions, find_unknowns
 from .reading import Anchor, Reading, Unit, Value
 from .text import SENTENCE_END, span_text, tokenize
 
@@ -68,7 +69,9 @@ class ClauseReader:
                          if not any(m.first <= u.last and u.first <= m.last for m in self.mentions if m.exact)]
         self.mentions = _resolve_heads(drop_opening_verbs(self.tokens, self.mentions))  # "Vacuum the rugs"
         self.mentions = content_mentions(self.tokens, self.mentions, domain.init, domain.objects)  # "everything in the box"
-        self.in_mention = {i for m in self.mentions for i in range(m.first, m.last + 1)}
+        self.mentions, described = located_mentions(self.tokens, self.mentions, domain.init)  # "the tub located on the floor"
+        self.in_mention = {i for m in [*self.mentions, *described] for i in range(m.first, m.last + 1)}
+        self.unknowns += find_absent_kinds(self.tokens, domain, [*self.mentions, *described])  # "the bathtub", none here
         #: The words of the domain's one-argument predicates ("sliced", "stained"): adjectives.
         self.state_words = {word for p in domain.predicates.values() if len(p.parameters) == 1
                             for word in split_name(p.name).words}

@@ -316,6 +316,7 @@ def _report(result: Interpretation, reading: Reading | None) -> Interpretation:
     result.ungrounded = list(reading.ungrounded)
     result.warnings = list(reading.warnings)
     left_out = sum("not part of the goal" in w for w in reading.warnings)
+    left_out += sum("type" in u for u in reading.ungrounded)  # "the bathtub": the problem has none
     result.coverage = "empty" if result.goal is None else "complete" if reading.complete and not left_out else "partial"
     if result.goal is None:
         result.confidence = 0.0

@@ -18,7 +18,8 @@ from __future__ import annotations
 from collections.abc import Collection
 from dataclasses import dataclass
 
-from ..domain.model import Domain
+from ..domain.model import ROOT_TYPE, Domain
+from .induction import split_name
 from .object_resolution import name_index, name_words, spell
 from .text import Token, singular
 
@@ -51,6 +52,7 @@ class Unknown:
     last: int
     phrase: str
     closest: tuple[str, ...]
+    kind: str | None = None  # a type of the domain of which the problem has no object
 
 
 def _content(tokens: list[Token]) -> list[int]:
@@ -168,17 +170,39 @@ def _ordered(names, domain: Domain) -> list[str]:
 def find_unknowns(tokens: list[Token], domain: Domain) -> list[Unknown]:
     """Spans naming something in ``Domain.related`` (things the domain does not have)."""
     related = {tuple(singular(w) for w in phrase.split()): obj for phrase, obj in domain.related.items()}
-    longest = max((len(p) for p in related), default=0)
+    return [Unknown(first, last, _span(tokens, first, last), (obj,)) for first, last, obj in _longest_spans(tokens, related)]
+
+
+def _longest_spans(tokens: list[Token], table: dict[tuple[str, ...], str]) -> list[tuple[int, int, str]]:
+    """Left to right, the longest runs of singular words that are keys of ``table``, with the value."""
+    longest = max((len(p) for p in table), default=0)
     words = [singular(t.text) for t in tokens]
-    found: list[Unknown] = []
+    found: list[tuple[int, int, str]] = []
     start = 0
     while start < len(words):
         for length in range(min(longest, len(words) - start), 0, -1):
             key = tuple(words[start : start + length])
-            if key in related:
-                found.append(Unknown(start, start + length - 1, " ".join(t.text for t in tokens[start : start + length]),
-                                     (related[key],)))
+            if key in table:
+                found.append((start, start + length - 1, table[key]))
                 start += length - 1
                 break
         start += 1
     return found
+
+
+def _span(tokens: list[Token], first: int, last: int) -> str:
+    return " ".join(t.text for t in tokens[first : last + 1])
+
+
+def find_absent_kinds(tokens: list[Token], domain: Domain, mentions: list[Mention]) -> list[Unknown]:
+    """Spans naming a type of the domain of which the problem has no object ("clean the
+    bathtub" with a type ``bathtub_n_01`` and no bathtub): the request is about something the
+    problem lacks, and the user should hear so. Words inside a mention are left alone."""
+    covered = {i for m in mentions for i in range(m.first, m.last + 1)}
+    absent: dict[tuple[str, ...], str] = {}
+    for kind in domain.types:
+        words = split_name(kind).words
+        if kind != ROOT_TYPE and all(w.isalpha() and len(w) >= 3 for w in words) and not domain.objects_of_type(kind):
+            absent.setdefault(words, kind)
+    return [Unknown(first, last, _span(tokens, first, last), (), kind)
+            for first, last, kind in _longest_spans(tokens, absent) if not covered & set(range(first, last + 1))]

@@ -41,6 +41,7 @@ from .clause_reader import ClauseReader
 from .clauses import AND, COMMA, NOR, OR, merge_join
 from .cues import ALTERNATIVES, BARE_REQUEST_WORDS, CORRECTIONS, DETERMINERS, PLACE_OPENERS, REMEDIES, REMEDY_OBJECTS
 from .filling import fill_with
+from .imperatives import opens_with_verb
 from .induction import split_name
 from .instruments import instrument_states
 from .lexicon import Phrase, Word, opposite_state_words
@@ -216,8 +217,23 @@ def _next_phrase(reader: ClauseReader, units: list[Unit], index: int) -> Unit | 
         if other.sentence != unit.sentence:
             return None
         if other.phrase is not None:
+            if _opens_with_verb(reader, other) and _opens_with_verb(reader, _run_head(units, index)):
+                return None  # "buff the bowl and the plate, and set the cup ...": two requests, two verbs
             return other if reader.fits(unit, other.predicate) else None
     return None
+
+
+def _run_head(units: list[Unit], index: int) -> Unit:
+    """The first of the units without a phrase that end at ``index`` in one sentence ("buff
+    the bowl" for "the plate" in "buff the bowl and the plate")."""
+    head = index
+    while head > 0 and units[head - 1].phrase is None and units[head - 1].sentence == units[index].sentence:
+        head -= 1
+    return units[head]
+
+
+def _opens_with_verb(reader: ClauseReader, unit: Unit) -> bool:
+    return opens_with_verb(reader.tokens, reader.in_mention, unit.first)
 
 
 def elliptic_relation(reader: ClauseReader, unit: Unit, previous: Unit | None) -> bool:

@@ -43,7 +43,7 @@ def report_ungrounded(reader: ClauseReader, units: list[Unit]) -> None:
     """Requests with an open parameter: name the unknown noun and the closest objects."""
     reported: set[str] = set()
     for unknown in reader.unknowns:
-        _ungrounded(reader, unknown.phrase, unknown.closest, reported)
+        _ungrounded(reader, unknown.phrase, unknown.closest, reported, unknown.kind)
     report_unknown_places(reader, reported)
     for unit in units:
         open_params = [p for p in range(len(reader.param_domains[unit.predicate])) if p not in unit.values]
@@ -84,11 +84,15 @@ def report_unknown_places(reader: ClauseReader, reported: set) -> None:
             _ungrounded(reader, noun.text, closest, reported)
 
 
-def _ungrounded(reader: ClauseReader, word: str, closest: tuple[str, ...], reported: set) -> None:
+def _ungrounded(reader: ClauseReader, word: str, closest: tuple[str, ...], reported: set,
+                kind: str | None = None) -> None:
     if word in reported:
         return
     reported.add(word)
-    reader.reading.ungrounded.append({"word": word, "closest": list(closest)})
+    reader.reading.ungrounded.append({"word": word, "closest": list(closest), **({"type": kind} if kind else {})})
+    if kind is not None:
+        reader.reading.warnings.append(f"the problem has no '{word}' (no object of the domain's type {kind})")
+        return
     hint = f"; closest: {', '.join(closest)}" if closest else ""
     reader.reading.warnings.append(f"no object '{word}' in the domain{hint}")
 

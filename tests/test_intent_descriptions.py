@@ -1,0 +1,81 @@
+"""Words that describe rather than ask: a place that says which thing is meant ("the box
+sitting on the bench"), a request whose verb the domain lacks (its things are not lent to the
+next request's verb), and a thing of a kind the problem has none of ("the ladder").
+
+The domain (a workshop with WordNet-style object names) and the sentences are written for
+these tests; none comes from a benchmark.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from intent_support import pddl_domain, placing_actions
+from obtea.intent.analysis import analyse
+from obtea.intent.interpreter import interpret
+from obtea.logic import dnf, to_text
+
+DOMAIN = """
+(define (domain workshop)
+  (:requirements :strips :typing :negative-preconditions)
+  (:types hammer_n_02 box_n_01 bench_n_01 shelf_n_01 ladder_n_01 - object)
+  (:predicates (inside ?a - object ?b - object) (ontop ?a - object ?b - object)
+               (nextto ?a - object ?b - object) (dusty ?o - object) (holding ?o - object))
+""" + placing_actions("inside", "ontop", "nextto") + """
+  (:action clean_dusty :parameters (?o - object) :precondition (dusty ?o) :effect (not (dusty ?o))))
+"""
+
+PROBLEM = """
+(define (problem workshop-1) (:domain workshop)
+  (:objects hammer_n_02_1 - hammer_n_02 box_n_01_1 box_n_01_2 - box_n_01 bench_n_01_1 - bench_n_01
+            shelf_n_01_1 - shelf_n_01)
+  (:init (ontop box_n_01_2 bench_n_01_1) (dusty box_n_01_1) (dusty box_n_01_2) (dusty shelf_n_01_1))
+  (:goal (and (inside hammer_n_02_1 box_n_01_1))))
+"""
+
+
+@pytest.fixture(scope="module")
+def workshop(tmp_path_factory):
+    return pddl_domain(tmp_path_factory.mktemp("workshop"), DOMAIN, PROBLEM)
+
+
+def terms(instruction: str, domain) -> list[set[str]]:
+    """The DNF terms of the analysis's first reading, each as a set of literal texts."""
+    reading = analyse(instruction, domain)
+    return [{str(literal) for literal in term} for term in dnf(reading.candidates[0])] if reading.candidates else []
+
+
+@pytest.mark.parametrize("instruction", [
+    "Dust the box sitting on the bench.",
+    "Please dust the box that is on the bench.",
+])
+def test_a_described_place_picks_the_thing_and_is_no_argument(workshop, instruction):
+    assert terms(instruction, workshop) == [{"~dusty(box_n_01_2)"}]
+
+
+def test_a_described_place_of_an_unknown_thing_is_not_the_request_object(workshop):
+    assert terms("Dust the lamp located on the bench.", workshop) == []
+
+
+def test_is_before_the_participle_keeps_the_place_a_request(workshop):
+    assert terms("Make sure the hammer is located on the shelf.", workshop) == [{"ontop(hammer_n_02_1,shelf_n_01_1)"}]
+
+
+def test_things_of_a_verb_the_domain_lacks_do_not_borrow_the_next_verb(workshop):
+    found = terms("Oil the hammer and the shelf, and set the box on the bench.", workshop)
+    assert found and all(term & {"ontop(hammer_n_02_1,bench_n_01_1)", "ontop(shelf_n_01_1,bench_n_01_1)"} == set()
+                         for term in found)
+    assert all(any(literal.startswith("ontop(box_n_01") for literal in term) for term in found)
+
+
+def test_things_listed_without_a_verb_still_share_the_verb_after_them(workshop):
+    found = terms("The hammer and the bench onto the shelf, please.", workshop)
+    assert found == [{"ontop(hammer_n_02_1,shelf_n_01_1)", "ontop(bench_n_01_1,shelf_n_01_1)"}]
+
+
+def test_a_kind_the_problem_lacks_is_reported_and_the_reading_is_partial(workshop):
+    result = interpret("Dust the shelf and the ladder.", workshop, None, pipeline="structure")
+    assert to_text(result.goal) == "~dusty(shelf_n_01_1)"
+    assert result.coverage == "partial"
+    assert result.ungrounded == [{"word": "ladder", "closest": [], "type": "ladder_n_01"}]
+    assert any("ladder_n_01" in warning for warning in result.warnings)
