@@ -1,6 +1,7 @@
-"""Words that describe rather than ask: a place that says which thing is meant ("the box
-sitting on the bench"), a request whose verb the domain lacks (its things are not lent to the
-next request's verb), and a thing of a kind the problem has none of ("the ladder").
+"""Words that describe rather than ask, and verbs the domain lacks: a place that says which
+thing is meant ("the box sitting on the bench"), a request whose verb the domain lacks (its things are not lent to the
+next request's verb), a thing of a kind the problem has none of ("the ladder"), and a verb
+the domain lacks read as its WordNet hypernym ("scrub" as "clean").
 
 The domain (a workshop with WordNet-style object names) and the sentences are written for
 these tests; none comes from a benchmark.
@@ -79,3 +80,19 @@ def test_a_kind_the_problem_lacks_is_reported_and_the_reading_is_partial(worksho
     assert result.coverage == "partial"
     assert result.ungrounded == [{"word": "ladder", "closest": [], "type": "ladder_n_01"}]
     assert any("ladder_n_01" in warning for warning in result.warnings)
+
+
+@pytest.mark.parametrize("instruction", ["Scrub the shelf.", "Please rinse the shelf."])
+def test_a_verb_the_domain_lacks_reads_as_its_hypernym_the_domain_has(workshop, instruction):
+    assert terms(instruction, workshop) == [{"~dusty(shelf_n_01_1)"}]
+
+
+def test_a_verb_whose_hypernyms_the_domain_lacks_asks_for_nothing(workshop):
+    reading = analyse("Oil the hammer.", workshop)
+    assert reading.candidates == []
+    assert any("hammer" in warning for warning in reading.warnings)
+
+
+def test_a_verb_that_moves_things_somewhere_is_not_read_as_a_state(workshop):
+    # "wash" climbs to "clean", but with a place it moves the hammer: no state of it is asked
+    assert all("~dusty(hammer_n_02_1)" not in term for term in terms("Wash the hammer into the box.", workshop))

@@ -42,7 +42,7 @@ from .cues import (
 )
 from .distribution import counted_positions, quantifier
 from .grammar import goal_parameter_types, goal_predicates
-from .imperatives import drop_opening_verbs
+from .imperatives import LIGHT_VERBS, drop_opening_verbs, known_verbs
 from .induction import split_name
 from .lexicon import Phrase, Slot, Word, domain_phrases
 from .locators import located_mentions
@@ -83,12 +83,23 @@ class ClauseReader:
             for name in goal_predicates(domain)
         }
         self.param_domains = {name: _named_kinds(domain, name, typed) for name, typed in self.typed_domains.items()}
+        self.tokens = known_verbs(self.tokens, self.in_mention, self._state_verbs())  # "scrub the pans": clean them
         # where things can be: the last parameter of a relation ("On(item, place)")
         relations = [d for d in self.param_domains.values() if len(d) >= 2]
         self.places = set().union(*(d[-1] - d[0] for d in relations)) if relations else set()
         self.context: str | None = None  # where the speaker is ("I'm at table 3")
         self.init = set(domain.init)
         self.instruments = self._instruments()
+
+    def _state_verbs(self) -> set[str]:
+        """Stems of the verbs that open a request for the state of one of several things
+        ("clean {x}", "close {x}"), light verbs ("get", "make") aside."""
+        verbs: set[str] = set()
+        for phrase in self.phrases:
+            domains = self.param_domains.get(phrase.predicate)
+            if domains and len(domains) == 1 and len(domains[0]) > 1 and isinstance(phrase.elements[0], Word):
+                verbs |= phrase.elements[0].stems
+        return verbs - LIGHT_VERBS
 
     def anchor(self, first: int, last: int) -> Anchor:
         return Anchor(self.tokens[first].start, self.tokens[last].end, span_text(self.text, self.tokens, first, last))

@@ -5,6 +5,10 @@ every shirt" no iron.
 The word must be a verb in WordNet (:mod:`obtea.intent.wordnet`); without WordNet nothing
 changes. "A vacuum to the hall, please" and "the iron is hot" keep their things.
 
+A verb the domain's words lack, opening a clause, reads as its nearest WordNet hypernym (up to
+two levels, in its first two senses) that the domain's words use to open a request for a state (:func:`known_verbs`):
+"scrub the pans" as "clean", "seal the jar" as "close", "dice the onion" as "cut".
+
 A clause that opens with a verb of its own (:func:`opens_with_verb`) is a request of its own:
 the things listed before it do not borrow its verb ("buff the bowl and the plate, and set the
 cup under the counter" sets only the cup).
@@ -12,10 +16,23 @@ cup under the counter" sets only the cup).
 
 from __future__ import annotations
 
-from .cues import DETERMINERS, EVERY
+from dataclasses import replace
+
+from .cues import DETERMINERS, EVERY, PLACE_OPENERS
 from .mentions import Mention
-from .text import SENTENCE_END, Token
+from .text import SENTENCE_END, Token, stem
 from .wordnet import wordnet
+
+#: Stems of verbs too light to stand for a verb the domain lacks ("release", "make", "get").
+LIGHT_VERBS = {stem(v) for v in ("be", "get", "go", "make", "keep", "stay", "remain", "leave", "hold", "come", "turn",
+                                 "have", "do", "take", "put", "set", "walk", "wait", "stand", "head", "draw", "hang",
+                                 "move", "release", "let", "give")}
+#: Prepositions of where things come from.
+_SOURCES = {"from", "off", "out"}
+#: How many levels of WordNet hypernyms a verb the domain lacks climbs to one it has.
+VERB_HYPERNYM_DEPTH = 2
+#: How many of its senses (the most frequent first) a verb the domain lacks is read in.
+VERB_SENSES = 2
 
 #: Words after which a new clause (and so an imperative verb) may begin.
 _CLAUSE_OPENERS = SENTENCE_END | {",", "then", "and", "please", "also", ":"}
@@ -27,6 +44,51 @@ def drop_opening_verbs(tokens: list[Token], mentions: list[Mention]) -> list[Men
     if lexicon is None:
         return mentions
     return [m for m in mentions if not _opening_verb(tokens, m, lexicon)]
+
+
+def known_verbs(tokens: list[Token], in_mention: set[int], state_verbs: set[str]) -> list[Token]:
+    """``tokens`` with each clause-opening verb outside ``state_verbs`` (stems) compared as its
+    nearest hypernym inside them (see the module docs); the words themselves are kept."""
+    lexicon = wordnet()
+    if lexicon is None or not state_verbs:
+        return tokens
+    result = list(tokens)
+    for position, token in enumerate(tokens):
+        if token.form in state_verbs or not (position == 0 or tokens[position - 1].text in _CLAUSE_OPENERS):
+            continue
+        if not opens_with_verb(tokens, in_mention, position) or _names_a_place(tokens, position):
+            continue
+        known = _nearest_known(lexicon, token.text, state_verbs)
+        if known is not None:
+            result[position] = replace(token, form=known)
+    return result
+
+
+def _names_a_place(tokens: list[Token], position: int) -> bool:
+    """Does the clause opening at ``position`` have a preposition of place ("pack the socks in
+    the bag", "take everything from the box")? Its verb moves things; it names no state."""
+    for index in range(position + 1, len(tokens)):
+        word = tokens[index].text
+        if word in SENTENCE_END or word in _CLAUSE_OPENERS and opens_with_verb(tokens, set(), index + 1):
+            return False
+        if word in PLACE_OPENERS or word in _SOURCES:
+            return True
+    return False
+
+
+def _nearest_known(lexicon, word: str, state_verbs: set[str]) -> str | None:
+    """The stem of the nearest hypernym lemma of ``word`` (a verb) in ``state_verbs``: by depth,
+    then by sense order."""
+    senses = lexicon.synsets(word, "v")[:VERB_SENSES]
+    for depth in range(1, VERB_HYPERNYM_DEPTH + 1):
+        for sense in senses:
+            for hypernym, level in lexicon.hypernyms(sense, VERB_HYPERNYM_DEPTH):
+                if level != depth:
+                    continue
+                for lemma in hypernym.lemmas:
+                    if "_" not in lemma and stem(lemma) in state_verbs:
+                        return stem(lemma)
+    return None
 
 
 def _opening_verb(tokens: list[Token], mention: Mention, lexicon) -> bool:
