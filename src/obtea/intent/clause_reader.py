@@ -178,7 +178,8 @@ class ClauseReader:
             fits = not real or any(o in allowed for m in real for allowed in domains for o in m.objects) \
                 or all(self.default(phrase, i) is not None for i in range(len(domains)))  # "turn the AC down"
             narrowest = -sum(len(domains[i]) for i in bound)  # "on the floor": onfloor before ontop
-            score = (fits, complete, len(bound), len(cue), not phrase.derived, narrowest)
+            score = (fits, complete, len(bound), len(cue), not phrase.derived, narrowest,
+                     self._holds(phrase.predicate, bound))
             if fits and not used:
                 unit.options.append((phrase, bound, cue))
             if best is None or score > best[0]:
@@ -190,6 +191,16 @@ class ClauseReader:
                 unit.rejected = best[1]
             return None
         return best[1], best[2], best[3]
+
+    def _holds(self, predicate: str, bound: dict[int, Mention]) -> int:
+        """How many initial facts of the relation ``predicate`` have a bound place as their
+        place: "move the cup to the counter" means on it when things lie on it already."""
+        last = len(self.param_domains[predicate]) - 1
+        if last < 1 or last not in bound:
+            return 0
+        places = set(bound[last].objects)
+        return sum(1 for fact in self.init if fact.startswith(predicate + "(")
+                   and fact[:-1].split(",")[-1] in places)
 
     def same_words(self, unit: Unit) -> list[Unit]:
         """Every state the unit's very words ask for, where the domain has several actions of

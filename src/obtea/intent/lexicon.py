@@ -177,6 +177,9 @@ def _derived(domain: Domain, predicate: str, verbs: dict[str, tuple[str, bool, b
             negative += [f"{slots[0]} not {preposition} {slots[1]}"]
         if words == ["on", "top"]:
             positive += [f"{slots[0]} on top of {slots[1]}", f"put|place|set|leave {slots[0]} on top of {slots[1]}"]
+        # "move the box to the floor": every relation of place reads it; the reader takes the one
+        # the place's type or its initial facts suggest (ClauseReader.best_phrase)
+        positive.append(f"bring|take|carry|move|deliver {slots[0]} to {slots[1]}")
         negative += [f"remove {slots[0]} from {slots[1]}", f"take {slots[0]} out of|from|off {slots[1]}",
                      f"take {slots[0]} from|off {slots[1]}", f"keep {slots[0]} out of|off|away from {slots[1]}"]
     else:

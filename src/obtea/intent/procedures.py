@@ -70,6 +70,13 @@ class ProcedureReading:
         return sum(a.how == "relaxed" for a in self.steps) * 2 > self.effective_steps
 
     @property
+    def carries(self) -> bool:
+        """Does every step read as a walk name two things ("move the box to the floor")? Then
+        it takes the first to the second: no walk is told."""
+        walks = [a for a in self.steps if a.movement]
+        return bool(walks) and all(len({args[0] for _, args in a.step.options if args}) > 1 for a in walks)
+
+    @property
     def is_procedure(self) -> bool:
         return self.effective_steps >= MIN_STEPS and self.goal is not None
 
@@ -130,6 +137,11 @@ def adopt_procedure(reading: Reading, domain: Domain) -> bool:
         # requests read in part, with no one telling what they do and no way walked, whose
         # steps end in less than the requests ask ("put the cups, the bowls and the spoons
         # from the cupboard near the sink"): the requests are kept as read
+        return False
+    if (reading.candidates and reading.complete and not narrated and procedure.carries
+            and _extends(reading.candidates[0], procedure.goal)):
+        # requests read whole, with no one telling what they do, of which the steps' end state
+        # is a part ("move the box to the floor and put the lid on it": moving is no walk)
         return False
     reading.candidates = [procedure.goal]
     reading.induced = True  # inferred through the domain's actions, not asked for in so many words

@@ -1,0 +1,66 @@
+"""Taking a thing *to* a place: "move the crate to the floor" names no relation, so the place
+says which one (its type: only ``onfloor`` takes a floor; else the relation the initial state
+already holds things by: things lie *on* the bench, they are *in* the bin). A step that names
+two things after a verb of walking ("move the crate to the floor") carries the first to the
+second: the requests stand, not a procedure that walks.
+
+The domain (a storeroom with WordNet-style object names and a walking action with universal
+effects, as embodied benchmarks write them) and the sentences are written for these tests.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from intent_support import pddl_domain
+from obtea.intent.analysis import analyse
+from obtea.intent.interpreter import interpret
+from obtea.logic import dnf, to_text
+
+DOMAIN = """
+(define (domain storeroom)
+  (:requirements :strips :typing :negative-preconditions :conditional-effects)
+  (:types crate_n_01 bin_n_01 bench_n_01 floor_n_01 - object agent)
+  (:predicates (inside ?a - object ?b - object) (ontop ?a - object ?b - object)
+               (onfloor ?a - object ?f - floor_n_01) (holding ?o - object) (near ?o - object))
+  (:action walk_to :parameters (?o - object ?g - agent) :precondition (not (near ?o))
+     :effect (and (near ?o) (forall (?x - object) (when (near ?x) (not (near ?x))))))
+  (:action grasp :parameters (?o - object ?g - agent) :precondition (and (near ?o) (not (holding ?o)))
+     :effect (holding ?o))
+  (:action place_inside :parameters (?o - object ?p - object ?g - agent) :precondition (holding ?o)
+     :effect (and (inside ?o ?p) (not (holding ?o))))
+  (:action place_ontop :parameters (?o - object ?p - object ?g - agent) :precondition (holding ?o)
+     :effect (and (ontop ?o ?p) (not (holding ?o))))
+  (:action place_onfloor :parameters (?o - object ?f - floor_n_01 ?g - agent) :precondition (holding ?o)
+     :effect (and (onfloor ?o ?f) (not (holding ?o)))))
+"""
+
+PROBLEM = """
+(define (problem storeroom-1) (:domain storeroom)
+  (:objects crate_n_01_1 crate_n_01_2 - crate_n_01 bin_n_01_1 - bin_n_01 bench_n_01_1 - bench_n_01
+            floor_n_01_1 - floor_n_01 agent_n_01_1 - agent)
+  (:init (ontop crate_n_01_2 bench_n_01_1) (onfloor crate_n_01_1 floor_n_01_1) (onfloor bin_n_01_1 floor_n_01_1))
+  (:goal (and (onfloor crate_n_01_2 floor_n_01_1))))
+"""
+
+
+@pytest.fixture(scope="module")
+def storeroom(tmp_path_factory):
+    return pddl_domain(tmp_path_factory.mktemp("storeroom"), DOMAIN, PROBLEM)
+
+
+@pytest.mark.parametrize(("instruction", "literal"), [
+    ("Move crate 2 to the floor.", "onfloor(crate_n_01_2,floor_n_01_1)"),  # the place's type
+    ("Please take crate 1 to the bench.", "ontop(crate_n_01_1,bench_n_01_1)"),  # things lie on the bench
+])
+def test_to_a_place_takes_the_relation_the_place_suggests(storeroom, instruction, literal):
+    reading = analyse(instruction, storeroom)
+    assert [to_text(c) for c in reading.candidates[:1]] == [literal]
+
+
+def test_carrying_one_thing_to_another_keeps_every_request(storeroom):
+    result = interpret("Move crate 2 to the floor and place crate 1 on top of crate 2.", storeroom, None,
+                       pipeline="structure")
+    [term] = dnf(result.goal)
+    assert {str(literal) for literal in term} == {"onfloor(crate_n_01_2,floor_n_01_1)",
+                                                      "ontop(crate_n_01_1,crate_n_01_2)"}
