@@ -1,7 +1,8 @@
 """Words that describe rather than ask, and verbs the domain lacks: a place that says which
-thing is meant ("the box sitting on the bench"), a request whose verb the domain lacks (its things are not lent to the
-next request's verb), a thing of a kind the problem has none of ("the ladder"), and a verb
-the domain lacks read as its WordNet hypernym ("scrub" as "clean").
+thing is meant ("the box sitting on the bench", "in the box on the bench") or where a movable
+place is to be ("in box 2 next to the shelf"), a request whose verb the domain lacks (its
+things are not lent to the next request's verb), a thing of a kind the problem has none of
+("the ladder"), and a verb the domain lacks read as its WordNet hypernym ("scrub" as "clean").
 
 The domain (a workshop with WordNet-style object names) and the sentences are written for
 these tests; none comes from a benchmark.
@@ -96,3 +97,19 @@ def test_a_verb_whose_hypernyms_the_domain_lacks_asks_for_nothing(workshop):
 def test_a_verb_that_moves_things_somewhere_is_not_read_as_a_state(workshop):
     # "wash" climbs to "clean", but with a place it moves the hammer: no state of it is asked
     assert all("~dusty(hammer_n_02_1)" not in term for term in terms("Wash the hammer into the box.", workshop))
+
+
+def test_a_place_after_the_place_picks_which_one(workshop):
+    assert terms("Put the hammer in the box on the bench.", workshop) == [{"inside(hammer_n_02_1,box_n_01_2)"}]
+
+
+def test_a_movable_place_is_asked_to_be_where_the_words_say(workshop):
+    assert terms("Put the hammer in box 2 next to the shelf.", workshop) == [
+        {"inside(hammer_n_02_1,box_n_01_2)", "nextto(box_n_01_2,shelf_n_01_1)"}]
+
+
+def test_a_fixed_place_is_only_told_where(workshop):
+    reading = analyse("Put the hammer on the bench near the shelf.", workshop)
+    assert [{str(literal) for literal in term} for term in dnf(reading.candidates[0])] == [
+        {"ontop(hammer_n_02_1,bench_n_01_1)"}]
+    assert not any("shelf" in warning for warning in reading.warnings)

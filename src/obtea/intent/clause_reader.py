@@ -27,11 +27,13 @@ from .cues import (
     ANAPHORS,
     CANCEL_NEGATION,
     CONDITIONS,
+    DETERMINERS,
     EVERY,
     NEGATORS,
     NOT_NEGATING_AFTER_NO,
     OPENERS,
     PAST,
+    PLACE_OPENERS,
     PLURAL_ANAPHORS,
     PRONOUNS,
     QUANTIFIER_GAP,
@@ -89,7 +91,9 @@ class ClauseReader:
         self.places = set().union(*(d[-1] - d[0] for d in relations)) if relations else set()
         self.context: str | None = None  # where the speaker is ("I'm at table 3")
         self.init = set(domain.init)
+        self.static = set(domain.static_predicates())
         self.instruments = self._instruments()
+        self.describing: set[Mention] = set()  # mentions that say where a place is (no request of their own)
 
     def _state_verbs(self) -> set[str]:
         """Stems of the verbs that open a request for the state of one of several things
@@ -153,7 +157,7 @@ class ClauseReader:
         if unit.phrase.negative:
             self.reading.negations.append(self.anchor(min(unit.cue), max(unit.cue)))
         readings = self.same_words(unit)
-        extra = self.second_request(unit)
+        extra = self.second_request(unit) or self.located_place(unit)
         return readings if extra is None else [*readings, extra]
 
     def adopt(self, unit: Unit, phrase: Phrase, negated: bool) -> None:
@@ -178,8 +182,8 @@ class ClauseReader:
             fits = not real or any(o in allowed for m in real for allowed in domains for o in m.objects) \
                 or all(self.default(phrase, i) is not None for i in range(len(domains)))  # "turn the AC down"
             narrowest = -sum(len(domains[i]) for i in bound)  # "on the floor": onfloor before ontop
-            score = (fits, complete, len(bound), len(cue), not phrase.derived, narrowest,
-                     self._holds(phrase.predicate, bound))
+            score = (fits, complete, len(bound), -self._skipped(real, bound, cue), len(cue), not phrase.derived,
+                     narrowest, self._holds(phrase.predicate, bound))
             if fits and not used:
                 unit.options.append((phrase, bound, cue))
             if best is None or score > best[0]:
@@ -191,6 +195,17 @@ class ClauseReader:
                 unit.rejected = best[1]
             return None
         return best[1], best[2], best[3]
+
+    @staticmethod
+    def _skipped(real: list[Mention], bound: dict[int, Mention], cue: set[int]) -> int:
+        """How many mentions a reading passes over between its words and arguments: "the cups in
+        the bucket next to the sink" puts them in the bucket, the place named first."""
+        taken = set(bound.values())
+        positions = [*cue, *(m.first for m in taken)]
+        if not positions:
+            return 0
+        first, last = min(positions), max(positions)
+        return sum(1 for m in real if m not in taken and first < m.first < last)
 
     def _holds(self, predicate: str, bound: dict[int, Mention]) -> int:
         """How many initial facts of the relation ``predicate`` have a bound place as their
@@ -251,6 +266,54 @@ class ClauseReader:
         if phrase.negative:
             self.reading.negations.append(self.anchor(min(cue), max(cue)))
         return extra
+
+    def located_place(self, unit: Unit) -> Unit | None:
+        """"Put the toys in the box next to the bed": a place named right after the request's
+        place says where that place is. Of several boxes it picks the one the initial state has
+        there; a single box that things can move (one the initial state places somewhere) is
+        asked to be there too, as a request of its own. A fixed place ("the floor near the
+        sink") only says where on it."""
+        last = len(self.param_domains[unit.predicate]) - 1
+        place = unit.values.get(last)
+        if last < 1 or place is None or place.mention is None or unit.negative:
+            return None
+        used = {v.mention for v in unit.values.values()}
+        after = place.mention.last + 1
+        while after <= unit.last and self.tokens[after].text in PLACE_OPENERS | DETERMINERS | {"to", "of", "top"}:
+            after += 1
+        located = next((m for m in unit.mentions if m.first == after and m not in used), None)
+        if located is None or after == place.mention.last + 1:
+            return None
+        related = {o for o in place.objects if any(self._related(o, z) for z in located.objects)}
+        self.describing.add(located)
+        if len(place.objects) > 1:
+            if related:
+                unit.values[last] = Value(tuple(o for o in place.objects if o in related), place.mode, place.mention)
+            return None
+        if related or not self._placed(place.objects[0]):
+            return None
+        extra = Unit(place.mention.first, located.last, AND, None, False, unit.sentence)
+        extra.mentions = [place.mention, located]
+        found = self.best_phrase(extra, set(), set())
+        if found is None:
+            return None
+        extra.phrase, extra.bound, extra.cue = found
+        self.adopt(extra, extra.phrase, False)
+        return extra if self.complete(extra) and not extra.negative else None
+
+    def _related(self, thing: str, place: str) -> bool:
+        """Does a two-argument initial fact relate ``thing`` to ``place``?"""
+        return any(fact[:-1].split("(", 1)[-1].split(",") == [thing, place] for fact in self.init)
+
+    def _placed(self, thing: str) -> bool:
+        """Does the initial state put ``thing`` somewhere (a fact of a relation some action
+        changes relates it to another object), so that it can be moved?"""
+        for fact in self.init:
+            name, _, rest = fact[:-1].partition("(")
+            args = rest.split(",")
+            if name not in self.static and len(args) == 2 and args[0] == thing != args[1]:
+                return True
+        return False
 
     def not_a_request(self, unit: Unit) -> bool:
         """A condition ("if you are holding chips") or a report of the past ("I dropped my

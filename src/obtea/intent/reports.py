@@ -30,7 +30,8 @@ def report_unused(reader: ClauseReader, units: list[Unit]) -> None:
     used_objects = {o for u in units for v in u.values.values() for o in v.objects}
     for mention in reader.mentions:
         if (mention in used or not mention.exact or reader.tokens[mention.first].text in PRONOUNS
-                or mention.first in reader.instruments):  # a tool to do it with is no goal
+                or mention.first in reader.instruments  # a tool to do it with is no goal
+                or mention in reader.describing):  # "the box next to the bed": which box
             continue
         if set(mention.objects) & used_objects:
             continue
