@@ -2,7 +2,8 @@
 says which one (its type: only ``onfloor`` takes a floor; else the relation the initial state
 already holds things by: things lie *on* the bench, they are *in* the bin). A step that names
 two things after a verb of walking ("move the crate to the floor") carries the first to the
-second: the requests stand, not a procedure that walks.
+second: the requests stand, not a procedure that walks. A step whose "them" stands for nothing
+named ("gather the tins and put them in the bin", no tin here) is no step at all.
 
 The domain (a storeroom with WordNet-style object names and a walking action with universal
 effects, as embodied benchmarks write them) and the sentences are written for these tests.
@@ -64,3 +65,9 @@ def test_carrying_one_thing_to_another_keeps_every_request(storeroom):
     [term] = dnf(result.goal)
     assert {str(literal) for literal in term} == {"onfloor(crate_n_01_2,floor_n_01_1)",
                                                       "ontop(crate_n_01_1,crate_n_01_2)"}
+
+
+def test_a_step_whose_pronoun_stands_for_nothing_moves_nothing(storeroom):
+    result = interpret("Gather all the tins and put them into the bin.", storeroom, None, pipeline="structure")
+    assert result.goal is None  # no tin here: nothing goes into the bin, the bin goes nowhere
+    assert result.coverage == "empty"

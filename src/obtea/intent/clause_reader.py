@@ -396,6 +396,8 @@ class ClauseReader:
                 mention = starts.get(j)
                 if mention is None and j == pronoun:  # "put them on the bed": them fills a slot
                     mention = self.pronoun_mention(j, domains[element.parameter])
+                    if mention is None:
+                        break  # "them" stands for nothing named: the slot is its, and stays open
                 if mention is None or mention in bound.values():
                     continue
                 if any(o in domains[element.parameter] for o in mention.objects):
@@ -422,7 +424,8 @@ class ClauseReader:
             if index in bound:
                 continue
             mention = next((m for m in sorted(unit.mentions, key=lambda m: m.weak)
-                            if m not in taken and any(o in allowed for o in m.objects)), None)
+                            if m not in taken and any(o in allowed for o in m.objects)
+                            and not self._behind_orphan(unit, index, m)), None)
             if mention is not None:
                 taken.add(mention)
             elif self.default(phrase, index) is None and not self.antecedents(unit, allowed) \
@@ -458,6 +461,14 @@ class ClauseReader:
         return next((i for i in range(unit.first, unit.last + 1)
                      if i not in self.in_mention and self.raw(i) in SLOT_PRONOUNS), None)
 
+    def _behind_orphan(self, unit: Unit, index: int, mention: Mention) -> bool:
+        """Is ``mention`` after a pronoun of the unit that stands for nothing named, offered for
+        the first parameter? "Put them into the bin" with nothing before: the bin is the place,
+        never the thing put."""
+        position = self.pronoun(unit)
+        return (index == 0 and position is not None and mention.first > position
+                and self.pronoun_mention(position, set(self.domain.objects)) is None)
+
     def pronoun_mention(self, position: int, allowed: set[str]) -> Mention | None:
         """The pronoun at ``position`` as a mention of what it stands for among ``allowed``."""
         objects = antecedent_objects(self.tokens, self.mentions, position, allowed, self.quantified)
@@ -490,7 +501,8 @@ class ClauseReader:
         for index, allowed in enumerate(domains):
             if index in unit.values:
                 continue
-            candidates = [m for m in unit.mentions if m not in used and any(o in allowed for o in m.objects)]
+            candidates = [m for m in unit.mentions if m not in used and any(o in allowed for o in m.objects)
+                          and not self._behind_orphan(unit, index, m)]
             candidates.sort(key=lambda m: (m.weak, self.tokens[m.first].text in PRONOUNS))
             if candidates:
                 used.add(candidates[0])

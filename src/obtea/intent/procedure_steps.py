@@ -79,6 +79,8 @@ MAX_FIT_GAP = 2.5
 #: Words by which a person names themselves as the object of an action (``put_on_character``).
 REFLEXIVES = frozenset({"me", "myself", "yourself", "himself", "herself", "themselves", "ourselves"})
 PRONOUNS = frozenset({"it", "them", "this", "that", "these", "those", "one"})
+#: Pronouns that can only stand for a thing named before them.
+_OBJECT_PRONOUNS = frozenset({"it", "them"})
 #: Words that name nothing: a step of only these (and particles) names no object of its own.
 FUNCTION_WORDS = frozenset({"the", "a", "an", "my", "your", "his", "her", "our", "their", "some", "down",
                             "there", "here", "again", "back", "now", "then", "for", "while", "with",
@@ -235,6 +237,7 @@ class StepReader:
         result.moves = any(movements & set(self.verbs.get(tokens[i].text) or self.verbs.get(tokens[i].form) or ())
                            for i in starts)
         previous: list[str] = []
+        orphans: set[int] = set()  # the words of steps whose pronoun stands for nothing
         for number, first in enumerate(starts):
             last = (starts[number + 1] - 1) if number + 1 < len(starts) else len(tokens) - 1
             stop = next((k for k in range(first + 1, last + 1) if tokens[k].text in SENTENCE_END), None)
@@ -246,9 +249,16 @@ class StepReader:
             named = [(m.first, obj) for m in inside_step for obj in _objects(m)]
             group = next((m.objects for m in inside_step if m.plural and m.exact and len(m.objects) > 1
                           and m in self._kinds), ())
+            orphan = False  # "collect the cans and put them in the bin", no can named: "them" is nothing
             for k in range(first + 1, last + 1):  # a pronoun stands for the last thing named before it
                 if tokens[k].text in PRONOUNS and (antecedent := self._antecedent(mentions, first)):
                     named.append((k, antecedent))
+                elif tokens[k].text in _OBJECT_PRONOUNS:
+                    orphan = True
+            if orphan:
+                result.unread.append(instruction[tokens[first].start : tokens[last].end])
+                orphans.update(range(first, last + 1))
+                continue
             objects = [obj for _, obj in sorted(named, key=lambda item: item[0])]
             # a step that names nothing ("and sit down") acts on what the step before named
             bare = all(w in PRONOUNS or w in FUNCTION_WORDS or w in _ALL_PARTICLES for w in words[1:])
@@ -266,7 +276,7 @@ class StepReader:
                                              fallbacks=tuple(fallbacks)))
             previous = [o for o in objects if o not in self.singletons.values()] or [
                 a for a in options[0][1] if a is not None and a not in self.singletons.values()] or previous
-        result.steps += self._approaches(instruction, tokens, mentions, result.steps)
+        result.steps += self._approaches(instruction, tokens, mentions, result.steps, orphans)
         result.steps.sort(key=lambda step: step.start)
         return result
 
@@ -287,10 +297,12 @@ class StepReader:
         return found
 
     def _approaches(self, instruction: str, tokens: list[Token], mentions: list[Mention],
-                    steps: list[Step]) -> list[Step]:
+                    steps: list[Step], skipped: set[int]) -> list[Step]:
         """A stretch of words that names an object but no action of the domain ("pet the cat")
-        is something done at the object: the agent goes to it (a movement action)."""
+        is something done at the object: the agent goes to it (a movement action). Words of
+        ``skipped`` steps are no such stretch."""
         covered = {k for k, token in enumerate(tokens) for step in steps if step.start <= token.start < step.end}
+        covered |= skipped
         found: list[Step] = []
         for mention in mentions:
             if mention.first in covered or not self.movements:
