@@ -2,7 +2,8 @@
 thing is meant ("the box sitting on the bench", "in the box on the bench") or where a movable
 place is to be ("in box 2 next to the shelf"), a request whose verb the domain lacks (its
 things are not lent to the next request's verb), a thing of a kind the problem has none of
-("the ladder"), and a verb the domain lacks read as its WordNet hypernym ("scrub" as "clean").
+("the ladder": it keeps its slot), a bare "on top" (of the thing put down before), and a verb
+the domain lacks read as its WordNet hypernym ("scrub" as "clean").
 
 The domain (a workshop with WordNet-style object names) and the sentences are written for
 these tests; none comes from a benchmark.
@@ -113,3 +114,19 @@ def test_a_fixed_place_is_only_told_where(workshop):
     assert [{str(literal) for literal in term} for term in dnf(reading.candidates[0])] == [
         {"ontop(hammer_n_02_1,bench_n_01_1)"}]
     assert not any("shelf" in warning for warning in reading.warnings)
+
+
+@pytest.mark.parametrize("instruction", [
+    "Put the hammer on the bench and the box on top.",
+    "Put the hammer on the bench, then set the box on top.",
+])
+def test_a_bare_on_top_is_on_the_thing_put_down_before(workshop, instruction):
+    found = terms(instruction, workshop)
+    assert found and all({"ontop(hammer_n_02_1,bench_n_01_1)"} <= term for term in found)
+    assert all(any(literal.endswith(",hammer_n_02_1)") and literal.startswith("ontop(box_n_01_") for literal in term)
+               for term in found)
+
+
+def test_a_thing_the_problem_lacks_leaves_its_slot_to_no_place(workshop):
+    found = terms("Put the hammer in box 1, and the ladder in box 2.", workshop)
+    assert found and all("inside(box_n_01_2,box_n_01_1)" not in term for term in found)

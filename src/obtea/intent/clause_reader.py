@@ -462,11 +462,16 @@ class ClauseReader:
                      if i not in self.in_mention and self.raw(i) in SLOT_PRONOUNS), None)
 
     def _behind_orphan(self, unit: Unit, index: int, mention: Mention) -> bool:
-        """Is ``mention`` after a pronoun of the unit that stands for nothing named, offered for
-        the first parameter? "Put them into the bin" with nothing before: the bin is the place,
-        never the thing put."""
+        """Is ``mention`` after words of the unit that name nothing the problem has (a pronoun
+        that stands for nothing named, a thing the domain lacks), offered for the first
+        parameter? "Put them into the bin" with nothing before, "put the ladder in the shed"
+        without a ladder: the bin and the shed are places, never the thing put."""
+        if index != 0:
+            return False
+        if any(unit.first <= u.first and u.last < mention.first for u in self.unknowns):
+            return True
         position = self.pronoun(unit)
-        return (index == 0 and position is not None and mention.first > position
+        return (position is not None and mention.first > position
                 and self.pronoun_mention(position, set(self.domain.objects)) is None)
 
     def pronoun_mention(self, position: int, allowed: set[str]) -> Mention | None:

@@ -319,7 +319,9 @@ def share_arguments(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
         for param in range(len(reader.param_domains[unit.predicate])):
             if param in unit.values:
                 continue
-            value = _neighbour_value(reader, units, index, param)
+            value = _on_top_of_previous(reader, units, index, param)
+            if value is None:
+                value = _neighbour_value(reader, units, index, param)
             if value is None and index + 1 < len(units) and _stranded(reader, unit):
                 value = _stranded_place(reader, unit, units[index + 1], param)
             if value is None and context is not None and context in reader.param_domains[unit.predicate][param]:
@@ -327,6 +329,20 @@ def share_arguments(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
             if value is not None:
                 unit.values[param] = value
     return units
+
+
+def _on_top_of_previous(reader: ClauseReader, units: list[Unit], index: int, param: int) -> Value | None:
+    """"Lay the sheet on the bed and the painting on top": a place said as a bare "on top"
+    (no "of") is the thing the request before put down."""
+    unit = units[index]
+    words = [t.text for t in reader.tokens[unit.first : unit.last + 1]]
+    if index == 0 or param != len(reader.param_domains[unit.predicate]) - 1 or words[-2:] != ["on", "top"]:
+        return None
+    previous = units[index - 1]
+    thing = previous.values.get(0) if previous.sentence == unit.sentence and previous.predicate else None
+    if thing is None or not set(thing.objects) <= reader.param_domains[unit.predicate][param]:
+        return None
+    return thing
 
 
 #: Words that end a request whose place the next clause names ("next to or on", "on top of or in").
