@@ -268,11 +268,11 @@ class ClauseReader:
         return extra
 
     def located_place(self, unit: Unit) -> Unit | None:
-        """"Put the toys in the box next to the bed": a place named right after the request's
+        """"Put the toys in the box by the door": a place named right after the request's
         place says where that place is. Of several boxes it picks the one the initial state has
         there; a single box that things can move (one the initial state places somewhere) is
-        asked to be there too, as a request of its own. A fixed place ("the floor near the
-        sink") only says where on it."""
+        asked to be there too, as a request of its own. A fixed place ("the floor by the
+        stove") only says where on it."""
         last = len(self.param_domains[unit.predicate]) - 1
         place = unit.values.get(last)
         if last < 1 or place is None or place.mention is None or unit.negative:

@@ -332,7 +332,7 @@ def share_arguments(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
 
 
 def _on_top_of_previous(reader: ClauseReader, units: list[Unit], index: int, param: int) -> Value | None:
-    """"Lay the sheet on the bed and the painting on top": a place said as a bare "on top"
+    """"Set the tray on the desk and the lamp on top": a place said as a bare "on top"
     (no "of") is the thing the request before put down."""
     unit = units[index]
     words = [t.text for t in reader.tokens[unit.first : unit.last + 1]]

@@ -249,7 +249,7 @@ class StepReader:
             named = [(m.first, obj) for m in inside_step for obj in _objects(m)]
             group = next((m.objects for m in inside_step if m.plural and m.exact and len(m.objects) > 1
                           and m in self._kinds), ())
-            orphan = False  # "collect the cans and put them in the bin", no can named: "them" is nothing
+            orphan = False  # "gather the tins and put them in the bin", no tin named: "them" is nothing
             for k in range(first + 1, last + 1):  # a pronoun stands for the last thing named before it
                 if tokens[k].text in PRONOUNS and (antecedent := self._antecedent(mentions, first)):
                     named.append((k, antecedent))

@@ -31,7 +31,7 @@ def report_unused(reader: ClauseReader, units: list[Unit]) -> None:
     for mention in reader.mentions:
         if (mention in used or not mention.exact or reader.tokens[mention.first].text in PRONOUNS
                 or mention.first in reader.instruments  # a tool to do it with is no goal
-                or mention in reader.describing):  # "the box next to the bed": which box
+                or mention in reader.describing):  # "the box by the door": which box
             continue
         if set(mention.objects) & used_objects:
             continue
