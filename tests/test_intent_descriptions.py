@@ -2,8 +2,10 @@
 thing is meant ("the box sitting on the bench", "in the box on the bench") or where a movable
 place is to be ("in box 2 next to the shelf"), a request whose verb the domain lacks (its
 things are not lent to the next request's verb), a thing of a kind the problem has none of
-("the ladder": it keeps its slot), a bare "on top" (of the thing put down before), and a verb
-the domain lacks read as its WordNet hypernym ("scrub" as "clean").
+("the ladder": it keeps its slot), a plural word that only modifies a name ("the paints" are
+no paint can), a place after its preposition (never the thing put), a bare "on top" (of the
+thing put down before), and a verb the domain lacks read as its WordNet hypernym ("scrub" as
+"clean").
 
 The domain (a workshop with WordNet-style object names) and the sentences are written for
 these tests; none comes from a benchmark.
@@ -21,7 +23,7 @@ from obtea.logic import dnf, to_text
 DOMAIN = """
 (define (domain workshop)
   (:requirements :strips :typing :negative-preconditions)
-  (:types hammer_n_02 box_n_01 bench_n_01 shelf_n_01 ladder_n_01 - object)
+  (:types hammer_n_02 box_n_01 bench_n_01 shelf_n_01 ladder_n_01 paint_can_n_01 - object)
   (:predicates (inside ?a - object ?b - object) (ontop ?a - object ?b - object)
                (nextto ?a - object ?b - object) (dusty ?o - object) (holding ?o - object))
 """ + placing_actions("inside", "ontop", "nextto") + """
@@ -31,7 +33,7 @@ DOMAIN = """
 PROBLEM = """
 (define (problem workshop-1) (:domain workshop)
   (:objects hammer_n_02_1 - hammer_n_02 box_n_01_1 box_n_01_2 - box_n_01 bench_n_01_1 - bench_n_01
-            shelf_n_01_1 - shelf_n_01)
+            shelf_n_01_1 - shelf_n_01 paint_can_n_01_1 - paint_can_n_01)
   (:init (ontop box_n_01_2 bench_n_01_1) (dusty box_n_01_1) (dusty box_n_01_2) (dusty shelf_n_01_1))
   (:goal (and (inside hammer_n_02_1 box_n_01_1))))
 """
@@ -130,3 +132,13 @@ def test_a_bare_on_top_is_on_the_thing_put_down_before(workshop, instruction):
 def test_a_thing_the_problem_lacks_leaves_its_slot_to_no_place(workshop):
     found = terms("Put the hammer in box 1, and the ladder in box 2.", workshop)
     assert found and all("inside(box_n_01_2,box_n_01_1)" not in term for term in found)
+
+
+def test_a_plural_word_that_only_modifies_a_name_names_nothing(workshop):
+    found = terms("Put the hammer and the paints in box 1.", workshop)
+    assert found == [{"inside(hammer_n_02_1,box_n_01_1)"}]  # "the paints" are no paint can
+
+
+def test_the_thing_of_a_relation_is_never_the_place_after_its_preposition(workshop):
+    found = terms("Put the hammer on the shelf, and the paints in box 1.", workshop)
+    assert found and all("(box_n_01_1," not in literal for term in found for literal in term)

@@ -67,6 +67,8 @@ class ClauseReader:
         self.tokens = tokenize(instruction)
         self.counts = counted_positions(instruction, self.tokens)  # "two bulbs": a count, not bulb 2
         self.mentions = find_mentions(self.tokens, domain, self.counts)
+        # "the vegetables" are no vegetable oil: a plural word that only modifies a name names nothing
+        self.mentions = [m for m in self.mentions if not (m.weak and m.plural and m.first == m.last)]
         self.unknowns = [u for u in find_unknowns(self.tokens, domain)
                          if not any(m.first <= u.last and u.first <= m.last for m in self.mentions if m.exact)]
         self.mentions = _resolve_heads(drop_opening_verbs(self.tokens, self.mentions))  # "Vacuum the rugs"
@@ -461,6 +463,13 @@ class ClauseReader:
         return next((i for i in range(unit.first, unit.last + 1)
                      if i not in self.in_mention and self.raw(i) in SLOT_PRONOUNS), None)
 
+    def _after_place_word(self, mention: Mention) -> bool:
+        """Does a preposition of place come right before ``mention`` (its determiners aside)?"""
+        before = mention.first - 1
+        while before >= 0 and self.tokens[before].text in DETERMINERS | EVERY:
+            before -= 1
+        return before >= 0 and self.tokens[before].text in PLACE_OPENERS
+
     def _behind_orphan(self, unit: Unit, index: int, mention: Mention) -> bool:
         """Is ``mention`` after words of the unit that name nothing the problem has (a pronoun
         that stands for nothing named, a thing the domain lacks), offered for the first
@@ -506,8 +515,10 @@ class ClauseReader:
         for index, allowed in enumerate(domains):
             if index in unit.values:
                 continue
+            # the thing of a relation is no place named after a preposition ("... in the fridge")
             candidates = [m for m in unit.mentions if m not in used and any(o in allowed for o in m.objects)
-                          and not self._behind_orphan(unit, index, m)]
+                          and not self._behind_orphan(unit, index, m)
+                          and not (index == 0 and len(domains) > 1 and self._after_place_word(m))]
             candidates.sort(key=lambda m: (m.weak, self.tokens[m.first].text in PRONOUNS))
             if candidates:
                 used.add(candidates[0])
