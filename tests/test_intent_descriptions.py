@@ -3,7 +3,8 @@ thing is meant ("the box sitting on the bench", "in the box on the bench") or wh
 place is to be ("in box 2 next to the shelf"), a request whose verb the domain lacks (its
 things are not lent to the next request's verb), a thing of a kind the problem has none of
 ("the ladder": it keeps its slot), a plural word that only modifies a name ("the paints" are
-no paint can), a place after its preposition (never the thing put), a bare "on top" (of the
+no paint can), a place after its preposition (never the thing put), a number no object carries ("box 3" of
+two boxes: reported, and its request asks for nothing), a bare "on top" (of the
 thing put down before), and a verb the domain lacks read as its WordNet hypernym ("scrub" as
 "clean").
 
@@ -142,3 +143,10 @@ def test_a_plural_word_that_only_modifies_a_name_names_nothing(workshop):
 def test_the_thing_of_a_relation_is_never_the_place_after_its_preposition(workshop):
     found = terms("Put the hammer on the shelf, and the paints in box 1.", workshop)
     assert found and all("(box_n_01_1," not in literal for term in found for literal in term)
+
+
+def test_a_number_no_object_carries_names_nothing_and_is_reported(workshop):
+    reading = analyse("Put the hammer on the bench, and set box 3 next to the shelf.", workshop)
+    assert [{str(literal) for literal in term} for term in dnf(reading.candidates[0])] == [
+        {"ontop(hammer_n_02_1,bench_n_01_1)"}]  # neither box 1 nor box 2, nor the hammer, goes to the shelf
+    assert reading.ungrounded == [{"word": "box 3", "closest": ["box_n_01_1", "box_n_01_2"]}]

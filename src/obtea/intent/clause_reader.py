@@ -48,7 +48,7 @@ from .imperatives import LIGHT_VERBS, drop_opening_verbs, known_verbs
 from .induction import split_name
 from .lexicon import Phrase, Slot, Word, domain_phrases
 from .locators import located_mentions
-from .mentions import Mention, find_absent_kinds, find_mentions, find_unknowns
+from .mentions import Mention, find_absent_kinds, find_mentions, find_missing_instances, find_unknowns
 from .reading import Anchor, Reading, Unit, Value
 from .text import SENTENCE_END, span_text, tokenize
 
@@ -71,6 +71,9 @@ class ClauseReader:
         self.mentions = [m for m in self.mentions if not (m.weak and m.plural and m.first == m.last)]
         self.unknowns = [u for u in find_unknowns(self.tokens, domain)
                          if not any(m.first <= u.last and u.first <= m.last for m in self.mentions if m.exact)]
+        missing = find_missing_instances(self.tokens, self.mentions, self.counts)  # "seat 1", only seat 2 here
+        self.unknowns += missing
+        self.mentions = [m for m in self.mentions if not any(u.first == m.first for u in missing)]
         self.mentions = _resolve_heads(drop_opening_verbs(self.tokens, self.mentions))  # "Vacuum the rugs"
         self.mentions = content_mentions(self.tokens, self.mentions, domain.init, domain.objects)  # "everything in the box"
         self.mentions, described = located_mentions(self.tokens, self.mentions, domain.init)  # "the tub located on the floor"
@@ -469,6 +472,13 @@ class ClauseReader:
         while before >= 0 and self.tokens[before].text in DETERMINERS | EVERY:
             before -= 1
         return before >= 0 and self.tokens[before].text in PLACE_OPENERS
+
+    def names_missing_thing(self, unit: Unit) -> bool:
+        """Does the unit name, before all its objects, a thing the problem lacks ("put the
+        ladder in the shed" without a ladder, "seat 1" with only seat 2)? That thing is what
+        the request is about: no other thing fills its place."""
+        first = min((m.first for m in self.real_mentions(unit)), default=unit.last + 1)
+        return any(unit.first <= u.first and u.last < first for u in self.unknowns)
 
     def _behind_orphan(self, unit: Unit, index: int, mention: Mention) -> bool:
         """Is ``mention`` after words of the unit that name nothing the problem has (a pronoun

@@ -206,3 +206,30 @@ def find_absent_kinds(tokens: list[Token], domain: Domain, mentions: list[Mentio
             absent.setdefault(words, kind)
     return [Unknown(first, last, _span(tokens, first, last), (), kind)
             for first, last, kind in _longest_spans(tokens, absent) if not covered & set(range(first, last + 1))]
+
+
+def find_missing_instances(tokens: list[Token], mentions: list[Mention],
+                           counts: Collection[int] = ()) -> list[Unknown]:
+    """Spans naming a numbered object the problem lacks ("seat 1" with only ``seat_n_03_2``): a
+    one-word mention followed by a number that none of its objects carries. The mention names
+    none of them; the closest are its objects."""
+    covered = {i for m in mentions for i in range(m.first, m.last + 1)}
+    found: list[Unknown] = []
+    for mention in mentions:
+        after = mention.last + 1
+        if mention.first != mention.last or after >= len(tokens) or after in covered or after in counts:
+            continue
+        number = tokens[after].text
+        if not number.isdigit() or any(_instance(o) == number for o in mention.objects):
+            continue
+        found.append(Unknown(mention.first, after, _span(tokens, mention.first, after), mention.objects))
+    return found
+
+
+def _instance(name: str) -> str | None:
+    """The instance number at the end of an object's name (``seat_n_03_2`` -> "2", ``Table2`` -> "2")."""
+    parts = split_name(name)
+    if parts.instance is not None:
+        return str(int(parts.instance)) if parts.instance.isdigit() else parts.instance
+    digits = len(name) - len(name.rstrip("0123456789"))
+    return str(int(name[-digits:])) if digits else None

@@ -316,6 +316,9 @@ def share_arguments(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
     for index, unit in enumerate(units):
         if unit.predicate is None:
             continue
+        if 0 not in unit.values and reader.names_missing_thing(unit):
+            unit.predicate = None  # about a thing the problem lacks (reported): no other thing instead
+            continue
         for param in range(len(reader.param_domains[unit.predicate])):
             if param in unit.values:
                 continue
