@@ -3,7 +3,8 @@ says which one (its type: only ``onfloor`` takes a floor; else the relation the 
 already holds things by: things lie *on* the bench, they are *in* the bin). A step that names
 two things after a verb of walking ("move the crate to the floor") carries the first to the
 second: the requests stand, not a procedure that walks. A step whose "them" stands for nothing
-named ("gather the tins and put them in the bin", no tin here) is no step at all.
+named ("gather the tins and put them in the bin", no tin here) is no step at all, and words
+that no action reads ("sort the crates") ask for no walk unless someone tells of one.
 
 The domain (a storeroom with WordNet-style object names and a walking action with universal
 effects, as embodied benchmarks write them) and the sentences are written for these tests.
@@ -71,3 +72,13 @@ def test_a_step_whose_pronoun_stands_for_nothing_moves_nothing(storeroom):
     result = interpret("Gather all the tins and put them into the bin.", storeroom, None, pipeline="structure")
     assert result.goal is None  # no tin here: nothing goes into the bin, the bin goes nowhere
     assert result.coverage == "empty"
+
+
+def test_words_no_action_reads_ask_for_no_walk(storeroom):
+    result = interpret("Sort the crates.", storeroom, None, pipeline="structure")
+    assert result.goal is None  # sorting is no action here, and going to the crates was not asked
+
+
+def test_a_told_visit_still_ends_where_it_went(storeroom):
+    result = interpret("I pet the bin.", storeroom, None, pipeline="structure")
+    assert str(result.goal) == "near(bin_n_01_1)"

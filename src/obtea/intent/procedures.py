@@ -125,6 +125,8 @@ def adopt_procedure(reading: Reading, domain: Domain) -> bool:
     if not procedure.is_procedure and (not procedure.effective_steps or (reading.candidates and not extends)):
         return False  # one step, and the words read as another request: the request stands
     narrated = _narrated(reading.instruction) or _heading(reading.instruction) is not None
+    if not narrated and all(a.step.approach for a in procedure.steps if a.how not in ("repeated", "skipped")):
+        return False  # "sort the envelopes": words no action of the domain reads; going there is not asked
     if (reading.candidates and reading.complete and not extends and not narrated
             and (procedure.mostly_relaxed or not procedure.moves)):
         # requests the analysis reads whole, with no one telling what they do, and either no
