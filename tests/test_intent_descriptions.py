@@ -4,7 +4,8 @@ place is to be ("in box 2 next to the shelf"), a request whose verb the domain l
 things are not lent to the next request's verb), a thing of a kind the problem has none of
 ("the ladder": it keeps its slot), a plural word that only modifies a name ("the paints" are
 no paint can), a place after its preposition (never the thing put), a number no object carries ("box 3" of
-two boxes: reported, and its request asks for nothing), a bare "on top" (of the
+two boxes: reported, and its request asks for nothing, as one about a place the problem lacks
+does), a bare "on top" (of the
 thing put down before), and a verb the domain lacks read as its WordNet hypernym ("scrub" as
 "clean").
 
@@ -150,3 +151,8 @@ def test_a_number_no_object_carries_names_nothing_and_is_reported(workshop):
     assert [{str(literal) for literal in term} for term in dnf(reading.candidates[0])] == [
         {"ontop(hammer_n_02_1,bench_n_01_1)"}]  # neither box 1 nor box 2, nor the hammer, goes to the shelf
     assert reading.ungrounded == [{"word": "box 3", "closest": ["box_n_01_1", "box_n_01_2"]}]
+
+
+def test_a_place_the_problem_lacks_borrows_no_other_place(workshop):
+    found = terms("Put the hammer on the ladder, and set box 1 on the shelf.", workshop)
+    assert found == [{"ontop(box_n_01_1,shelf_n_01_1)"}]  # the hammer goes on no shelf instead

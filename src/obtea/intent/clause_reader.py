@@ -48,7 +48,7 @@ from .imperatives import LIGHT_VERBS, drop_opening_verbs, known_verbs
 from .induction import split_name
 from .lexicon import Phrase, Slot, Word, domain_phrases
 from .locators import located_mentions
-from .mentions import Mention, find_absent_kinds, find_mentions, find_missing_instances, find_unknowns
+from .mentions import Mention, Unknown, find_absent_kinds, find_mentions, find_missing_instances, find_unknowns
 from .reading import Anchor, Reading, Unit, Value
 from .text import SENTENCE_END, span_text, tokenize
 
@@ -466,7 +466,7 @@ class ClauseReader:
         return next((i for i in range(unit.first, unit.last + 1)
                      if i not in self.in_mention and self.raw(i) in SLOT_PRONOUNS), None)
 
-    def _after_place_word(self, mention: Mention) -> bool:
+    def _after_place_word(self, mention: Mention | Unknown) -> bool:
         """Does a preposition of place come right before ``mention`` (its determiners aside)?"""
         before = mention.first - 1
         while before >= 0 and self.tokens[before].text in DETERMINERS | EVERY:
@@ -479,6 +479,11 @@ class ClauseReader:
         the request is about: no other thing fills its place."""
         first = min((m.first for m in self.real_mentions(unit)), default=unit.last + 1)
         return any(unit.first <= u.first and u.last < first for u in self.unknowns)
+
+    def names_missing_place(self, unit: Unit) -> bool:
+        """Does the unit name, after a preposition of place, a place the problem lacks ("put the
+        screwdriver in the toolbox" without a toolbox)? No other place stands in for it."""
+        return any(unit.first <= u.first <= unit.last and self._after_place_word(u) for u in self.unknowns)
 
     def _behind_orphan(self, unit: Unit, index: int, mention: Mention) -> bool:
         """Is ``mention`` after words of the unit that name nothing the problem has (a pronoun

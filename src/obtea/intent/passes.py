@@ -316,8 +316,10 @@ def share_arguments(reader: ClauseReader, units: list[Unit]) -> list[Unit]:
     for index, unit in enumerate(units):
         if unit.predicate is None:
             continue
-        if 0 not in unit.values and reader.names_missing_thing(unit):
-            unit.predicate = None  # about a thing the problem lacks (reported): no other thing instead
+        last = len(reader.param_domains[unit.predicate]) - 1
+        if (0 not in unit.values and reader.names_missing_thing(unit)
+                or last > 0 and last not in unit.values and reader.names_missing_place(unit)):
+            unit.predicate = None  # about a thing or a place the problem lacks (reported): no other instead
             continue
         for param in range(len(reader.param_domains[unit.predicate])):
             if param in unit.values:
