@@ -1,13 +1,12 @@
-"""Words that describe rather than ask, and verbs the domain lacks: a place that says which
-thing is meant ("the box sitting on the bench", "in the box on the bench") or where a movable
-place is to be ("in box 2 next to the shelf"), a request whose verb the domain lacks (its
-things are not lent to the next request's verb), a thing of a kind the problem has none of
-("the ladder": it keeps its slot), a plural word that only modifies a name ("the paints" are
-no paint can), a place after its preposition (never the thing put), a number no object carries ("box 3" of
-two boxes: reported, and its request asks for nothing, as one about a place the problem lacks
-does), a bare "on top" (of the
-thing put down before), and a verb the domain lacks read as its WordNet hypernym ("scrub" as
-"clean").
+"""Words that describe rather than ask, and verbs the domain lacks: a place that says which thing
+is meant ("the box sitting on the bench", "in the box on the bench") or where a movable place
+is to be ("in box 2 next to the shelf"), a request whose verb the domain lacks (its things are
+not lent to the next request's verb), a thing of a kind the problem has none of ("the ladder":
+it keeps its slot), a plural word that only modifies a name ("the paints" are no paint can), a
+place after its preposition (never the thing put), a number no object carries ("box 3" of two
+boxes: reported, and its request asks for nothing, as one about a place the problem lacks
+does), a bare "on top" (of the thing put down before), and a verb the domain lacks read as its
+WordNet hypernym ("scrub" as "clean").
 
 The domain (a workshop with WordNet-style object names) and the sentences are written for
 these tests; none comes from a benchmark.
