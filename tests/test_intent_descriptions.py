@@ -5,7 +5,8 @@ not lent to the next request's verb), a thing of a kind the problem has none of 
 it keeps its slot), a plural word that only modifies a name ("the paints" are no paint can), a
 place after its preposition (never the thing put), a number no object carries ("box 3" of two
 boxes: reported, and its request asks for nothing, as one about a place the problem lacks
-does), a bare "on top" (of the thing put down before), and a verb the domain lacks read as its
+does), a bare "on top" (of the thing put down before), a state word before a listed item ("a
+sanded plank": that state, and the list's place), and a verb the domain lacks read as its
 WordNet hypernym ("scrub" as "clean").
 
 The domain (a workshop with WordNet-style object names) and the sentences are written for
@@ -24,17 +25,19 @@ from obtea.logic import dnf, to_text
 DOMAIN = """
 (define (domain workshop)
   (:requirements :strips :typing :negative-preconditions)
-  (:types hammer_n_02 box_n_01 bench_n_01 shelf_n_01 ladder_n_01 paint_can_n_01 - object)
+  (:types hammer_n_02 box_n_01 bench_n_01 shelf_n_01 ladder_n_01 paint_can_n_01 plank_n_01 - object)
   (:predicates (inside ?a - object ?b - object) (ontop ?a - object ?b - object)
-               (nextto ?a - object ?b - object) (dusty ?o - object) (holding ?o - object))
+               (nextto ?a - object ?b - object) (dusty ?o - object) (sanded ?o - object) (holding ?o - object))
 """ + placing_actions("inside", "ontop", "nextto") + """
-  (:action clean_dusty :parameters (?o - object) :precondition (dusty ?o) :effect (not (dusty ?o))))
+  (:action clean_dusty :parameters (?o - object) :precondition (dusty ?o) :effect (not (dusty ?o)))
+  (:action sand :parameters (?o - object) :precondition (not (sanded ?o)) :effect (sanded ?o)))
 """
 
 PROBLEM = """
 (define (problem workshop-1) (:domain workshop)
   (:objects hammer_n_02_1 - hammer_n_02 box_n_01_1 box_n_01_2 - box_n_01 bench_n_01_1 - bench_n_01
-            shelf_n_01_1 - shelf_n_01 paint_can_n_01_1 - paint_can_n_01)
+            shelf_n_01_1 - shelf_n_01 paint_can_n_01_1 - paint_can_n_01
+            plank_n_01_1 - plank_n_01)
   (:init (ontop box_n_01_2 bench_n_01_1) (dusty box_n_01_1) (dusty box_n_01_2) (dusty shelf_n_01_1))
   (:goal (and (inside hammer_n_02_1 box_n_01_1))))
 """
@@ -155,3 +158,9 @@ def test_a_number_no_object_carries_names_nothing_and_is_reported(workshop):
 def test_a_place_the_problem_lacks_borrows_no_other_place(workshop):
     found = terms("Put the hammer on the ladder, and set box 1 on the shelf.", workshop)
     assert found == [{"ontop(box_n_01_1,shelf_n_01_1)"}]  # the hammer goes on no shelf instead
+
+
+def test_a_state_word_before_a_listed_item_asks_for_the_state_and_the_place(workshop):
+    found = terms("Set the hammer, a sanded plank, and a whole box 1 on the shelf.", workshop)
+    assert found == [{"ontop(hammer_n_02_1,shelf_n_01_1)", "ontop(plank_n_01_1,shelf_n_01_1)",
+                      "ontop(box_n_01_1,shelf_n_01_1)", "sanded(plank_n_01_1)"}]

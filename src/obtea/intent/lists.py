@@ -8,15 +8,21 @@ reads every item with the verb's phrase whose words before the missing slot ("in
 before a mention in the last clause that fits the slot: the first such place after the last
 item ("into the drawer by the desk": the drawer). The verb alone does not choose the relation
 ("put" reads as in, on, next to, ...); the preposition at the list's end does.
+
+An item may carry a state word before its name ("a sliced pear"): it is an item like the others
+and asks for that state as well. Adjectives before a name ("a whole melon") belong to the item.
 """
 
 from __future__ import annotations
 
 from .clause_reader import ClauseReader
+from .clauses import AND
 from .cues import DETERMINERS, EVERY
+from .distribution import SEPARATE
 from .lexicon import Phrase, Slot, Word
 from .mentions import Mention
 from .reading import Unit, Value
+from .wordnet import wordnet
 
 #: Words a bare list item may hold besides its name ("and the rulers", "all three cups").
 _ITEM_WORDS = {",", "and", "also", "then", "plus"} | DETERMINERS | EVERY
@@ -29,14 +35,50 @@ def share_list_destination(reader: ClauseReader, units: list[Unit]) -> list[Unit
     while index < len(units):
         head = units[index]
         end = index + 1
-        while end < len(units) and units[end].sentence == head.sentence and _bare(reader, units[end]):
+        states: list[Unit] = []  # "a sliced pear": the item's state, asked for as well
+        while end < len(units) and units[end].sentence == head.sentence and (
+                _bare(reader, units[end]) or _attributed(reader, units[end])):
+            if units[end].phrase is not None:
+                states.append(_state_of(reader, units[end]))
             end += 1
         if end < len(units) and units[end].sentence == head.sentence and _incomplete_head(reader, head) \
-                and (end > index + 1 or _opens_with_item(reader, units[end])) \
-                and not _share(reader, head, units[index + 1 : end], units[end]):
-            del units[end]  # "..., and a stapler into the drawer" with no stapler: it only named the place
+                and (end > index + 1 or _opens_with_item(reader, units[end])):
+            shared = _share(reader, head, units[index + 1 : end], units[end])
+            if shared is False:
+                del units[end]  # "..., and a stapler into the drawer" with no stapler: it only named the place
+            elif shared:
+                units[end + 1 : end + 1] = states
+                end += len(states)
         index = end
     return units
+
+
+def _attributed(reader: ClauseReader, unit: Unit) -> bool:
+    """A clause that names a thing with a state word before it ("a sliced pear"): a one-argument
+    request whose words all stand right before the thing's name."""
+    real = reader.real_mentions(unit)
+    if unit.phrase is None or unit.negated or len(real) != 1 or len(reader.param_domains[unit.predicate]) != 1:
+        return False
+    thing = real[0]
+    return bool(unit.cue) and max(unit.cue) < thing.first and all(
+        i in unit.cue or i in reader.in_mention or reader.tokens[i].text in _ITEM_WORDS or _adjective(reader, i)
+        for i in range(unit.first, unit.last + 1))
+
+
+def _state_of(reader: ClauseReader, unit: Unit) -> Unit:
+    """A copy of an attributed item's request for its state, before the list's phrase reads it."""
+    state = Unit(unit.first, unit.last, AND, sentence=unit.sentence)
+    state.mentions, state.bound, state.cue = unit.mentions, dict(unit.bound), set(unit.cue)
+    reader.adopt(state, unit.phrase, False)
+    return state
+
+
+def _adjective(reader: ClauseReader, position: int) -> bool:
+    """Is the word at ``position`` an adjective right before a name ("a whole melon")?"""
+    lexicon = wordnet()
+    word = reader.tokens[position].text
+    before_name = position + 1 in reader.in_mention
+    return before_name and lexicon is not None and bool(lexicon.synsets(word, "a") or lexicon.synsets(word, "s"))
 
 
 def _incomplete_head(reader: ClauseReader, unit: Unit) -> bool:
@@ -49,23 +91,24 @@ def _bare(reader: ClauseReader, unit: Unit) -> bool:
     if unit.phrase is not None or not reader.real_mentions(unit):
         return False
     return all(i in reader.in_mention or reader.tokens[i].text in _ITEM_WORDS or reader.tokens[i].text.isdigit()
-               for i in range(unit.first, unit.last + 1))
+               or _adjective(reader, i) for i in range(unit.first, unit.last + 1))
 
 
 def _opens_with_item(reader: ClauseReader, unit: Unit) -> bool:
-    """Does the clause begin with a name ("the ruler and the stapler next to ...")?"""
+    """Does the clause begin with a name ("the ruler and the stapler next to ...", "a whole
+    melon on ...")?"""
     first = unit.first
-    while first <= unit.last and reader.tokens[first].text in _ITEM_WORDS:
+    while first <= unit.last and (reader.tokens[first].text in _ITEM_WORDS or _adjective(reader, first)):
         first += 1
     return any(m.first == first for m in reader.real_mentions(unit))
 
 
-def _share(reader: ClauseReader, head: Unit, items: list[Unit], last: Unit) -> bool:
+def _share(reader: ClauseReader, head: Unit, items: list[Unit], last: Unit) -> bool | None:
     """Read the run with the phrase its end chooses; False when the last clause names no item
-    of its own (only the place)."""
+    of its own (only the place), None when it names no place for the head's verb."""
     found = _destination(reader, head, last)
     if found is None:
-        return True
+        return None
     phrase, parameter, place, position = found
     final = [m for m in reader.real_mentions(last) if m.last < position]
     for unit, thing in [(head, head.values[0].mention), *((u, reader.real_mentions(u)[0]) for u in items),
@@ -99,8 +142,8 @@ def _destination(reader: ClauseReader, head: Unit, last: Unit) -> tuple[Phrase, 
             if not all(_accepts(reader, position + k, word) for k, word in enumerate(words)):
                 continue
             after = position + len(words)
-            while after <= last.last and reader.tokens[after].text in DETERMINERS | EVERY:
-                after += 1
+            while after <= last.last and reader.tokens[after].text in DETERMINERS | EVERY | SEPARATE:
+                after += 1  # "on separate plates"
             place = next((m for m in reader.real_mentions(last) if m.first == after
                           and any(o in domains[missing[0]] for o in m.objects)), None)
             if place is not None:
