@@ -164,3 +164,8 @@ def test_a_state_word_before_a_listed_item_asks_for_the_state_and_the_place(work
     found = terms("Set the hammer, a sanded plank, and a whole box 1 on the shelf.", workshop)
     assert found == [{"ontop(hammer_n_02_1,shelf_n_01_1)", "ontop(plank_n_01_1,shelf_n_01_1)",
                       "ontop(box_n_01_1,shelf_n_01_1)", "sanded(plank_n_01_1)"}]
+
+
+def test_the_last_item_of_a_list_may_name_nothing_and_still_name_the_place(workshop):
+    found = terms("Set the hammer, and nails on the shelf.", workshop)
+    assert found == [{"ontop(hammer_n_02_1,shelf_n_01_1)"}]

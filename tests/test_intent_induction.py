@@ -91,6 +91,13 @@ def test_kinds_are_named_by_their_synonyms_and_nearer_hypernyms():
     assert kinds[(singular("clothes"),)] == {"apparel_n_01_1"}  # nouns are matched singular
     assert ("pan",) in kinds and kinds[("pan",)] == {"pan_n_01_1"}
     assert ("entity",) not in kinds  # the top of WordNet names everything: not a kind word
+    assert ("matter",) not in kinds and ("physical", "entity") not in kinds
+
+
+@needs_wordnet
+def test_food_names_dishes_and_baked_goods_alike():
+    kinds = kind_phrases(("cake_n_03_1", "soup_n_01_1", "pan_n_01_1"))
+    assert kinds[("food",)] == {"cake_n_03_1", "soup_n_01_1"}
 
 
 @needs_wordnet

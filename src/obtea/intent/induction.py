@@ -35,8 +35,8 @@ _SENSE_KEY = re.compile(r"^(?P<base>.+?)[_.-](?P<pos>[nvars])[_.-](?P<number>\d{
 _WORDS = re.compile(r"[A-Z]+(?=[A-Z][a-z])|[A-Z]?[a-z]+|[A-Z]+|\d+")
 #: Hypernyms this many levels above a kind still name it ("vegetable" two above "tomato").
 HYPERNYM_LEVELS = 3
-#: ... unless they are this close to the top of WordNet ("object", "whole", "artifact").
-MIN_HYPERNYM_DEPTH = 6
+#: ... unless they are this close to the top of WordNet ("object", "whole", "matter"; "food" is deeper).
+MIN_HYPERNYM_DEPTH = 4
 #: Short words that may end or start a run-together predicate name ("ontop", "nextto").
 _PARTICLES = ("on", "to", "in", "at", "by", "of", "off", "up", "out", "top", "next", "into", "onto")
 

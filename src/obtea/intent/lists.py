@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from .clause_reader import ClauseReader
 from .clauses import AND
-from .cues import DETERMINERS, EVERY
+from .cues import DETERMINERS, EVERY, PLACE_OPENERS
 from .distribution import SEPARATE
 from .lexicon import Phrase, Slot, Word
 from .mentions import Mention
@@ -100,7 +100,16 @@ def _opens_with_item(reader: ClauseReader, unit: Unit) -> bool:
     first = unit.first
     while first <= unit.last and (reader.tokens[first].text in _ITEM_WORDS or _adjective(reader, first)):
         first += 1
-    return any(m.first == first for m in reader.real_mentions(unit))
+    return any(m.first == first for m in reader.real_mentions(unit)) or _missing_item(reader, unit, first)
+
+
+def _missing_item(reader: ClauseReader, unit: Unit, position: int) -> bool:
+    """Is the word at ``position`` a noun the problem has nothing for, right before a preposition
+    of place ("... and drinks on the table" with no drink): an item, though it names nothing."""
+    lexicon = wordnet()
+    after = position + 1
+    return (lexicon is not None and after <= unit.last and position not in reader.in_mention
+            and reader.tokens[after].text in PLACE_OPENERS and bool(lexicon.synsets(reader.tokens[position].text, "n")))
 
 
 def _share(reader: ClauseReader, head: Unit, items: list[Unit], last: Unit) -> bool | None:
