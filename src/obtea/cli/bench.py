@@ -36,6 +36,7 @@ from ..planning.guided import DEFAULT_EXTRA_PER_STEP, DEFAULT_EXTRA_TIME_SHARE, 
 from ..planning.limits import limits_as_default
 from .bench_eai import register as register_eai
 from .common import add_command, add_limit_arguments, apply_limits, check_memory_limit, output_path, print_json
+from .plan import add_extra_arguments
 
 log = logging.getLogger(__name__)
 
@@ -267,7 +268,8 @@ def _register_pddl(benches: argparse._SubParsersAction) -> None:
             "on CPU time) or passes --memory-limit; --max-conditions bounds obtea's search inside\n"
             "it. obtea's plan is replayed on the PDDL files (VAL-style) and counts only when\n"
             "valid. --check fd also runs Fast Downward (A* with LM-cut, optimal; blind A* where\n"
-            "LM-cut refuses the task) under the same limits.\n\n"
+            "LM-cut refuses the task) under the same limits. With --search guided, the rows of\n"
+            "each --extra-conditions / --extra-time budget are kept apart in --results.\n\n"
             "examples:\n"
             "  obtea bench pddl suite/ --check fd --jobs 2 --results suite.jsonl\n"
             "  obtea bench pddl gripper/domain.pddl gripper/prob01.pddl --time-limit 10 --json"
@@ -283,11 +285,7 @@ def _register_pddl(benches: argparse._SubParsersAction) -> None:
     parser.add_argument("--by-domain", action="store_true",
                         help="print one line per domain folder instead of one per problem")
     _add_run_options(parser, plot=False, time_limit=pddl_bench.DEFAULT_TIME_LIMIT)
-    parser.add_argument("--extra-conditions", metavar="N|K/step",
-                        help="--search guided: the budget beyond the optimal plan's conditions, as obtea "
-                             "plan takes it (default: obtea plan's; rows of another budget are kept apart "
-                             "in --results)")
-    parser.add_argument("--extra-time", metavar="S", help="--search guided: as obtea plan takes it (default: its default)")
+    add_extra_arguments(parser, defaults=False)
 
 
 def _pddl(args: argparse.Namespace) -> Bench:

@@ -77,13 +77,18 @@ def add_planner_arguments(parser: argparse.ArgumentParser) -> None:
                              "reference: in the paper's code's order (first reachable term runs)")
 
 
-def add_extra_arguments(parser: argparse.ArgumentParser) -> None:
-    """The guided search's budget beyond the optimal plan's conditions."""
-    parser.add_argument("--extra-conditions", metavar="N|K/step", default=f"{DEFAULT_EXTRA_PER_STEP}/step",
+def add_extra_arguments(parser: argparse.ArgumentParser, *, defaults: bool = True) -> None:
+    """The guided search's budget beyond the optimal plan's conditions.
+
+    ``defaults=False`` leaves both options ``None`` when not given (the help still shows the
+    default they stand for): ``bench pddl`` tells a run with the default budget apart from one
+    that names a budget, and keeps the rows of each budget apart in its results file."""
+    parser.add_argument("--extra-conditions", metavar="N|K/step",
+                        default=f"{DEFAULT_EXTRA_PER_STEP}/step" if defaults else None,
                         help="guided search: conditions expanded beyond the optimal plan's, each on a "
                              "plan from the initial state as cheap as the optimum: at most N, or K per "
                              f"step of the plan (default {DEFAULT_EXTRA_PER_STEP}/step)")
-    parser.add_argument("--extra-time", metavar="S", default=f"{DEFAULT_EXTRA_TIME_SHARE:g}",
+    parser.add_argument("--extra-time", metavar="S", default=f"{DEFAULT_EXTRA_TIME_SHARE:g}" if defaults else None,
                         help="guided search: the extra conditions stop after S times the forward plan's "
                              f"time ('none': no time bound; default {DEFAULT_EXTRA_TIME_SHARE:g})")
 
