@@ -13,6 +13,7 @@ from ..bench import eai_bench
 from ..bench.runner import default_jobs, run_jobs
 from ..errors import ObteaError
 from ..intent.interpreter import DEFAULT_PIPELINE, Pipeline
+from .commands import BENCHES
 from .common import add_command, print_json
 from .interpret import add_backend_arguments
 
@@ -20,7 +21,7 @@ from .interpret import add_backend_arguments
 def register(benches: argparse._SubParsersAction) -> None:
     parser = add_command(
         benches, "eai", handle,
-        help="EAI goal interpretation (VirtualHome, BEHAVIOR): precision, recall, F1, exact match",
+        help=BENCHES["eai"],
         description=(
             "Interpret every task of EAI's goal-interpretation development sets with the task's own\n"
             "PDDL domain and problem, and score the answer's literals against the gold goal with\n"

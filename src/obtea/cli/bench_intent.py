@@ -38,6 +38,7 @@ from ..intent.evaluation import (
     summarize,
 )
 from ..intent.interpreter import DEFAULT_SHOTS, Pipeline
+from .commands import BENCHES
 from .common import add_command, output_path, print_json
 from .interpret import add_backend_arguments, add_domain_arguments, add_prompt_arguments, backend_from_args
 
@@ -51,7 +52,7 @@ KITCHEN = Path(__file__).resolve().parents[3] / "examples" / "pddl" / "kitchen"
 def register(benches: argparse._SubParsersAction) -> None:
     parser = add_command(
         benches, "intent", handle,
-        help="goal-interpretation accuracy (GA, IA, latency) on the café test or development set",
+        help=BENCHES["intent"],
         description=(
             "Interpret an instruction set and score the goals: GA-fF = grammatical within f\n"
             "feedback rounds; IA = logically equivalent to the ground truth after the last round;\n"

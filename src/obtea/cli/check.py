@@ -10,6 +10,7 @@ from ..check import CheckReport, check_tree
 from ..check.bounds import check_file_size
 from ..check.scoring import VERDICTS
 from ..errors import ObteaError
+from .commands import COMMANDS
 from .common import (
     add_command,
     add_limit_arguments,
@@ -25,7 +26,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         subparsers,
         "check",
         handle,
-        help="check a BehaviorTree.CPP XML tree: grounding, goal reached, cost against the optimum, coverage",
+        help=COMMANDS["check"],
         description=(
             "Read a BehaviorTree.CPP v4 XML tree (written by obtea, a person or an LLM), map its\n"
             "leaves to the domain's conditions and actions (node type and ports), tick it in\n"

@@ -11,6 +11,7 @@ from typing import Any
 from ..domain import Domain, describe_group, ground_with_report, load_domain
 from ..domain.model import ActionSchema
 from ..errors import ObteaError
+from .commands import COMMANDS
 from .common import add_command, print_json
 
 
@@ -19,7 +20,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         subparsers,
         "domain",
         handle,
-        help="show a planning domain (objects, predicates, schemas, ground counts)",
+        help=COMMANDS["domain"],
         description=(
             "Show a domain: its objects by type, predicates with their parameter types, action\n"
             "schemas, and the number of ground literals and actions.\n\n"

@@ -10,6 +10,7 @@ from ..bt.export import FORMATS, export_tree, format_for_path, get_format, read_
 from ..bt.export.btcpp_nodes import to_btcpp_domain_header
 from ..errors import ObteaError
 from ..fileio import atomic_write_bytes
+from .commands import COMMANDS
 from .common import add_command, add_problem_arguments, load_task, output_path
 from .export_options import add_retries_argument, check_retries, retries_of
 from .plan import add_planner_arguments, run_planner
@@ -21,7 +22,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         subparsers,
         "export",
         handle,
-        help="write a behavior tree as BehaviorTree.CPP XML, py_trees, Graphviz, text or JSON",
+        help=COMMANDS["export"],
         description=(
             "Plan the goal (or read --tree) and write the behavior tree in another format.\n"
             "Without --format the format follows the extension of --out "

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import argparse
 
-from ..bt.export import format_for_path
 from ..bt.robot_runtime import RETRY_ATTEMPTS
 from ..errors import ObteaError
 
@@ -57,4 +56,6 @@ def check_out_retries(args: argparse.Namespace) -> None:
         return
     if not args.out:
         raise ObteaError("--retries shapes the BehaviorTree.CPP XML that --out writes; add --out tree.xml")
+    from ..bt.export import format_for_path  # the exports load only when a tree is written
+
     check_retries(args, format_for_path(args.out))

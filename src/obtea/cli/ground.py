@@ -9,6 +9,7 @@ from pathlib import Path
 
 from ..errors import ObteaError
 from ..strips import task_to_json, write_problem
+from .commands import COMMANDS
 from .common import add_command, add_problem_arguments, load_task, output_path
 
 
@@ -17,7 +18,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         subparsers,
         "ground",
         handle,
-        help="ground a domain and goal into a problem file (JSON) or PDDL",
+        help=COMMANDS["ground"],
         description=(
             "Ground a domain (and goal) into the ground problem file of DESIGN §4, or write it as\n"
             "a PDDL domain + problem (for Fast Downward and other planners).\n\n"

@@ -25,6 +25,7 @@ from ..intent.interpreter import (
     interpret,
 )
 from ..logic import to_text
+from .commands import COMMANDS
 from .common import add_command, declare_domain_and_problem, output_path, print_json
 
 BACKENDS = ("embedded", "openai", "replay")
@@ -36,7 +37,7 @@ MAX_INSTRUCTION = 2_000
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = add_command(
         subparsers, "interpret", handle,
-        help="turn an instruction into a goal formula (language model + checkers + feedback)",
+        help=COMMANDS["interpret"],
         description=(
             "Read the goal of an instruction from its words (the domain's lexicon and the clause\n"
             "structure); where that finds nothing, ask the language model and, while its answer is\n"

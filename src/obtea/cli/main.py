@@ -1,7 +1,8 @@
 """The ``obtea`` command: argument parsing, logging, and one-line errors for people.
 
 Each subcommand lives in its own module with ``register(subparsers)``, which adds a parser
-whose ``handler(args) -> int`` does the work. Errors derived from
+whose ``handler(args) -> int`` does the work. Only the chosen command's module is imported
+(:mod:`.commands`), so a command starts without loading the others' dependencies. Errors derived from
 :class:`~obtea.errors.ObteaError` print one short ``error: ...`` and exit with the error's
 code (docs/ERRORS.md: 1 bad input, 2 unreachable goal, 4 a limit reached); so do input nested
 too deeply for Python's recursion and running out of memory. SIGTERM ends the command like
@@ -21,12 +22,15 @@ from types import FrameType
 
 from .. import __version__
 from ..errors import EXIT_INTERRUPTED, EXIT_LIMIT, EXIT_TERMINATED, ObteaError, abbreviate
+from .commands import COMMANDS as COMMAND_HELP
+from .commands import Declaration, LazySubParsers
 
-# Subcommand modules, in the order ``obtea --help`` lists them.
-COMMANDS = ("solve", "plan", "run", "view", "interpret", "ground", "export", "check", "domain", "bench")
+#: The subcommands (each one a module of this package), in the order ``obtea --help`` lists them.
+COMMANDS = tuple(COMMAND_HELP)
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """The parser of ``obtea``: every command is listed, and declared once parsing chooses it."""
     parser = argparse.ArgumentParser(
         prog="obtea",
         description=(
@@ -39,10 +43,19 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("-v", "--verbose", action="count", default=0, help="more log output (-vv for debug)")
     parser.add_argument("--debug", action="store_true", default=False,
                         help="show tracebacks instead of one-line errors")
-    subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
-    for name in COMMANDS:
-        importlib.import_module(f"{__package__}.{name}").register(subparsers)
+    subparsers = parser.add_subparsers(dest="command", metavar="COMMAND", action=LazySubParsers)
+    for name, help in COMMAND_HELP.items():
+        subparsers.add_lazy(name, help, _module_register(name))
     return parser
+
+
+def _module_register(name: str) -> Declaration:
+    """The ``register`` of the command module ``name``, imported when it is called."""
+
+    def register(subparsers: LazySubParsers) -> None:
+        importlib.import_module(f"{__package__}.{name}").register(subparsers)
+
+    return register
 
 
 #: Options of ``obtea`` itself, before any command (they take no value).

@@ -7,11 +7,10 @@ import json
 import sys
 
 from ..bt import to_text
-from ..bt.export import write_tree
-from ..domain.pddl.plan_file import write_ipc_plan
 from ..errors import LimitExceededError, ObteaError, UnreachableGoalError
 from ..planning import ALGORITHMS, ASSEMBLIES, SEARCHES, PlanResult, plan
 from ..planning.guided import DEFAULT_EXTRA_PER_STEP, DEFAULT_EXTRA_TIME_SHARE, ExtraBudget
+from .commands import COMMANDS
 from .common import (
     add_command,
     add_limit_arguments,
@@ -29,7 +28,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         subparsers,
         "plan",
         handle,
-        help="plan a goal into a behavior tree",
+        help=COMMANDS["plan"],
         description=(
             "Plan the goal of a problem (or --goal) into a behavior tree that reaches it at minimal\n"
             "cost from the initial state. Exit code 2 when the goal is unreachable.\n\n"
@@ -123,9 +122,13 @@ def handle(args: argparse.Namespace) -> int:
         if args.json:
             print_json({"goal_dnf": None, "cost": None, "plan": None, "bt": None, "stats": None})
         raise
-    if args.out:
+    if args.out:  # the writers (and the PDDL reader beside the plan writer) load only when asked for
+        from ..bt.export import write_tree
+
         write_tree(result.tree, task, args.out, domain=domain, retries=retries_of(args))
     if args.plan_out:
+        from ..domain.pddl.plan_file import write_ipc_plan
+
         write_ipc_plan(task, result.plan, result.cost, args.plan_out)
     if args.json:
         print_json(result.to_json())

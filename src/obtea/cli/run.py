@@ -14,6 +14,7 @@ from ..fileio import parse_json, read_text_file
 from ..strips import State, Task
 from ..strips.task import condition_holds
 from ..suggest import closest_names
+from .commands import COMMANDS
 from .common import add_command, add_problem_arguments, load_task, output_path, print_json
 from .plan import add_planner_arguments, run_planner
 
@@ -25,7 +26,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         subparsers,
         "run",
         handle,
-        help="execute the behavior tree in simulation and print the metrics",
+        help=COMMANDS["run"],
         description=(
             "Tick the planned behavior tree (or a saved one, --tree) against a simulated world\n"
             "from the initial state and report cost, condition ticks, literal checks and steps.\n"

@@ -19,6 +19,7 @@ from ..intent.interpreter import Interpretation
 from ..intent.wording import goal_words
 from ..logic import Formula, to_text
 from ..strips import Task
+from .commands import COMMANDS
 from .common import add_command, add_init_argument, apply_init, init_atoms, output_path, print_json
 from .export_options import add_retries_argument, check_out_retries, retries_of
 from .interpret import (
@@ -35,7 +36,7 @@ from .plan import add_planner_arguments, print_result, run_planner
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = add_command(
         subparsers, "solve", handle,
-        help="instruction in, behavior tree out (the whole pipeline; the default command)",
+        help=COMMANDS["solve"],
         description=(
             "Interpret an instruction as a goal, say it in plain words, then plan the behavior tree\n"
             "that reaches it at minimal cost. `obtea \"...\"` is short for `obtea solve \"...\"`.\n"

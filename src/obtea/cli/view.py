@@ -10,6 +10,7 @@ from ..bt import Node
 from ..errors import ObteaError
 from ..fileio import atomic_write_text
 from ..strips import Task
+from .commands import COMMANDS
 from .common import add_command, add_problem_arguments, load_task, output_path
 from .plan import add_planner_arguments
 
@@ -19,7 +20,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         subparsers,
         "view",
         handle,
-        help="write (or serve) an HTML page to explore the tree and replay its run tick by tick",
+        help=COMMANDS["view"],
         description=(
             "Plan the goal (or read --tree), run it in simulation and write one self-contained HTML\n"
             "page: the instruction, the goal and its DNF, the tree (folded sub-trees, search) and a\n"
