@@ -10,8 +10,9 @@ would not be optimal). A plan step that achieves nothing the rest of the plan ne
 (else the plan would not be optimal) and is left out.
 
 Around the spine, the search goes on as OBTEA's A* (``g + h`` with h_max from the initial
-state, lazy regression, subset pruning) seeded with the spine's conditions, keeping only
-conditions with ``g + h <= C*`` — those that can lie on an optimal plan from the initial state —
+state, lazy regression through :func:`.obtea.regress_cheapest`, subset pruning) seeded with
+the spine's conditions, keeping only conditions with ``g + h <= C*`` — those that can lie on an
+optimal plan from the initial state —
 and stopping once the :class:`ExtraBudget` is spent: by default
 :data:`DEFAULT_EXTRA_PER_STEP` more expanded conditions per spine condition, and no longer than
 :data:`DEFAULT_EXTRA_TIME_SHARE` times the forward plan's time (docs/PDDL_BENCHMARKS.md, "The
@@ -41,9 +42,8 @@ from .forward import time_left
 from .heuristic import HMax
 from .limits import Budget
 from .mutex import MutexIndex
-from .obtea import _Achievers, _false_in, _found, _queue_achievers
+from .obtea import _Achievers, _found, _queue_achievers, regress_cheapest
 from .search import SubgoalSearch
-from .search import regressed as _regressed
 from .subset_index import SubsetIndex
 
 #: Conditions expanded beyond the spine, by default, per condition of the spine.
@@ -179,22 +179,8 @@ def plan_subgoal(task: Task, goal: Condition, plan: list[Action], heuristic: HMa
         if budget is not None:
             budget.check(len(best))
         if type(item) is _Achievers:
-            parent = item.condition
-            for action in item.take_cheapest():
-                regressed = _regressed(action, parent, mutex)
-                if regressed is None:
-                    continue
-                explored += 1
-                new_cost = cost + action.cost
-                if new_cost >= best.get(regressed, math.inf) or index.has_subset_of(regressed, new_cost):
-                    continue
-                h = heuristic(regressed)
-                if new_cost + h > slack:
-                    continue  # on no plan from the initial state as cheap as the optimum
-                best[regressed] = new_cost
-                via[regressed] = action
-                entry = (new_cost + h, _false_in(regressed, init), -new_cost, next(counter), new_cost, regressed)
-                heapq.heappush(frontier, entry)
+            explored += regress_cheapest(item, cost, frontier, counter, best, via, index, init, mutex, heuristic,
+                                         slack)[0]
             _queue_achievers(frontier, counter, item)
             continue
         condition = item

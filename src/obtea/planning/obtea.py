@@ -97,33 +97,11 @@ def plan_subgoal(
         if budget is not None:
             budget.check(len(best))
         if type(item) is _Achievers:
-            parent = item.condition
-            for action in item.take_cheapest():
-                regressed = _regressed(action, parent, mutex)
-                if regressed is None:
-                    continue
-                explored += 1
-                new_cost = cost + action.cost
-                if new_cost == math.inf:
-                    raise LimitExceededError(
-                        f"the cost of a plan overflows ({cost:g} + {action.cost:g} for {action.name}): "
-                        "the action costs are too large to add up; scale them down"
-                    )
-                if new_cost >= best.get(regressed, math.inf) or index.has_subset_of(regressed, new_cost):
-                    continue
-                unmet = _false_in(regressed, init)
-                if heuristic is None:
-                    entry = (new_cost, unmet, 0.0, next(counter), new_cost, regressed)
-                else:
-                    h = heuristic(regressed)
-                    if h == math.inf:
-                        continue  # needs a literal no relaxed path from the initial state reaches
-                    entry = (new_cost + h, unmet, -new_cost, next(counter), new_cost, regressed)
-                best[regressed] = new_cost
-                via[regressed] = action
-                heapq.heappush(frontier, entry)
-                if not unmet and (incumbent is None or new_cost < best[incumbent]):
-                    incumbent = regressed
+            regressions, holding = regress_cheapest(item, cost, frontier, counter, best, via, index, init, mutex,
+                                                    heuristic)
+            explored += regressions
+            if holding is not None and (incumbent is None or best[holding] < best[incumbent]):
+                incumbent = holding
             _queue_achievers(frontier, counter, item)
             continue
         condition = item
@@ -139,6 +117,63 @@ def plan_subgoal(
         h = heuristic(condition) if heuristic is not None else 0.0
         _queue_achievers(frontier, counter, _Achievers(condition, cost, h, by_cost))
     return SubgoalSearch(goal, None, None, len(expanded), explored)
+
+
+def regress_cheapest(
+    achievers: _Achievers,
+    cost: float,
+    frontier: list,
+    counter: itertools.count,
+    best: dict[Condition, float],
+    via: dict[Condition, Action],
+    index: SubsetIndex,
+    init,
+    mutex: MutexIndex | None,
+    heuristic: HMax | None,
+    bound: float = math.inf,
+) -> tuple[int, Condition | None]:
+    """Regress the expanded condition of ``achievers`` (of cost ``cost``) through its cheapest
+    pending achievers, and queue every regressed condition cheaper than its known cost and
+    not dominated by an expanded subset: the step OBTEA's search and the guided one share.
+
+    With a ``heuristic`` the entries are ordered by ``g + h``, and a condition it rates
+    unreachable, or whose ``g + h`` exceeds ``bound`` (the guided search's optimum), is
+    dropped. A cost that overflows is past a finite ``bound``, and an error without one.
+    Returns the number of regressions made and the first queued condition that holds in
+    ``init`` (``None``: none does); all the conditions one call queues cost the same.
+    """
+    parent = achievers.condition
+    regressions = 0
+    holding: Condition | None = None
+    for action in achievers.take_cheapest():
+        regressed = _regressed(action, parent, mutex)
+        if regressed is None:
+            continue
+        regressions += 1
+        new_cost = cost + action.cost
+        if new_cost == math.inf:
+            if bound < math.inf:
+                continue  # past the bound
+            raise LimitExceededError(
+                f"the cost of a plan overflows ({cost:g} + {action.cost:g} for {action.name}): "
+                "the action costs are too large to add up; scale them down"
+            )
+        if new_cost >= best.get(regressed, math.inf) or index.has_subset_of(regressed, new_cost):
+            continue
+        unmet = _false_in(regressed, init)
+        if heuristic is None:
+            entry = (new_cost, unmet, 0.0, next(counter), new_cost, regressed)
+        else:
+            h = heuristic(regressed)
+            if h == math.inf or new_cost + h > bound:
+                continue  # needs a literal no relaxed path from the initial state reaches, or dearer
+            entry = (new_cost + h, unmet, -new_cost, next(counter), new_cost, regressed)
+        best[regressed] = new_cost
+        via[regressed] = action
+        heapq.heappush(frontier, entry)
+        if not unmet and holding is None:
+            holding = regressed
+    return regressions, holding
 
 
 class _Achievers:
