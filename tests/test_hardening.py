@@ -454,8 +454,9 @@ def test_limit_options_are_checked(capsys) -> None:
 
 @pytest.mark.slow
 def test_the_memory_limit_ends_in_exit_4(tmp_path) -> None:
-    """In a child process: its address space may grow 40 MB more than at the start."""
-    args = _blocksworld(tmp_path, 8) + ["--max-conditions", "0", "--time-limit", "0"]
+    """In a child process: its address space may grow 40 MB more than at the start, the
+    modules of ``plan`` included; searching a tower of 9 blocks needs far more."""
+    args = _blocksworld(tmp_path, 9) + ["--max-conditions", "0", "--time-limit", "0"]
     script = (
         "import re, sys\n"
         "from obtea.cli.main import main\n"
