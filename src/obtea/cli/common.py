@@ -6,15 +6,17 @@ import argparse
 import json
 import sys
 from collections.abc import Callable
-from typing import Any, NamedTuple
+from typing import TYPE_CHECKING, Any, NamedTuple
 
-from ..domain.model import Domain
-from ..domain.state import StateAtom, parse_state, state_from_domain, state_from_task
 from ..errors import LimitExceededError, ObteaError, StateError, abbreviate
 from ..fileio import read_text_file
 from ..planning.limits import SearchLimits
 from ..processes import deadline_alarm
 from ..strips import Task, read_problem
+
+if TYPE_CHECKING:  # the domain modules load when a command reads a domain, not to declare options
+    from ..domain.model import Domain
+    from ..domain.state import StateAtom
 
 #: Interactive defaults of the search limits (docs/ERRORS.md).
 DEFAULT_TIME_LIMIT = 60.0
@@ -107,6 +109,8 @@ def add_init_argument(parser: argparse.ArgumentParser) -> None:
 
 def read_init_argument(spec: str) -> list[StateAtom]:
     """The atoms of an ``--init`` value (text, ``@FILE`` or ``-``)."""
+    from ..domain.state import parse_state
+
     if spec == "-":
         return parse_state(sys.stdin.read(), "<stdin>")
     if spec.startswith("@"):
@@ -126,6 +130,8 @@ def apply_init(task: Task, atoms: list[StateAtom] | None, domain: Domain | None 
     domain when there is one, else against the ground task)."""
     if atoms is None:
         return task
+    from ..domain.state import state_from_domain, state_from_task
+
     return state_from_domain(domain, task, atoms) if domain is not None else state_from_task(task, atoms)
 
 
