@@ -7,11 +7,10 @@ import json
 import sys
 
 from ..bt import to_text
-from ..bt.export import write_tree
-from ..domain.pddl.plan_file import write_ipc_plan
 from ..errors import LimitExceededError, ObteaError, UnreachableGoalError
 from ..planning import ALGORITHMS, ASSEMBLIES, SEARCHES, PlanResult, plan
 from ..planning.guided import DEFAULT_EXTRA_PER_STEP, DEFAULT_EXTRA_TIME_SHARE, ExtraBudget
+from .commands import COMMANDS
 from .common import (
     add_command,
     add_limit_arguments,
@@ -29,7 +28,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         subparsers,
         "plan",
         handle,
-        help="plan a goal into a behavior tree",
+        help=COMMANDS["plan"],
         description=(
             "Plan the goal of a problem (or --goal) into a behavior tree that reaches it at minimal\n"
             "cost from the initial state. Exit code 2 when the goal is unreachable.\n\n"
@@ -77,13 +76,18 @@ def add_planner_arguments(parser: argparse.ArgumentParser) -> None:
                              "reference: in the paper's code's order (first reachable term runs)")
 
 
-def add_extra_arguments(parser: argparse.ArgumentParser) -> None:
-    """The guided search's budget beyond the optimal plan's conditions."""
-    parser.add_argument("--extra-conditions", metavar="N|K/step", default=f"{DEFAULT_EXTRA_PER_STEP}/step",
+def add_extra_arguments(parser: argparse.ArgumentParser, *, defaults: bool = True) -> None:
+    """The guided search's budget beyond the optimal plan's conditions.
+
+    ``defaults=False`` leaves both options ``None`` when not given (the help still shows the
+    default they stand for): ``bench pddl`` tells a run with the default budget apart from one
+    that names a budget, and keeps the rows of each budget apart in its results file."""
+    parser.add_argument("--extra-conditions", metavar="N|K/step",
+                        default=f"{DEFAULT_EXTRA_PER_STEP}/step" if defaults else None,
                         help="guided search: conditions expanded beyond the optimal plan's, each on a "
                              "plan from the initial state as cheap as the optimum: at most N, or K per "
                              f"step of the plan (default {DEFAULT_EXTRA_PER_STEP}/step)")
-    parser.add_argument("--extra-time", metavar="S", default=f"{DEFAULT_EXTRA_TIME_SHARE:g}",
+    parser.add_argument("--extra-time", metavar="S", default=f"{DEFAULT_EXTRA_TIME_SHARE:g}" if defaults else None,
                         help="guided search: the extra conditions stop after S times the forward plan's "
                              f"time ('none': no time bound; default {DEFAULT_EXTRA_TIME_SHARE:g})")
 
@@ -118,9 +122,13 @@ def handle(args: argparse.Namespace) -> int:
         if args.json:
             print_json({"goal_dnf": None, "cost": None, "plan": None, "bt": None, "stats": None})
         raise
-    if args.out:
+    if args.out:  # the writers (and the PDDL reader beside the plan writer) load only when asked for
+        from ..bt.export import write_tree
+
         write_tree(result.tree, task, args.out, domain=domain, retries=retries_of(args))
     if args.plan_out:
+        from ..domain.pddl.plan_file import write_ipc_plan
+
         write_ipc_plan(task, result.plan, result.cost, args.plan_out)
     if args.json:
         print_json(result.to_json())
