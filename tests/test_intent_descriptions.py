@@ -6,8 +6,9 @@ it keeps its slot), a plural word that only modifies a name ("the paints" are no
 place after its preposition (never the thing put), a number no object carries ("box 3" of two
 boxes: reported, and its request asks for nothing, as one about a place the problem lacks
 does), a bare "on top" (of the thing put down before), a state word before a listed item ("a
-sanded plank": that state, and the list's place), and a verb the domain lacks read as its
-WordNet hypernym ("scrub" as "clean").
+sanded plank": that state, and the list's place), a verb the domain lacks read as its WordNet
+hypernym ("scrub" as "clean"), and a word of its own that is no misspelling of a kind word
+("stool" is no "tool").
 
 The domain (a workshop with WordNet-style object names) and the sentences are written for
 these tests; none comes from a benchmark.
@@ -169,3 +170,8 @@ def test_a_state_word_before_a_listed_item_asks_for_the_state_and_the_place(work
 def test_the_last_item_of_a_list_may_name_nothing_and_still_name_the_place(workshop):
     found = terms("Set the hammer, and nails on the shelf.", workshop)
     assert found == [{"ontop(hammer_n_02_1,shelf_n_01_1)"}]
+
+
+def test_a_word_of_its_own_is_no_misspelling_of_a_kind_word(workshop):
+    # "stool" is one letter from "tool" (the hammer's kind), but a word of its own
+    assert terms("Dust the stool.", workshop) == []

@@ -34,6 +34,7 @@ from ..domain.model import Domain
 from .grammar import goal_parameter_types, goal_predicates
 from .induction import kind_phrases, split_name
 from .text import NUMBER_WORDS, ORDINAL_WORDS, singular
+from .wordnet import wordnet
 
 #: Parameter types with at most this many objects are kept whole when their predicate is named.
 SMALL_TYPE = 8
@@ -202,10 +203,22 @@ def spell(words: list[str], vocabulary: frozenset[str]) -> list[str]:
             fixed.append(_swapped(word, vocabulary))
         elif len(word) >= FUZZY_MIN_LENGTH:
             close = difflib.get_close_matches(word, vocabulary, n=1, cutoff=FUZZY_RATIO)
-            fixed.append(close[0] if close else word)
+            fixed.append(close[0] if close and not _other_word(word, close[0]) else word)
         else:
             fixed.append(word)
     return fixed
+
+
+def _other_word(word: str, close: str) -> bool:
+    """Is ``word`` a word of its own (in WordNet) that does not mean ``close``? "stool" is no
+    misspelt "tool"; "yoghurt" is a spelling of "yogurt" (a synonym) and "toothpaste" of
+    ``tooth_paste``, so they may be corrected."""
+    lexicon = wordnet()
+    joined = close.replace("_", "").replace("-", "")
+    if lexicon is None or joined == word:  # "toothpaste" for tooth_paste
+        return False
+    senses = [s for pos in ("n", "v", "a") for s in lexicon.synsets(word, pos)]
+    return bool(senses) and not any(joined == lemma.lower().replace("_", "") for s in senses for lemma in s.lemmas)
 
 
 def _stem_match(keyword: str, word: str) -> bool:
