@@ -60,9 +60,12 @@ def test_to_a_place_takes_the_relation_the_place_suggests(storeroom, instruction
     assert [to_text(c) for c in reading.candidates[:1]] == [literal]
 
 
-def test_carrying_one_thing_to_another_keeps_every_request(storeroom):
-    result = interpret("Move crate 2 to the floor and place crate 1 on top of crate 2.", storeroom, None,
-                       pipeline="structure")
+@pytest.mark.parametrize("instruction", [
+    "Move crate 2 to the floor and place crate 1 on top of crate 2.",
+    "Move crate 2 to the floor and place crate 1 on top of it.",  # "it": crate 2, not crate 1 itself
+])
+def test_carrying_one_thing_to_another_keeps_every_request(storeroom, instruction):
+    result = interpret(instruction, storeroom, None, pipeline="structure")
     [term] = dnf(result.goal)
     assert {str(literal) for literal in term} == {"onfloor(crate_n_01_2,floor_n_01_1)",
                                                       "ontop(crate_n_01_1,crate_n_01_2)"}

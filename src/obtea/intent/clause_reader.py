@@ -400,7 +400,8 @@ class ClauseReader:
             for j in range(pos, limit + 1):
                 mention = starts.get(j)
                 if mention is None and j == pronoun:  # "put them on the bed": them fills a slot
-                    mention = self.pronoun_mention(j, domains[element.parameter])
+                    taken = {o for m in bound.values() for o in m.objects}  # "put crate 1 on it": not on itself
+                    mention = self.pronoun_mention(j, domains[element.parameter] - taken)
                     if mention is None:
                         break  # "them" stands for nothing named: the slot is its, and stays open
                 if mention is None or mention in bound.values():
