@@ -85,3 +85,28 @@ def test_words_no_action_reads_ask_for_no_walk(storeroom):
 def test_a_told_visit_still_ends_where_it_went(storeroom):
     result = interpret("I pet the bin.", storeroom, None, pipeline="structure")
     assert str(result.goal) == "near(bin_n_01_1)"
+
+
+GARAGE = """
+(define (domain garage)
+  (:requirements :strips :typing)
+  (:types car bay)
+  (:predicates (parked ?c - car ?b - bay) (washed-in ?c - car ?b - bay) (driving ?c - car))
+  (:action park :parameters (?c - car ?b - bay) :precondition (driving ?c)
+     :effect (and (parked ?c ?b) (not (driving ?c))))
+  (:action wash :parameters (?c - car ?b - bay) :precondition (parked ?c ?b) :effect (washed-in ?c ?b)))
+"""
+
+GARAGE_PROBLEM = """
+(define (problem garage-1) (:domain garage)
+  (:objects van - car bay1 bay2 - bay)
+  (:init (driving van))
+  (:goal (parked van bay1)))
+"""
+
+
+def test_a_way_of_putting_reads_put_too(tmp_path):
+    # WordNet makes "park" a way of putting a thing somewhere: "put the van in bay 2" parks it
+    garage = pddl_domain(tmp_path, GARAGE, GARAGE_PROBLEM)
+    reading = analyse("Put the van in bay 2.", garage)
+    assert [to_text(c) for c in reading.candidates[:1]] == ["parked(van,bay2)"]

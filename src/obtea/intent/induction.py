@@ -191,3 +191,20 @@ def verb_alternatives(verb: str) -> tuple[str, ...]:
     for below in net.hyponyms(first, 1):
         found += [lemma for lemma in below.lemmas if "_" not in lemma and "-" not in lemma]
     return tuple(dict.fromkeys(found))
+
+
+#: What people say for putting a thing somewhere, whatever the domain calls it.
+PLACING_VERBS = ("put", "place", "set")
+
+
+def places_things(verb: str) -> bool:
+    """Is one of the verb's first two senses a way of putting a thing somewhere (its WordNet
+    hypernym is "put, set, place": "shelve", "park", "plant")?"""
+    net = wordnet()
+    if net is None or verb in PLACING_VERBS:
+        return False
+    for sense in net.synsets(verb, "v")[:2]:
+        for above, _level in net.hypernyms(sense, 1):
+            if set(PLACING_VERBS) <= set(above.lemmas):
+                return True
+    return False

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 
 from ..domain.model import Domain, PredicatePhrases
 from .grammar import goal_predicates
-from .induction import name_words, opposites, split_name, verb_alternatives
+from .induction import name_words, opposites, places_things, split_name, verb_alternatives
 from .text import normal_word, stem
 
 _SLOT = re.compile(r"^\{([^}=]*)(?:=([^}]*))?\}$")
@@ -201,6 +201,9 @@ def _derived(domain: Domain, predicate: str, verbs: dict[str, tuple[str, bool, b
                     continue  # "place_nextto" without its "next to" is no relation
                 objects = [f"{{{atom.args.index(n)}}}" for n in names if n in atom.args]
                 sign.append(" ".join([verb, *objects]))
+                if len(objects) == 2 and sign is positive and places_things(verb.split("|")[0]):
+                    # "shelve {0} {1}" is also "put {0} on {1}": the action is a way of putting
+                    sign.append(f"put|place|set|leave {objects[0]} on|onto|in|into|at {objects[1]}")
                 verb_words = verb.split()
                 if len(verb_words) == 2 and len(objects) == 1:  # "switch on {0}": "switch {0} on"
                     sign.append(f"{verb_words[0]} {objects[0]} {verb_words[1]}")
