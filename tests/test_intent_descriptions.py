@@ -175,3 +175,9 @@ def test_the_last_item_of_a_list_may_name_nothing_and_still_name_the_place(works
 def test_a_word_of_its_own_is_no_misspelling_of_a_kind_word(workshop):
     # "stool" is one letter from "tool" (the hammer's kind), but a word of its own
     assert terms("Dust the stool.", workshop) == []
+
+
+def test_a_name_word_that_ends_its_phrase_names_the_object(workshop):
+    # "the paint" of paint_can_n_01_1, as a list item: the can (before a noun it only qualifies it)
+    found = terms("Dust the shelf and the paint, then put the hammer in box 1.", workshop)
+    assert found and all("~dusty(paint_can_n_01_1)" in term for term in found)

@@ -12,7 +12,8 @@ from obtea.logic import Atom, evaluate, parse_goal
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples" / "pddl"
 # optimal costs, checked by hand and against Fast Downward (tests/test_fast_downward.py)
 OPTIMAL = {("blocksworld", "p01"): 9, ("blocksworld", "p02"): 14, ("blocksworld", "p03"): 6,
-           ("gripper", "p01"): 26, ("gripper", "p02"): 19, ("kitchen", "p01"): 13, ("library", "p01"): 3}
+           ("gripper", "p01"): 26, ("gripper", "p02"): 19, ("kitchen", "p01"): 13, ("library", "p01"): 3,
+           ("greenhouse", "p01"): 3}
 
 
 def example(domain: str, problem: str):

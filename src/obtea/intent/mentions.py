@@ -24,6 +24,11 @@ from .object_resolution import name_index, name_words, spell
 from .text import Token, singular
 
 _FILLERS = {"number", "no", "nr", "num", "."}
+#: Words after which a noun phrase has ended.
+_PHRASE_ENDS = {",", ".", "!", "?", ";", ":", "and", "or", "but", "then", "please"}
+_ARTICLES = {"the", "a", "an", "my", "our", "your", "this", "that"}
+_PREPOSITIONS = {"in", "into", "inside", "on", "onto", "at", "to", "by", "near", "from", "of", "under", "beside",
+                 "behind", "with", "off", "over", "next"}
 _LIST_WORDS = {"and": "and", "or": "or", ",": "and"}
 #: Words between two numbers that name every number between them ("tables 2 through 5").
 _RANGE_WORDS = {"through", "thru"}
@@ -134,8 +139,10 @@ def find_mentions(tokens: list[Token], domain: Domain, counts: Collection[int] =
         modifiers = None if heads else index.modifiers.get(word)  # "the hall"
         if heads or modifiers:
             raw = tokens[positions[k]].text
+            plural = raw != singular(raw)
             mentions.append(Mention(positions[k], positions[k], tuple(_ordered(heads or modifiers, domain)),
-                                    exact=False, plural=raw != singular(raw), weak=bool(modifiers)))
+                                    exact=False, plural=plural,
+                                    weak=bool(modifiers) and (plural or not _names_by_modifier(tokens, positions[k]))))
     return sorted(mentions, key=lambda m: m.first)
 
 
@@ -165,6 +172,19 @@ def _stands_alone(words: list[str], k: int) -> bool:
 
 def _ordered(names, domain: Domain) -> list[str]:
     return [name for name in domain.objects if name in names]
+
+
+def _names_by_modifier(tokens: list[Token], position: int) -> bool:
+    """Does the modifier word at ``position`` name its object by itself: a singular word that
+    ends its noun phrase and follows no preposition ("water the basil and the cactus" for
+    cactus-pot)? Before another noun it only qualifies it ("the lunch rush"), after a
+    preposition it is a place ("the light in the hall"), and a plural one is a kind ("the oils")."""
+    if position + 1 < len(tokens) and tokens[position + 1].text not in _PHRASE_ENDS:
+        return False
+    before = position - 1
+    while before >= 0 and tokens[before].text in _ARTICLES:
+        before -= 1
+    return before < 0 or tokens[before].text not in _PREPOSITIONS
 
 
 def find_unknowns(tokens: list[Token], domain: Domain) -> list[Unknown]:
