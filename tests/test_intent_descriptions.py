@@ -181,3 +181,8 @@ def test_a_name_word_that_ends_its_phrase_names_the_object(workshop):
     # "the paint" of paint_can_n_01_1, as a list item: the can (before a noun it only qualifies it)
     found = terms("Dust the shelf and the paint, then put the hammer in box 1.", workshop)
     assert found and all("~dusty(paint_can_n_01_1)" in term for term in found)
+
+
+def test_a_word_right_after_a_subject_is_a_verb_not_a_name(workshop):
+    reading = analyse("I can't reach the shelf; please dust box 1.", workshop)
+    assert "paint_can_n_01_1" not in reading.mentioned  # "can" is no paint can

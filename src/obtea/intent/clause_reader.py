@@ -67,8 +67,11 @@ class ClauseReader:
         self.tokens = tokenize(instruction)
         self.counts = counted_positions(instruction, self.tokens)  # "two bulbs": a count, not bulb 2
         self.mentions = find_mentions(self.tokens, domain, self.counts)
-        # "the vegetables" are no vegetable oil: a plural word that only modifies a name names nothing
-        self.mentions = [m for m in self.mentions if not (m.weak and m.plural and m.first == m.last)]
+        # "the vegetables" are no vegetable oil: a plural word that only modifies a name names nothing;
+        # "I can't see": a word right after a subject is a verb ("can" names no watering can)
+        self.mentions = [m for m in self.mentions if not (m.weak and m.plural and m.first == m.last)
+                         and not (m.first == m.last and not m.exact and m.first > 0
+                                  and self.tokens[m.first - 1].text in SUBJECTS)]
         self.unknowns = [u for u in find_unknowns(self.tokens, domain)
                          if not any(m.first <= u.last and u.first <= m.last for m in self.mentions if m.exact)]
         missing = find_missing_instances(self.tokens, self.mentions, self.counts)  # "seat 1", only seat 2 here
