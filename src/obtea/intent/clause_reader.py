@@ -17,12 +17,14 @@ The passes across clauses (:mod:`obtea.intent.passes`) use its helpers (``adopt`
 from __future__ import annotations
 
 import itertools
+from collections import Counter
 from dataclasses import replace
 
 from ..domain.model import Domain
-from .anaphora import SLOT_PRONOUNS, antecedent_objects
+from ..logic import Atom
+from .anaphora import SLOT_PRONOUNS, antecedent_objects, oblique
 from .clauses import AND
-from .contents import content_mentions
+from .contents import Pair, content_mentions
 from .cues import (
     ANAPHORS,
     CANCEL_NEGATION,
@@ -54,6 +56,8 @@ from .text import SENTENCE_END, span_text, tokenize
 
 MAX_GAP = 3  # tokens a phrase may skip between two of its elements
 
+#: Words after which a noun phrase has ended.
+_PHRASE_ENDS = SENTENCE_END | {",", ":", "and", "or", "but", "then", "please"}
 #: Words that join the nouns of one list, over which a leading "all" carries.
 _LIST_JOINERS = {",", "and"}
 
@@ -66,7 +70,8 @@ class ClauseReader:
         self.domain = domain
         self.tokens = tokenize(instruction)
         self.counts = counted_positions(instruction, self.tokens)  # "two bulbs": a count, not bulb 2
-        self.mentions = find_mentions(self.tokens, domain, self.counts)
+        self.mentions = [replace(m, weak=False) if self._names_by_itself(m) else m
+                         for m in find_mentions(self.tokens, domain, self.counts)]
         # "the vegetables" are no vegetable oil: a plural word that only modifies a name names nothing;
         # "I can't see": a word right after a subject is a verb ("can" names no watering can)
         self.mentions = [m for m in self.mentions if not (m.weak and m.plural and m.first == m.last)
@@ -78,8 +83,13 @@ class ClauseReader:
         self.unknowns += missing
         self.mentions = [m for m in self.mentions if not any(u.first == m.first for u in missing)]
         self.mentions = _resolve_heads(drop_opening_verbs(self.tokens, self.mentions))  # "Vacuum the rugs"
-        self.mentions = content_mentions(self.tokens, self.mentions, domain.init, domain.objects)  # "everything in the box"
-        self.mentions, described = located_mentions(self.tokens, self.mentions, domain.init)  # "the tub located on the floor"
+        atoms = [Atom.from_text(fact) for fact in domain.init]
+        #: The initial state's two-argument facts (predicate, thing, place): where things are.
+        self.pairs: list[Pair] = [(atom.predicate, *atom.args) for atom in atoms if len(atom.args) == 2]
+        #: How many of each relation's initial facts have each object as their last argument (the place).
+        self.held = Counter((atom.predicate, atom.args[-1]) for atom in atoms if len(atom.args) >= 2)
+        self.mentions = content_mentions(self.tokens, self.mentions, self.pairs, domain.objects)  # "everything in the box"
+        self.mentions, described = located_mentions(self.tokens, self.mentions, self.pairs)  # "the tub located on the floor"
         self.in_mention = {i for m in [*self.mentions, *described] for i in range(m.first, m.last + 1)}
         self.unknowns += find_absent_kinds(self.tokens, domain, [*self.mentions, *described])  # "the bathtub", none here
         #: The words of the domain's one-argument predicates ("sliced", "stained"): adjectives.
@@ -99,9 +109,22 @@ class ClauseReader:
         self.places = set().union(*(d[-1] - d[0] for d in relations)) if relations else set()
         self.context: str | None = None  # where the speaker is ("I'm at table 3")
         self.init = set(domain.init)
-        self.static = set(domain.static_predicates())
+        static = set(domain.static_predicates())
+        #: Things the initial state places somewhere by a relation some action changes: they can move.
+        self.movable = {thing for name, thing, place in self.pairs if name not in static and thing != place}
         self.instruments = self._instruments()
         self.describing: set[Mention] = set()  # mentions that say where a place is (no request of their own)
+
+    def _names_by_itself(self, mention: Mention) -> bool:
+        """Does a word of an object's name that only modifies it there name the object by
+        itself: a singular word that ends its noun phrase, governed by no preposition ("water
+        the basil and the cactus" for cactus-pot)? Before another noun it only qualifies it
+        ("the lunch rush"), after a preposition it is a place ("the light in the hall"), and a
+        plural one is a kind ("the oils")."""
+        after = mention.last + 1
+        return (mention.weak and not mention.plural and mention.first == mention.last
+                and (after >= len(self.tokens) or self.tokens[after].text in _PHRASE_ENDS)
+                and not oblique(self.tokens, mention))
 
     def _state_verbs(self) -> set[str]:
         """Stems of the verbs that open a request for the state of one of several things
@@ -221,9 +244,7 @@ class ClauseReader:
         last = len(self.param_domains[predicate]) - 1
         if last < 1 or last not in bound:
             return 0
-        places = set(bound[last].objects)
-        return sum(1 for fact in self.init if fact.startswith(predicate + "(")
-                   and fact[:-1].split(",")[-1] in places)
+        return sum(self.held[predicate, place] for place in set(bound[last].objects))
 
     def same_words(self, unit: Unit) -> list[Unit]:
         """Every state the unit's very words ask for, where the domain has several actions of
@@ -292,13 +313,13 @@ class ClauseReader:
         located = next((m for m in unit.mentions if m.first == after and m not in used), None)
         if located is None or after == place.mention.last + 1:
             return None
-        related = {o for o in place.objects if any(self._related(o, z) for z in located.objects)}
+        related = {thing for _, thing, there in self.pairs if thing in place.objects and there in located.objects}
         self.describing.add(located)
         if len(place.objects) > 1:
             if related:
                 unit.values[last] = Value(tuple(o for o in place.objects if o in related), place.mode, place.mention)
             return None
-        if related or not self._placed(place.objects[0]):
+        if related or place.objects[0] not in self.movable:
             return None
         extra = Unit(place.mention.first, located.last, AND, None, False, unit.sentence)
         extra.mentions = [place.mention, located]
@@ -308,20 +329,6 @@ class ClauseReader:
         extra.phrase, extra.bound, extra.cue = found
         self.adopt(extra, extra.phrase, False)
         return extra if self.complete(extra) and not extra.negative else None
-
-    def _related(self, thing: str, place: str) -> bool:
-        """Does a two-argument initial fact relate ``thing`` to ``place``?"""
-        return any(fact[:-1].split("(", 1)[-1].split(",") == [thing, place] for fact in self.init)
-
-    def _placed(self, thing: str) -> bool:
-        """Does the initial state put ``thing`` somewhere (a fact of a relation some action
-        changes relates it to another object), so that it can be moved?"""
-        for fact in self.init:
-            name, _, rest = fact[:-1].partition("(")
-            args = rest.split(",")
-            if name not in self.static and len(args) == 2 and args[0] == thing != args[1]:
-                return True
-        return False
 
     def not_a_request(self, unit: Unit) -> bool:
         """A condition ("if you are holding chips") or a report of the past ("I dropped my

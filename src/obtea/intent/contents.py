@@ -21,7 +21,11 @@ _EVERYTHING = {"everything", "all", "anything"}
 _PLACE = {"from", "in", "inside", "on", "of", "off", "out"}
 
 
-def content_mentions(tokens: list[Token], mentions: list[Mention], init: Collection[str],
+#: A two-argument fact of the initial state: (predicate, first argument, second argument).
+Pair = tuple[str, str, str]
+
+
+def content_mentions(tokens: list[Token], mentions: list[Mention], pairs: list[Pair],
                      objects: Collection[str]) -> list[Mention]:
     """``mentions`` with a mention for each "everything from <one object>" (see the module docs)."""
     starts = {m.first: m for m in mentions}
@@ -38,18 +42,13 @@ def content_mentions(tokens: list[Token], mentions: list[Mention], init: Collect
         place = starts.get(after)
         if place is None or len(place.objects) != 1:
             continue
-        held = _held_by(place.objects[0], init, objects)
+        held = _held_by(place.objects[0], pairs, objects)
         if held:
             added.append(Mention(position, position, held, plural=True))
     return sorted([*mentions, *added], key=lambda m: m.first) if added else mentions
 
 
-def _held_by(place: str, init: Collection[str], objects: Collection[str]) -> tuple[str, ...]:
+def _held_by(place: str, pairs: list[Pair], objects: Collection[str]) -> tuple[str, ...]:
     """The objects a two-argument initial fact relates to ``place`` as its second argument."""
-    held = set()
-    for fact in init:
-        name, _, rest = fact.partition("(")
-        args = rest.rstrip(")").split(",")
-        if len(args) == 2 and args[1] == place and args[0] != place:
-            held.add(args[0])
+    held = {first for _, first, second in pairs if second == place and first != place}
     return tuple(o for o in objects if o in held)

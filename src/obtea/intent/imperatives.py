@@ -19,6 +19,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from .cues import DETERMINERS, EVERY, PLACE_OPENERS
+from .induction import VERB_SENSES
 from .mentions import Mention
 from .text import SENTENCE_END, Token, stem
 from .wordnet import wordnet
@@ -31,8 +32,6 @@ LIGHT_VERBS = {stem(v) for v in ("be", "get", "go", "make", "keep", "stay", "rem
 _SOURCES = {"from", "off", "out"}
 #: How many levels of WordNet hypernyms a verb the domain lacks climbs to one it has.
 VERB_HYPERNYM_DEPTH = 2
-#: How many of its senses (the most frequent first) a verb the domain lacks is read in.
-VERB_SENSES = 2
 
 #: Words after which a new clause (and so an imperative verb) may begin.
 _CLAUSE_OPENERS = SENTENCE_END | {",", "then", "and", "please", "also", ":"}
@@ -40,10 +39,9 @@ _CLAUSE_OPENERS = SENTENCE_END | {",", "then", "and", "please", "also", ":"}
 
 def drop_opening_verbs(tokens: list[Token], mentions: list[Mention]) -> list[Mention]:
     """``mentions`` without the one-word mentions that are the verb opening a clause."""
-    lexicon = wordnet()
-    if lexicon is None:
+    if wordnet() is None:
         return mentions
-    return [m for m in mentions if not _opening_verb(tokens, m, lexicon)]
+    return [m for m in mentions if not _opening_verb(tokens, m)]
 
 
 def known_verbs(tokens: list[Token], in_mention: set[int], state_verbs: set[str]) -> list[Token]:
@@ -54,7 +52,7 @@ def known_verbs(tokens: list[Token], in_mention: set[int], state_verbs: set[str]
         return tokens
     result = list(tokens)
     for position, token in enumerate(tokens):
-        if token.form in state_verbs or not (position == 0 or tokens[position - 1].text in _CLAUSE_OPENERS):
+        if token.form in state_verbs or not _opens_clause(tokens, position):
             continue
         if not opens_with_verb(tokens, in_mention, position) or _names_a_place(tokens, position):
             continue
@@ -79,24 +77,22 @@ def _names_a_place(tokens: list[Token], position: int) -> bool:
 def _nearest_known(lexicon, word: str, state_verbs: set[str]) -> str | None:
     """The stem of the nearest hypernym lemma of ``word`` (a verb) in ``state_verbs``: by depth,
     then by sense order."""
-    senses = lexicon.synsets(word, "v")[:VERB_SENSES]
-    for depth in range(1, VERB_HYPERNYM_DEPTH + 1):
-        for sense in senses:
-            for hypernym, level in lexicon.hypernyms(sense, VERB_HYPERNYM_DEPTH):
-                if level != depth:
-                    continue
-                for lemma in hypernym.lemmas:
-                    if "_" not in lemma and stem(lemma) in state_verbs:
-                        return stem(lemma)
-    return None
+    found = [(level, number, place, order, stem(lemma))
+             for number, sense in enumerate(lexicon.synsets(word, "v")[:VERB_SENSES])
+             for place, (hypernym, level) in enumerate(lexicon.hypernyms(sense, VERB_HYPERNYM_DEPTH))
+             for order, lemma in enumerate(hypernym.lemmas) if "_" not in lemma and stem(lemma) in state_verbs]
+    return min(found)[-1] if found else None
 
 
-def _opening_verb(tokens: list[Token], mention: Mention, lexicon) -> bool:
-    if mention.first != mention.last or mention.last + 1 >= len(tokens):
-        return False
-    opens = mention.first == 0 or tokens[mention.first - 1].text in _CLAUSE_OPENERS
-    followed = tokens[mention.last + 1].text in DETERMINERS | EVERY
-    return opens and followed and bool(lexicon.synsets(tokens[mention.first].text, "v"))
+def _opening_verb(tokens: list[Token], mention: Mention) -> bool:
+    """Is the one-word ``mention`` the verb that opens its clause (before a determiner)?"""
+    return (mention.first == mention.last and _opens_clause(tokens, mention.first)
+            and opens_with_verb(tokens, set(), mention.first))
+
+
+def _opens_clause(tokens: list[Token], position: int) -> bool:
+    """May a clause (and so an imperative verb) begin at ``position``?"""
+    return position == 0 or tokens[position - 1].text in _CLAUSE_OPENERS
 
 
 def opens_with_verb(tokens: list[Token], in_mention: set[int], first: int) -> bool:

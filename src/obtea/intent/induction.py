@@ -195,6 +195,8 @@ def verb_alternatives(verb: str) -> tuple[str, ...]:
 
 #: What people say for putting a thing somewhere, whatever the domain calls it.
 PLACING_VERBS = ("put", "place", "set")
+#: How many of a verb's senses (the most frequent first) it is read in, to reach a verb the domain has.
+VERB_SENSES = 2
 
 
 def places_things(verb: str) -> bool:
@@ -203,7 +205,7 @@ def places_things(verb: str) -> bool:
     net = wordnet()
     if net is None or verb in PLACING_VERBS:
         return False
-    for sense in net.synsets(verb, "v")[:2]:
+    for sense in net.synsets(verb, "v")[:VERB_SENSES]:
         for above, _level in net.hypernyms(sense, 1):
             if set(PLACING_VERBS) <= set(above.lemmas):
                 return True

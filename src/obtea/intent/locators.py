@@ -13,9 +13,9 @@ makes the place the request's.
 
 from __future__ import annotations
 
-from collections.abc import Collection
 from dataclasses import replace
 
+from .contents import Pair
 from .cues import DETERMINERS, SUBJECTS
 from .mentions import Mention
 from .text import Token
@@ -32,7 +32,7 @@ _PLACE_FILLERS = DETERMINERS | {"to", "top", "of"}
 
 
 def located_mentions(tokens: list[Token], mentions: list[Mention],
-                     init: Collection[str]) -> tuple[list[Mention], list[Mention]]:
+                     pairs: list[Pair]) -> tuple[list[Mention], list[Mention]]:
     """``mentions`` without the places of descriptions, each described noun narrowed to the
     objects the initial state relates to its place (see the module docs), and those places."""
     by_last = {m.last: m for m in mentions}
@@ -51,7 +51,7 @@ def located_mentions(tokens: list[Token], mentions: list[Mention],
         dropped.add(place)
         head = by_last.get(position - 1)
         if head is not None and len(head.objects) > 1:
-            related = _related(head.objects, place.objects, init)
+            related = _related(head.objects, place.objects, pairs)
             if related and len(related) < len(head.objects):
                 narrowed[head] = replace(head, objects=related, exact=True)
     kept = [narrowed.get(m, m) for m in mentions if m not in dropped]
@@ -76,12 +76,7 @@ def _description_end(tokens: list[Token], position: int) -> int | None:
     return preposition + 1
 
 
-def _related(things: tuple[str, ...], places: tuple[str, ...], init: Collection[str]) -> tuple[str, ...]:
+def _related(things: tuple[str, ...], places: tuple[str, ...], pairs: list[Pair]) -> tuple[str, ...]:
     """The ``things`` a two-argument initial fact relates to one of ``places``."""
-    related = set()
-    for fact in init:
-        _, _, rest = fact.partition("(")
-        args = rest.rstrip(")").split(",")
-        if len(args) == 2 and args[0] in things and args[1] in places:
-            related.add(args[0])
+    related = {first for _, first, second in pairs if first in things and second in places}
     return tuple(o for o in things if o in related)

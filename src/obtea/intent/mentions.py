@@ -24,11 +24,6 @@ from .object_resolution import name_index, name_words, spell
 from .text import Token, singular
 
 _FILLERS = {"number", "no", "nr", "num", "."}
-#: Words after which a noun phrase has ended.
-_PHRASE_ENDS = {",", ".", "!", "?", ";", ":", "and", "or", "but", "then", "please"}
-_ARTICLES = {"the", "a", "an", "my", "our", "your", "this", "that"}
-_PREPOSITIONS = {"in", "into", "inside", "on", "onto", "at", "to", "by", "near", "from", "of", "under", "beside",
-                 "behind", "with", "off", "over", "next"}
 _LIST_WORDS = {"and": "and", "or": "or", ",": "and"}
 #: Words between two numbers that name every number between them ("tables 2 through 5").
 _RANGE_WORDS = {"through", "thru"}
@@ -139,10 +134,8 @@ def find_mentions(tokens: list[Token], domain: Domain, counts: Collection[int] =
         modifiers = None if heads else index.modifiers.get(word)  # "the hall"
         if heads or modifiers:
             raw = tokens[positions[k]].text
-            plural = raw != singular(raw)
             mentions.append(Mention(positions[k], positions[k], tuple(_ordered(heads or modifiers, domain)),
-                                    exact=False, plural=plural,
-                                    weak=bool(modifiers) and (plural or not _names_by_modifier(tokens, positions[k]))))
+                                    exact=False, plural=raw != singular(raw), weak=bool(modifiers)))
     return sorted(mentions, key=lambda m: m.first)
 
 
@@ -172,19 +165,6 @@ def _stands_alone(words: list[str], k: int) -> bool:
 
 def _ordered(names, domain: Domain) -> list[str]:
     return [name for name in domain.objects if name in names]
-
-
-def _names_by_modifier(tokens: list[Token], position: int) -> bool:
-    """Does the modifier word at ``position`` name its object by itself: a singular word that
-    ends its noun phrase and follows no preposition ("water the basil and the cactus" for
-    cactus-pot)? Before another noun it only qualifies it ("the lunch rush"), after a
-    preposition it is a place ("the light in the hall"), and a plural one is a kind ("the oils")."""
-    if position + 1 < len(tokens) and tokens[position + 1].text not in _PHRASE_ENDS:
-        return False
-    before = position - 1
-    while before >= 0 and tokens[before].text in _ARTICLES:
-        before -= 1
-    return before < 0 or tokens[before].text not in _PREPOSITIONS
 
 
 def find_unknowns(tokens: list[Token], domain: Domain) -> list[Unknown]:
@@ -219,10 +199,15 @@ def find_absent_kinds(tokens: list[Token], domain: Domain, mentions: list[Mentio
     bathtub" with a type ``bathtub_n_01`` and no bathtub): the request is about something the
     problem lacks, and the user should hear so. Words inside a mention are left alone."""
     covered = {i for m in mentions for i in range(m.first, m.last + 1)}
+    present = set()  # the types of the problem's objects and their ancestors, in one pass
+    for kind in set(domain.objects.values()):
+        while kind is not None and kind not in present:
+            present.add(kind)
+            kind = domain.types.get(kind)
     absent: dict[tuple[str, ...], str] = {}
     for kind in domain.types:
         words = split_name(kind).words
-        if kind != ROOT_TYPE and all(w.isalpha() and len(w) >= 3 for w in words) and not domain.objects_of_type(kind):
+        if kind != ROOT_TYPE and kind not in present and all(w.isalpha() and len(w) >= 3 for w in words):
             absent.setdefault(words, kind)
     return [Unknown(first, last, _span(tokens, first, last), (), kind)
             for first, last, kind in _longest_spans(tokens, absent) if not covered & set(range(first, last + 1))]

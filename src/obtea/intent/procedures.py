@@ -60,9 +60,13 @@ class ProcedureReading:
     moves: bool = False  # the words move the agent about ("go to the kitchen")
 
     @property
-    def effective_steps(self) -> int:
+    def effective(self) -> list[Applied]:
         """The steps simulated (neither repeats nor impossible ones)."""
-        return sum(a.how not in ("repeated", "skipped") for a in self.steps)
+        return [a for a in self.steps if a.how not in ("repeated", "skipped")]
+
+    @property
+    def effective_steps(self) -> int:
+        return len(self.effective)
 
     @property
     def mostly_relaxed(self) -> bool:
@@ -125,7 +129,7 @@ def adopt_procedure(reading: Reading, domain: Domain) -> bool:
     if not procedure.is_procedure and (not procedure.effective_steps or (reading.candidates and not extends)):
         return False  # one step, and the words read as another request: the request stands
     narrated = _narrated(reading.instruction) or _heading(reading.instruction) is not None
-    if not narrated and all(a.step.approach for a in procedure.steps if a.how not in ("repeated", "skipped")):
+    if not narrated and all(a.step.approach for a in procedure.effective):
         return False  # "sort the envelopes": words no action of the domain reads; going there is not asked
     if (reading.candidates and reading.complete and not extends and not narrated
             and (procedure.mostly_relaxed or not procedure.moves)):
